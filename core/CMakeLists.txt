@@ -1,0 +1,17 @@
+# wb_core: plain C++17 + Eigen + nlohmann-json. No Qt, VTK or Qwt here (tests/layering checks).
+add_library(wb_core STATIC
+  math/Rotation.cpp
+  model/RobotModel.cpp
+  model/RobotLoader.cpp
+  kinematics/ForwardKinematics.cpp
+  kinematics/Jacobian.cpp
+  kinematics/Singularity.cpp
+  kinematics/SphericalWristIk.cpp
+  kinematics/DlsIk.cpp
+  kinematics/InverseKinematics.cpp
+)
+target_include_directories(wb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wb_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(wb_core PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
+set_target_properties(wb_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+wb_warnings(wb_core)

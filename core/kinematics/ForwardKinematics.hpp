@@ -1,0 +1,15 @@
+#pragma once
+#include <Eigen/Core>
+
+#include "kinematics/KinematicsWorkspace.hpp"
+
+namespace wb::kinematics {
+
+/// Every frame, joint axis and the tool for configuration q (size dof). No allocation.
+void forwardKinematics(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       KinematicsWorkspace& ws) noexcept;
+
+/// Convenience: the tool (or, with flange = true, the last link frame) pose. Allocates a workspace.
+math::Transform toolPose(const model::RobotModel& m, const Eigen::VectorXd& q, bool flange = false);
+
+}  // namespace wb::kinematics

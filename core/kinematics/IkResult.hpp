@@ -1,0 +1,27 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace wb::kinematics {
+
+struct IkSolution {
+  Eigen::VectorXd q;
+  std::string shoulder;  ///< analytic: "front" / "back" (wrist ahead of / behind joint 1's axis)
+  std::string elbow;     ///< analytic: "up" / "down" (elbow above / below the shoulder-wrist line)
+  std::string wrist;     ///< analytic: "noflip" / "flip" (sign of joint 5)
+  double positionError = 0;     ///< m
+  double orientationError = 0;  ///< rad
+};
+
+struct IkResult {
+  std::string method;                 ///< "analytic" or "dls"
+  std::vector<IkSolution> solutions;  ///< inside the joint limits, nearest the seed first
+  std::vector<IkSolution> outsideLimits;  ///< exact solutions the joint limits exclude
+  double residual = 0;                ///< best max(position [m], orientation [rad]) error
+  bool reachable = false;
+  std::string message;                ///< why not, or notes (singular, limits)
+};
+
+}  // namespace wb::kinematics

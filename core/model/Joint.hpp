@@ -1,0 +1,47 @@
+#pragma once
+#include <optional>
+#include <string>
+
+#include "math/Transform.hpp"
+
+namespace wb::model {
+
+enum class JointType { Revolute, Prismatic };
+
+struct JointLimits {
+  double min = 0;           ///< rad or m
+  double max = 0;           ///< rad or m
+  double velocity = 0;      ///< rad/s or m/s (0: not given)
+  double acceleration = 0;  ///< rad/s^2 or m/s^2 (0: not given)
+};
+
+/// Optional actuator data of a joint (used by the dynamics).
+struct Motor {
+  double rotorInertia = 0;    ///< Am [kg m^2], on the motor side
+  double gearRatio = 1;       ///< Rm, q_motor = Rm * q
+  double viscousFriction = 0; ///< Fv [N m s/rad] (joint side)
+  double coulombFriction = 0; ///< Fd [N m] (joint side)
+  double damping = 0;         ///< Bm [N m s/rad] (motor side)
+  double torqueConstant = 0;  ///< Km [N m/A]
+  double backEmfConstant = 0; ///< Kb [V s/rad]
+  double resistance = 0;      ///< Ra [ohm]
+};
+
+/// One joint: T_parent_child(q) = pre * Motion(axis, q + offset) * post.
+/// Every convention in a robot file maps onto this form (see resources/robots/README.md):
+/// standard DH puts the joint first (pre = identity), modified DH and the axis-offset form
+/// put the fixed part first (post = identity).
+struct Joint {
+  std::string name;
+  JointType type = JointType::Revolute;
+  math::Transform pre;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit, in the frame after `pre`
+  math::Transform post;
+  double offset = 0;  ///< added to q before the motion (rad or m)
+  JointLimits limits;
+  std::optional<Motor> motor;
+
+  bool revolute() const { return type == JointType::Revolute; }
+};
+
+}  // namespace wb::model

@@ -1,0 +1,337 @@
+#include "model/RobotLoader.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "math/Rotation.hpp"
+#include "model/ModelError.hpp"
+
+#ifndef WB_RESOURCE_DIR
+#define WB_RESOURCE_DIR "resources"
+#endif
+
+namespace wb::model {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+struct Units {
+  double length = 1, angle = 1, mass = 1, inertia = 1;
+};
+
+// Walks the document keeping the JSON path for messages.
+class Reader {
+ public:
+  Reader(const json& j, std::string path, const std::string& file) : j_(j), path_(std::move(path)), file_(file) {}
+
+  [[noreturn]] void fail(const std::string& reason) const { throw ModelError(file_, path_, reason); }
+  const std::string& path() const { return path_; }
+  const json& raw() const { return j_; }
+  bool has(const char* key) const { return j_.is_object() && j_.contains(key); }
+
+  Reader at(const char* key) const {
+    if (!j_.is_object()) fail("expected an object");
+    auto it = j_.find(key);
+    if (it == j_.end()) Reader(j_, path_ + "/" + key, file_).fail("missing required field");
+    return Reader(*it, path_ + "/" + key, file_);
+  }
+  Reader at(int i) const { return at(static_cast<std::size_t>(i)); }
+  Reader at(std::size_t i) const { return Reader(j_.at(i), path_ + "/" + std::to_string(i), file_); }
+
+  void allowOnly(std::initializer_list<const char*> keys) const {
+    if (!j_.is_object()) fail("expected an object");
+    for (auto it = j_.begin(); it != j_.end(); ++it) {
+      const std::string& k = it.key();
+      if (k == "comment" || k == "note" || k.rfind('_', 0) == 0) continue;
+      if (std::none_of(keys.begin(), keys.end(), [&](const char* a) { return k == a; }))
+        Reader(*it, path_ + "/" + k, file_).fail("unknown field (a typo?)");
+    }
+  }
+
+  double number() const {
+    if (!j_.is_number()) fail(std::string("expected a number, got ") + j_.type_name());
+    const double v = j_.get<double>();
+    if (!std::isfinite(v)) fail("number is not finite");
+    return v;
+  }
+  std::string string() const {
+    if (!j_.is_string()) fail(std::string("expected a string, got ") + j_.type_name());
+    return j_.get<std::string>();
+  }
+  std::size_t arraySize() const {
+    if (!j_.is_array()) fail(std::string("expected an array, got ") + j_.type_name());
+    return j_.size();
+  }
+  Eigen::Vector3d vec3() const {
+    if (arraySize() != 3) fail("expected 3 numbers, got " + std::to_string(j_.size()));
+    return {at(0).number(), at(1).number(), at(2).number()};
+  }
+  double numberOr(const char* key, double dflt) const { return has(key) ? at(key).number() : dflt; }
+  std::string stringOr(const char* key, const std::string& dflt) const { return has(key) ? at(key).string() : dflt; }
+
+ private:
+  const json& j_;
+  std::string path_;
+  const std::string& file_;
+};
+
+double unitFactor(const Reader& r, const std::string& u, std::initializer_list<std::pair<const char*, double>> table) {
+  for (const auto& [name, f] : table)
+    if (u == name) return f;
+  std::string names;
+  for (const auto& [name, f] : table) names += std::string(names.empty() ? "" : ", ") + name;
+  r.fail("unknown unit '" + u + "' (one of: " + names + ")");
+}
+
+Units readUnits(const Reader& root) {
+  Units u;
+  if (!root.has("units")) return u;
+  const Reader r = root.at("units");
+  r.allowOnly({"length", "angle", "mass", "inertia"});
+  if (r.has("length")) u.length = unitFactor(r.at("length"), r.at("length").string(), {{"m", 1.0}, {"mm", 1e-3}, {"cm", 1e-2}});
+  if (r.has("angle")) u.angle = unitFactor(r.at("angle"), r.at("angle").string(), {{"rad", 1.0}, {"deg", M_PI / 180.0}});
+  if (r.has("mass")) u.mass = unitFactor(r.at("mass"), r.at("mass").string(), {{"kg", 1.0}, {"g", 1e-3}});
+  if (r.has("inertia"))
+    u.inertia = unitFactor(r.at("inertia"), r.at("inertia").string(),
+                           {{"kg*m^2", 1.0}, {"g*mm^2", 1e-9}, {"kg*mm^2", 1e-6}, {"g*cm^2", 1e-7}, {"kg*cm^2", 1e-4}});
+  return u;
+}
+
+math::Transform readPlacement(const Reader& r, const Units& u) {
+  r.allowOnly({"xyz", "rpy"});
+  math::Transform t;
+  if (r.has("xyz")) t.p = r.at("xyz").vec3() * u.length;
+  if (r.has("rpy")) t.R = math::rpyToRotation(r.at("rpy").vec3() * u.angle);
+  return t;
+}
+
+Eigen::Matrix3d readInertia(const Reader& r, double scale) {
+  Eigen::Matrix3d I;
+  const std::size_t n = r.arraySize();
+  if (n == 6) {  // xx, yy, zz, xy, xz, yz
+    double v[6];
+    for (int k = 0; k < 6; ++k) v[k] = r.at(k).number();
+    I << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+  } else if (n == 3 && r.at(0).raw().is_array()) {
+    for (int row = 0; row < 3; ++row) {
+      const Reader rr = r.at(row);
+      if (rr.arraySize() != 3) rr.fail("expected a row of 3 numbers, got " + std::to_string(rr.raw().size()));
+      for (int c = 0; c < 3; ++c) I(row, c) = rr.at(c).number();
+    }
+  } else {
+    r.fail("expected [xx, yy, zz, xy, xz, yz] or a 3x3 nested array");
+  }
+  I *= scale;
+  const double tol = 1e-9 * std::max(1.0, I.cwiseAbs().maxCoeff());
+  if ((I - I.transpose()).cwiseAbs().maxCoeff() > tol) r.fail("inertia tensor is not symmetric");
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
+  if (es.eigenvalues().minCoeff() < -tol) {
+    std::ostringstream os;
+    os << "inertia tensor is not positive (semi-)definite: smallest eigenvalue " << es.eigenvalues().minCoeff()
+       << " kg m^2";
+    r.fail(os.str());
+  }
+  return I;
+}
+
+LinkInertia readLink(const Reader& r, const Units& u) {
+  r.allowOnly({"mass", "com", "inertia"});
+  LinkInertia l;
+  l.mass = r.at("mass").number() * u.mass;
+  if (l.mass < 0) r.at("mass").fail("mass must be >= 0");
+  if (r.has("com")) l.com = r.at("com").vec3() * u.length;
+  if (r.has("inertia")) l.inertia = readInertia(r.at("inertia"), u.inertia);
+  return l;
+}
+
+Motor readMotor(const Reader& r) {
+  r.allowOnly({"rotor_inertia", "gear_ratio", "viscous_friction", "coulomb_friction", "damping", "torque_constant",
+               "back_emf_constant", "resistance"});
+  Motor m;
+  struct Field { const char* key; double* dst; bool positive; };
+  const Field fields[] = {{"rotor_inertia", &m.rotorInertia, false}, {"gear_ratio", &m.gearRatio, true},
+                          {"viscous_friction", &m.viscousFriction, false}, {"coulomb_friction", &m.coulombFriction, false},
+                          {"damping", &m.damping, false}, {"torque_constant", &m.torqueConstant, false},
+                          {"back_emf_constant", &m.backEmfConstant, false}, {"resistance", &m.resistance, false}};
+  for (const auto& f : fields) {
+    if (!r.has(f.key)) continue;
+    *f.dst = r.at(f.key).number();
+    if (f.positive ? !(*f.dst != 0) : (*f.dst < 0))
+      r.at(f.key).fail(f.positive ? "must be non-zero" : "must be >= 0");
+  }
+  return m;
+}
+
+Eigen::Vector3d readAxis(const Reader& r) {
+  if (r.raw().is_string()) {
+    const std::string s = r.string();
+    static const std::pair<const char*, Eigen::Vector3d> names[] = {
+        {"x", Eigen::Vector3d::UnitX()}, {"y", Eigen::Vector3d::UnitY()}, {"z", Eigen::Vector3d::UnitZ()},
+        {"-x", -Eigen::Vector3d::UnitX()}, {"-y", -Eigen::Vector3d::UnitY()}, {"-z", -Eigen::Vector3d::UnitZ()}};
+    for (const auto& [n, v] : names)
+      if (s == n) return v;
+    r.fail("unknown axis '" + s + "' (x, y, z, -x, -y, -z or [ax, ay, az])");
+  }
+  const Eigen::Vector3d a = r.vec3();
+  if (a.norm() < 1e-9) r.fail("axis has zero length");
+  return a.normalized();
+}
+
+Joint readJoint(const Reader& r, Convention conv, const Units& u, int index) {
+  Joint j;
+  j.name = r.stringOr("name", "J" + std::to_string(index + 1));
+  const std::string type = r.stringOr("type", "revolute");
+  if (type == "revolute") j.type = JointType::Revolute;
+  else if (type == "prismatic") j.type = JointType::Prismatic;
+  else r.at("type").fail("unknown joint type '" + type + "' (revolute or prismatic)");
+  const double qUnit = j.revolute() ? u.angle : u.length;
+
+  switch (conv) {
+    case Convention::StandardDH:
+    case Convention::ModifiedDH: {
+      r.allowOnly({"name", "type", "d", "a", "alpha", "theta", "limits", "link", "motor"});
+      const double d = r.numberOr("d", 0) * u.length, a = r.numberOr("a", 0) * u.length;
+      const double alpha = r.numberOr("alpha", 0) * u.angle, theta = r.numberOr("theta", 0) * u.angle;
+      const math::Transform Rz = math::Transform::rotation(math::rotZ(theta));
+      const math::Transform Tz = math::Transform::translation({0, 0, d});
+      math::Transform TxRx = math::Transform::rotation(math::rotX(alpha));
+      TxRx.p = {a, 0, 0};
+      if (conv == Convention::StandardDH) {  // Rz(theta) Tz(d) Tx(a) Rx(alpha)
+        if (j.revolute()) { j.offset = theta; j.post = Tz * TxRx; }
+        else { j.pre = Rz; j.post = Tz * TxRx; }
+      } else {  // Rx(alpha) Tx(a) Rz(theta) Tz(d)
+        math::Transform RxTx = math::Transform::rotation(math::rotX(alpha));
+        RxTx.p = RxTx.R * Eigen::Vector3d(a, 0, 0);
+        if (j.revolute()) { j.pre = RxTx; j.offset = theta; j.post = Tz; }
+        else { j.pre = RxTx * Rz; j.post = Tz; }
+      }
+      j.axis = Eigen::Vector3d::UnitZ();
+      break;
+    }
+    case Convention::AxisOffset: {
+      r.allowOnly({"name", "type", "xyz", "rpy", "axis", "offset", "limits", "link", "motor"});
+      if (r.has("xyz")) j.pre.p = r.at("xyz").vec3() * u.length;
+      if (r.has("rpy")) j.pre.R = math::rpyToRotation(r.at("rpy").vec3() * u.angle);
+      j.axis = readAxis(r.at("axis"));
+      j.offset = r.numberOr("offset", 0) * qUnit;
+      break;
+    }
+  }
+
+  const Reader lim = r.at("limits");
+  lim.allowOnly({"position", "velocity", "acceleration"});
+  const Reader pos = lim.at("position");
+  if (pos.arraySize() != 2) pos.fail("expected [min, max], got " + std::to_string(pos.raw().size()) + " values");
+  j.limits.min = pos.at(0).number() * qUnit;
+  j.limits.max = pos.at(1).number() * qUnit;
+  if (j.limits.min > j.limits.max) pos.fail("min > max");
+  j.limits.velocity = lim.numberOr("velocity", 0) * qUnit;
+  j.limits.acceleration = lim.numberOr("acceleration", 0) * qUnit;
+  if (j.limits.velocity < 0) lim.at("velocity").fail("must be >= 0");
+  if (j.limits.acceleration < 0) lim.at("acceleration").fail("must be >= 0");
+  if (r.has("motor")) j.motor = readMotor(r.at("motor"));
+  return j;
+}
+
+}  // namespace
+
+RobotModel loadRobotFromString(const std::string& text, const std::string& origin) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw ModelError(origin, "", std::string("not valid JSON: ") + e.what());
+  }
+  const Reader root(doc, "", origin);
+  root.allowOnly({"format", "name", "display_name", "source", "units", "convention", "gravity", "base", "base_link",
+                  "tool", "joints"});
+  if (root.has("format") && root.at("format").string() != "wb-robot/1")
+    root.at("format").fail("unsupported format '" + root.at("format").string() + "' (this build reads wb-robot/1)");
+
+  RobotModel m;
+  m.filePath = origin;
+  m.name = root.at("name").string();
+  if (m.name.empty()) root.at("name").fail("must not be empty");
+  m.displayName = root.stringOr("display_name", m.name);
+  m.source = root.stringOr("source", "");
+  const std::string conv = root.at("convention").string();
+  if (conv == "dh") m.convention = Convention::StandardDH;
+  else if (conv == "mdh") m.convention = Convention::ModifiedDH;
+  else if (conv == "axis_offset") m.convention = Convention::AxisOffset;
+  else root.at("convention").fail("unknown convention '" + conv + "' (dh, mdh or axis_offset)");
+
+  const Units u = readUnits(root);
+  if (root.has("gravity")) m.gravity = root.at("gravity").vec3();
+  if (root.has("base")) m.base = readPlacement(root.at("base"), u);
+  if (root.has("tool")) {
+    m.tool = readPlacement(root.at("tool"), u);
+    m.hasTool = true;
+  }
+  m.links.push_back(root.has("base_link") ? readLink(root.at("base_link"), u) : LinkInertia{});
+
+  const Reader joints = root.at("joints");
+  const std::size_t n = joints.arraySize();
+  if (n == 0) joints.fail("a robot needs at least one joint");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Reader jr = joints.at(i);
+    m.joints.push_back(readJoint(jr, m.convention, u, static_cast<int>(i)));
+    if (!names.insert(m.joints.back().name).second) jr.at("name").fail("duplicate joint name '" + m.joints.back().name + "'");
+    m.links.push_back(jr.has("link") ? readLink(jr.at("link"), u) : LinkInertia{});
+  }
+  return m;
+}
+
+RobotModel loadRobotFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ModelError(path, "", "cannot open file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return loadRobotFromString(ss.str(), path);
+}
+
+std::vector<std::string> robotSearchPath() {
+  std::vector<std::string> dirs;
+  if (const char* env = std::getenv("WB_ROBOT_PATH")) {
+    std::stringstream ss(env);
+    std::string d;
+    while (std::getline(ss, d, ':'))
+      if (!d.empty()) dirs.push_back(d);
+  }
+  dirs.push_back(std::string(WB_RESOURCE_DIR) + "/robots");
+  return dirs;
+}
+
+std::vector<std::string> listRobots() {
+  std::set<std::string> names;
+  for (const auto& d : robotSearchPath()) {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(d, ec))
+      if (e.path().extension() == ".json") names.insert(e.path().stem().string());
+  }
+  return {names.begin(), names.end()};
+}
+
+RobotModel loadRobot(const std::string& nameOrPath) {
+  const bool looksLikePath = nameOrPath.find('/') != std::string::npos ||
+                             (nameOrPath.size() > 5 && nameOrPath.substr(nameOrPath.size() - 5) == ".json");
+  if (looksLikePath) return loadRobotFile(nameOrPath);
+  for (const auto& d : robotSearchPath()) {
+    const fs::path p = fs::path(d) / (nameOrPath + ".json");
+    std::error_code ec;
+    if (fs::exists(p, ec)) return loadRobotFile(p.string());
+  }
+  std::string known;
+  for (const auto& n : listRobots()) known += (known.empty() ? "" : ", ") + n;
+  throw ModelError(nameOrPath, "", "unknown robot (shipped: " + known + "; or give a path to a .json file)");
+}
+
+}  // namespace wb::model

@@ -1,0 +1,37 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "model/Joint.hpp"
+#include "model/LinkInertia.hpp"
+
+namespace wb::model {
+
+enum class Convention { StandardDH, ModifiedDH, AxisOffset };
+const char* conventionName(Convention c);
+
+/// A constant description of an open serial chain, everything in SI units.
+/// Link 0 is the fixed base; link i (1..dof) moves with joint i.
+struct RobotModel {
+  std::string name;
+  std::string displayName;
+  std::string source;      ///< where the numbers come from
+  std::string filePath;    ///< the file it was loaded from (empty if built in code)
+  Convention convention = Convention::StandardDH;
+  math::Transform base;    ///< world -> frame 0
+  math::Transform tool;    ///< last link frame -> tool (identity when the robot has none)
+  bool hasTool = false;
+  Eigen::Vector3d gravity{0, 0, -9.81};
+  std::vector<Joint> joints;
+  std::vector<LinkInertia> links;  ///< dof + 1 entries, [0] = base
+
+  int dof() const { return static_cast<int>(joints.size()); }
+  /// q clamped into the joint limits.
+  Eigen::VectorXd clampToLimits(const Eigen::VectorXd& q) const;
+  /// Index of the first joint outside its limits (with tolerance), or -1.
+  int firstJointOutsideLimits(const Eigen::VectorXd& q, double tol = 1e-9) const;
+  /// A configuration inside the limits: 0 where allowed, else the middle of the range.
+  Eigen::VectorXd homeConfiguration() const;
+};
+
+}  // namespace wb::model

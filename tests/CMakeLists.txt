@@ -1,0 +1,7 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(core)
+if(WB_BUILD_GUI)
+  add_subdirectory(widgets)
+endif()
+add_subdirectory(integration)

@@ -1,0 +1,37 @@
+#pragma once
+// Shared plumbing of workbench-cli: argument parsing helpers and the output contract
+// (JSON on stdout with --json, errors on stderr and exit code 2).
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+
+#include "math/Transform.hpp"
+#include "model/RobotModel.hpp"
+
+namespace wb::cli {
+
+/// A user error: reported as "workbench-cli: <message>" and exit code 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Output {
+  bool json = false;
+};
+
+/// "a,b,c" -> numbers; `what` names the option in messages. Throws UsageError.
+Eigen::VectorXd parseList(const std::string& text, const std::string& what);
+/// Joint values for `m`, checked for count (and, unless allowOutside, limits).
+Eigen::VectorXd parseJoints(const model::RobotModel& m, const std::string& text, const std::string& what);
+model::RobotModel loadRobotOrThrow(const std::string& nameOrPath);
+
+nlohmann::json matrixToJson(const Eigen::MatrixXd& M);
+nlohmann::json vectorToJson(const Eigen::VectorXd& v);
+/// Warnings for joints outside their limits (empty when all inside).
+nlohmann::json limitWarnings(const model::RobotModel& m, const Eigen::VectorXd& q);
+
+/// Print `j` (with --json) or `text` (without) to stdout.
+void emit(const Output& out, const nlohmann::json& j, const std::string& text);
+
+}  // namespace wb::cli

@@ -1,0 +1,47 @@
+// workbench-cli: the headless face of the Tracking Workbench (JSON out with --json).
+#include <CLI/CLI.hpp>
+#include <cstring>
+#include <iostream>
+
+#include "CliSupport.hpp"
+#include "KinematicsCommands.hpp"
+
+int main(int argc, char** argv) {
+  wb::cli::Output out;
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--json") == 0) out.json = true;
+  auto fail = [&](const std::string& msg) {
+    std::cerr << "workbench-cli: " << msg << "\n";
+    if (out.json) std::cout << nlohmann::json{{"error", msg}}.dump() << "\n";
+    return 2;
+  };
+
+  CLI::App app{"Tracking Workbench command line: robot models and kinematics, headless.\n"
+               "Angles in rad, lengths in m. Errors go to stderr with exit code 2.",
+               "workbench-cli"};
+  app.set_version_flag("--version", "workbench-cli 0.1.0");
+  app.add_flag("--json", out.json, "machine-readable JSON on stdout (errors as {\"error\": ...})");
+  app.fallthrough();
+  app.require_subcommand(1);
+  std::function<void()> action;
+  wb::cli::addKinematicsCommands(app, out, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(e.what());
+  }
+  try {
+    if (action) action();
+    return 0;
+  } catch (const wb::cli::UsageError& e) {
+    return fail(e.what());
+  } catch (const std::exception& e) {
+    return fail(std::string("internal error: ") + e.what());
+  }
+}
