@@ -10,7 +10,7 @@ struct IkSolution {
   Eigen::VectorXd q;
   std::string shoulder;  ///< analytic: "front" / "back" (wrist ahead of / behind joint 1's axis)
   std::string elbow;     ///< analytic: "up" / "down" (elbow above / below the shoulder-wrist line)
-  std::string wrist;     ///< analytic: "noflip" / "flip" (sign of joint 5)
+  std::string wrist;     ///< analytic: "noflip" / "flip" (sign of sin q5)
   double positionError = 0;     ///< m
   double orientationError = 0;  ///< rad
 };

@@ -9,9 +9,13 @@ namespace wb::kinematics {
 
 SingularityReport analyseSingularity(const model::RobotModel& m, const Eigen::MatrixXd& J, double threshold) {
   SingularityReport r;
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullV);
+  // A positioning arm of 3 joints or fewer is judged on its translational rows alone: its
+  // angular rows would mask, e.g., the stretched-out singularity of a planar two-link arm.
+  const bool positionOnly = J.cols() <= 3;
+  const Eigen::MatrixXd Jt = positionOnly ? Eigen::MatrixXd(J.topRows(3)) : J;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Jt, Eigen::ComputeFullV);
   const Eigen::VectorXd& s = svd.singularValues();
-  r.fullRank = std::min<int>(6, static_cast<int>(J.cols()));
+  r.fullRank = std::min<int>(static_cast<int>(Jt.rows()), static_cast<int>(J.cols()));
   r.sigmaMax = s.size() ? s[0] : 0.0;
   r.sigmaMin = r.fullRank > 0 ? s[r.fullRank - 1] : 0.0;
   r.manipulability = 1.0;

@@ -10,7 +10,7 @@ namespace wb::kinematics {
 
 struct SingularityReport {
   int rank = 0;               ///< numerical rank of J
-  int fullRank = 0;           ///< min(6, dof)
+  int fullRank = 0;           ///< min(rows analysed, dof): 6 rows, or the 3 translational ones for dof <= 3
   double sigmaMin = 0;        ///< smallest of the fullRank singular values
   double sigmaMax = 0;
   double manipulability = 0;  ///< product of the fullRank singular values (= sqrt(det(J J^T)) for dof >= 6)
@@ -21,7 +21,8 @@ struct SingularityReport {
   std::string describe() const;
 };
 
-/// SVD-based report on a 6 x dof Jacobian. `threshold`: singular values below it count as lost.
+/// SVD-based report on a 6 x dof Jacobian (its translational rows only when dof <= 3).
+/// `threshold`: singular values below it count as lost.
 SingularityReport analyseSingularity(const model::RobotModel& m, const Eigen::MatrixXd& J, double threshold = 1e-6);
 
 /// Damped pseudo-inverse J+ = V diag(s / (s^2 + l^2)) U^T, which equals J^T (J J^T)^-1 when J has

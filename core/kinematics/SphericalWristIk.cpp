@@ -181,7 +181,7 @@ IkResult SphericalWristIk::solve(const math::Transform& target, const Eigen::Vec
         Vector3d up = w_[0] - sw * sw.dot(w_[0]) - n1ax * n1ax.dot(w_[0]);
         if (up.norm() < 1e-6) up = fwd;
         s.elbow = (E - S).dot(up) >= 0 ? "up" : "down";
-        s.wrist = s.q[4] >= 0 ? "noflip" : "flip";
+        s.wrist = std::sin(s.q[4]) >= 0 ? "noflip" : "flip";  // the sign of q5 modulo 2 pi
         auto& list = inside ? res.solutions : res.outsideLimits;
         const bool dup = std::any_of(list.begin(), list.end(), [&](const IkSolution& o) {
           return (o.q - s.q).cwiseAbs().maxCoeff() < 1e-9;

@@ -1,1 +1,17 @@
+function(wb_core_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE wb_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
+  wb_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+endfunction()
 
+wb_core_test(test_robot_loader)
+wb_core_test(test_forward_kinematics)
+wb_core_test(test_jacobian)
+wb_core_test(test_inverse_kinematics)
+wb_core_test(test_kinematics_allocation)
+
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
+set_tests_properties(layering PROPERTIES LABELS core)

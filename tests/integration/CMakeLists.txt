@@ -1,1 +1,6 @@
-
+add_executable(test_cli test_cli.cpp)
+target_link_libraries(test_cli PRIVATE wb_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(test_cli PRIVATE WB_CLI="$<TARGET_FILE:workbench-cli>" WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
+add_dependencies(test_cli workbench-cli)
+wb_warnings(test_cli)
+gtest_discover_tests(test_cli PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)

@@ -25,6 +25,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::function<void()> action;
   wb::cli::addKinematicsCommands(app, out, action);
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    for (const auto* sub : app.get_subcommands({})) known |= sub->get_name() == argv[1];
+    if (!known) return fail(std::string("unknown command '") + argv[1] + "' (robots, fk, jacobian, ik; see --help)");
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,7 +39,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return fail(e.what());
+    return fail(std::string(e.what()) + " (see --help)");
   }
   try {
     if (action) action();

@@ -1,0 +1,174 @@
+// workbench-cli's contract, exercised through the real binary.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "kinematics/ForwardKinematics.hpp"
+#include "math/Rotation.hpp"
+#include "model/RobotLoader.hpp"
+
+using nlohmann::json;
+
+namespace {
+
+struct CliRun {
+  int code = -1;
+  std::string out, err;
+};
+
+CliRun cli(const std::string& args) {
+  const std::string errFile = testing::TempDir() + "wb_cli_stderr.txt";
+  const std::string cmd = std::string(WB_CLI) + " " + args + " 2>" + errFile;
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream e(errFile);
+  std::stringstream ss;
+  ss << e.rdbuf();
+  r.err = ss.str();
+  return r;
+}
+
+json parse(const CliRun& r) {
+  try {
+    return json::parse(r.out);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not JSON: " << r.out << " (" << e.what() << ")";
+    return json();
+  }
+}
+
+}  // namespace
+
+TEST(Cli, RobotsListsEveryShippedRobot) {
+  const CliRun r = cli("robots --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  std::set<std::string> names;
+  for (const auto& rb : j["robots"]) {
+    names.insert(rb["name"]);
+    EXPECT_EQ(rb["joints"].size(), rb["dof"].get<std::size_t>());
+    for (const auto& jt : rb["joints"]) {
+      EXPECT_TRUE(jt["type"] == "revolute" || jt["type"] == "prismatic");
+      EXPECT_LT(jt["limits"]["position"][0].get<double>(), jt["limits"]["position"][1].get<double>());
+    }
+  }
+  for (const char* n : {"rv2f", "stanford", "irp6", "puma560", "twolink"}) EXPECT_TRUE(names.count(n)) << n;
+  EXPECT_EQ(j["robots"][2]["convention"].get<std::string>().empty(), false);
+}
+
+TEST(Cli, FkGivesThePublishedPuma560Flange) {
+  const CliRun r = cli("fk --robot puma560 --q 0,0,0,0,0,0 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  EXPECT_NEAR(j["position"][0].get<double>(), 0.4521, 1e-12);
+  EXPECT_NEAR(j["position"][1].get<double>(), -0.15005, 1e-12);
+  EXPECT_NEAR(j["position"][2].get<double>(), 0.4318, 1e-12);
+  ASSERT_EQ(j["T"].size(), 4u);
+  EXPECT_EQ(j["T"][0].size(), 4u);
+  EXPECT_NEAR(j["T"][0][3].get<double>(), 0.4521, 1e-12);  // row-major: translation in the last column
+  EXPECT_EQ(j["rpy"].size(), 3u);
+}
+
+TEST(Cli, FkFlangeAndToolDifferForTheRv2f) {
+  const json tool = parse(cli("fk --robot rv2f --q 0,0,0,0,0,0 --json"));
+  const json flange = parse(cli("fk --robot rv2f --q 0,0,0,0,0,0 --flange --json"));
+  EXPECT_NEAR(tool["position"][2].get<double>(), 0.965, 1e-12);
+  EXPECT_NEAR(flange["position"][2].get<double>(), 0.865, 1e-12);
+}
+
+TEST(Cli, FkWarnsAboutJointsOutsideTheirLimits) {
+  const CliRun r = cli("fk --robot rv2f --q 0,0,-0.5,0,0,0 --json");
+  ASSERT_EQ(r.code, 0);
+  const json j = parse(r);
+  ASSERT_EQ(j["warnings"].size(), 1u);
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("J3"), std::string::npos);
+}
+
+TEST(Cli, JacobianAndSingularity) {
+  CliRun r = cli("jacobian --robot rv2f --q 0.1,0.2,1.0,0.3,0.0,0.2 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  json j = parse(r);
+  ASSERT_EQ(j["J"].size(), 6u);
+  EXPECT_EQ(j["J"][0].size(), 6u);
+  EXPECT_LT(j["sigma_min"].get<double>(), 1e-9);
+  EXPECT_TRUE(j["singular"].get<bool>());
+  r = cli("jacobian --robot rv2f --q 0.1,0.2,1.0,0.3,0.8,0.2 --json");
+  j = parse(r);
+  EXPECT_GT(j["manipulability"].get<double>(), 1e-6);
+  EXPECT_FALSE(j["singular"].get<bool>());
+}
+
+TEST(Cli, IkRoundTripsThroughFk) {
+  const json fk = parse(cli("fk --robot rv2f --q 0.2,0.3,1.1,-0.4,0.7,0.5 --json"));
+  std::ostringstream pose;
+  pose.precision(17);
+  for (int k = 0; k < 3; ++k) pose << fk["position"][k].get<double>() << ",";
+  for (int k = 0; k < 3; ++k) pose << fk["rpy"][k].get<double>() << (k < 2 ? "," : "");
+  const CliRun r = cli("ik --robot rv2f --pose " + pose.str() + " --seed 0.2,0.3,1.1,-0.4,0.7,0.5 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  EXPECT_TRUE(j["reachable"].get<bool>());
+  EXPECT_LT(j["residual"].get<double>(), 1e-9);
+  ASSERT_GE(j["solutions"].size(), 2u);
+  const double expect[6] = {0.2, 0.3, 1.1, -0.4, 0.7, 0.5};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(j["solutions"][0][i].get<double>(), expect[i], 1e-9);
+  EXPECT_EQ(j["configurations"].size(), j["solutions"].size());
+}
+
+TEST(Cli, IkReportsUnreachablePoses) {
+  const CliRun r = cli("ik --robot rv2f --pose 2,0,0.5,0,0,0 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  EXPECT_FALSE(j["reachable"].get<bool>());
+  EXPECT_GT(j["residual"].get<double>(), 0.5);
+  EXPECT_TRUE(j["solutions"].empty());
+  EXPECT_FALSE(j["message"].get<std::string>().empty());
+}
+
+TEST(Cli, BadInputIsAClearMessageAndExitCode2) {
+  struct Case {
+    std::string args, needle;
+  } cases[] = {
+      {"fk --robot rv2f --q 1,2,3", "has 6 joints, got 3"},
+      {"fk --robot rv2f --q 1,2,x,4,5,6", "value 3 ('x') is not a number"},
+      {"fk --robot no_such_arm --q 1", "unknown robot"},
+      {"ik --robot rv2f --pose 1,2,3", "expected x,y,z,roll,pitch,yaw"},
+      {"fk --robot rv2f", "--q is required"},
+      {"teleport", "teleport"},
+      {"fk --robot /nonexistent.json --q 1", "cannot open file"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = cli(c.args);
+    EXPECT_EQ(r.code, 2) << c.args;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << " -> " << r.err;
+    const CliRun rj = cli(c.args + " --json");
+    EXPECT_EQ(rj.code, 2) << c.args;
+    const json j = parse(rj);
+    ASSERT_TRUE(j.contains("error")) << c.args;
+    EXPECT_NE(j["error"].get<std::string>().find(c.needle), std::string::npos) << c.args;
+  }
+}
+
+TEST(Cli, HelpIsAvailableForEveryCommand) {
+  for (const char* c : {"", "robots ", "fk ", "jacobian ", "ik "}) {
+    const CliRun r = cli(std::string(c) + "--help");
+    EXPECT_EQ(r.code, 0) << c;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;
+  }
+  EXPECT_NE(cli("fk --help").out.find("--flange"), std::string::npos);
+}
+
+TEST(Cli, RobotByPath) {
+  const std::string path = std::string(WB_RESOURCE_DIR) + "/robots/twolink.json";
+  const json j = parse(cli("fk --robot " + path + " --q 0,0 --json"));
+  EXPECT_NEAR(j["position"][0].get<double>(), 2.0, 1e-12);
+}
