@@ -1,3 +1,4 @@
+find_package(Threads REQUIRED)
 function(wb_core_test name)
   add_executable(${name} ${name}.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE wb_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
@@ -12,6 +13,8 @@ wb_core_test(test_forward_kinematics)
 wb_core_test(test_jacobian)
 wb_core_test(test_inverse_kinematics)
 wb_core_test(test_kinematics_allocation)
+wb_core_test(test_latest_value)
+target_link_libraries(test_latest_value PRIVATE Threads::Threads)
 
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
 set_tests_properties(layering PROPERTIES LABELS core)

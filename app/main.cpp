@@ -1,0 +1,82 @@
+// The Tracking Workbench GUI.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QSettings>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <QVTKOpenGLNativeWidget.h>
+#include <cstdio>
+
+#include "ArmView.hpp"
+#include "JointPanel.hpp"
+#include "MainWindow.hpp"
+
+int main(int argc, char** argv) {
+  // VTK's widget needs its OpenGL format set before the application exists.
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("TrackingWorkbench"));
+  QApplication::setApplicationName(QStringLiteral("workbench"));
+  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+
+  QCommandLineParser cli;
+  cli.setApplicationDescription(QStringLiteral(
+      "Tracking Workbench: trajectory tracking for the MELFA RV-2F, Stanford arm, IRp-6 and Puma 560.\n"
+      "Starts on the built-in simulated robot."));
+  cli.addHelpOption();
+  cli.addVersionOption();
+  QCommandLineOption robotOpt(QStringLiteral("robot"),
+                              QStringLiteral("Shipped robot name or robot .json file (default: the last one, else rv2f)."),
+                              QStringLiteral("name|file"));
+  QCommandLineOption shotOpt(QStringLiteral("screenshot"),
+                             QStringLiteral("Save a PNG of the window once it has rendered, then quit."),
+                             QStringLiteral("file"));
+  QCommandLineOption jointsOpt(QStringLiteral("joints"),
+                               QStringLiteral("Initial joint values q1,...,qn [rad, m] (with --screenshot: the pose shown)."),
+                               QStringLiteral("q"));
+  QCommandLineOption resetOpt(QStringLiteral("reset-layout"), QStringLiteral("Forget the saved window layout."));
+  cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt});
+  cli.process(app);
+
+  if (cli.isSet(resetOpt)) QSettings().remove(QStringLiteral("window"));
+  wb::app::MainWindow window;
+  const QString last = QSettings().value(QStringLiteral("robot/last"), QStringLiteral("rv2f")).toString();
+  const QString robot = cli.isSet(robotOpt) ? cli.value(robotOpt) : last;
+  if (!window.loadRobot(robot, cli.isSet(shotOpt))) {
+    if (cli.isSet(robotOpt)) {
+      std::fprintf(stderr, "workbench: cannot load robot '%s'\n", qPrintable(robot));
+      if (cli.isSet(shotOpt)) return 2;
+    }
+    if (!window.loadRobot(QStringLiteral("rv2f"))) return 2;
+  }
+  if (cli.isSet(jointsOpt)) {
+    QVector<double> q;
+    for (const QString& s : cli.value(jointsOpt).split(QLatin1Char(','))) {
+      bool ok = false;
+      q.push_back(s.toDouble(&ok));
+      if (!ok) {
+        std::fprintf(stderr, "workbench: --joints: '%s' is not a number\n", qPrintable(s));
+        return 2;
+      }
+    }
+    if (q.size() != window.robot()->dof()) {
+      std::fprintf(stderr, "workbench: --joints: robot has %d joints, got %d values\n", window.robot()->dof(),
+                   static_cast<int>(q.size()));
+      return 2;
+    }
+    window.jointPanel()->setJointValues(q);
+    window.publishJoints(window.jointPanel()->jointValues());  // the panel clamps to the limits
+  }
+  window.show();
+
+  if (cli.isSet(shotOpt)) {
+    const QString file = cli.value(shotOpt);
+    QTimer::singleShot(1500, &window, [&window, file] {
+      window.armView()->grabView();  // make sure the 3D view has rendered
+      const bool ok = window.grab().save(file);
+      std::fprintf(ok ? stdout : stderr, ok ? "workbench: saved %s\n" : "workbench: cannot write %s\n", qPrintable(file));
+      QApplication::exit(ok ? 0 : 2);
+    });
+  }
+  return app.exec();
+}

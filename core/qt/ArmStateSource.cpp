@@ -1,0 +1,21 @@
+#include "ArmStateSource.hpp"
+
+#include <cmath>
+
+namespace wb::coreqt {
+
+ArmStateSource::ArmStateSource(engine::LatestValue<engine::ArmState>& buffer, double hz, QObject* parent)
+    : QObject(parent), buffer_(buffer) {
+  timer_.setInterval(static_cast<int>(std::lround(1000.0 / hz)));
+  connect(&timer_, &QTimer::timeout, this, &ArmStateSource::poll);
+  timer_.start();
+}
+
+void ArmStateSource::poll() {
+  if (!buffer_.read(last_)) return;
+  QVector<double> q(last_.dof);
+  for (int i = 0; i < last_.dof; ++i) q[i] = last_.q[i];
+  emit armStateChanged(q);
+}
+
+}  // namespace wb::coreqt

@@ -1,0 +1,1 @@
+# Robot links and camera sources as Qt plugins arrive with their issues (see DESIGN.md).

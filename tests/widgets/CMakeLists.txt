@@ -1,0 +1,26 @@
+# Widget tests: QtTest executables. Those that need no OpenGL run on Qt's offscreen platform;
+# those that render the VTK view need a real X server (run under xvfb-run; skipped without one).
+function(wb_widget_test name platform)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE wb_app wb_widgets Qt::Test)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  wb_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS "widgets;${platform}" SKIP_RETURN_CODE 77
+    ENVIRONMENT "QT_QPA_PLATFORM=${platform};WB_TEST_PLATFORM=${platform}" TIMEOUT 120)
+endfunction()
+
+wb_widget_test(test_joint_panel offscreen)
+wb_widget_test(test_main_window xcb)
+
+# The app's own command line, as README uses it for the screenshot.
+add_test(NAME workbench_screenshot
+  COMMAND workbench --robot rv2f --joints 0.3,0.4,1.2,0,0.8,0 --screenshot ${CMAKE_CURRENT_BINARY_DIR}/workbench.png)
+set_tests_properties(workbench_screenshot PROPERTIES LABELS "widgets;xcb" PASS_REGULAR_EXPRESSION "saved .*workbench.png"
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config" TIMEOUT 60)
+add_test(NAME workbench_rejects_bad_robot_argument
+  COMMAND workbench --robot /nonexistent/robot.json --screenshot ${CMAKE_CURRENT_BINARY_DIR}/never.png)
+set_tests_properties(workbench_rejects_bad_robot_argument PROPERTIES LABELS "widgets;offscreen"
+  PASS_REGULAR_EXPRESSION "cannot load robot '/nonexistent/robot.json'"
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config" TIMEOUT 60)

@@ -1,0 +1,27 @@
+#pragma once
+// main() for widget tests: isolated settings, VTK's surface format, and a clean skip (exit 77)
+// when a test that needs an X server runs without one.
+#include <QApplication>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
+#include <cstdio>
+#include <cstdlib>
+
+#define WB_WIDGET_TEST_MAIN(TestClass)                                                         \
+  int main(int argc, char** argv) {                                                            \
+    const QByteArray platform = qgetenv("WB_TEST_PLATFORM");                                   \
+    if (platform == "xcb" && qgetenv("DISPLAY").isEmpty()) {                                   \
+      std::fprintf(stderr, "SKIP: needs an X server (run under xvfb-run)\n");                  \
+      return 77;                                                                               \
+    }                                                                                          \
+    QTemporaryDir config;                                                                      \
+    qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());                                   \
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());                 \
+    QApplication app(argc, argv);                                                              \
+    QApplication::setOrganizationName(QStringLiteral("TrackingWorkbenchTests"));               \
+    QApplication::setApplicationName(QStringLiteral(#TestClass));                              \
+    TestClass t;                                                                               \
+    return QTest::qExec(&t, argc, argv);                                                       \
+  }

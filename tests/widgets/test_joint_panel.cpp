@@ -1,0 +1,78 @@
+#include <QDoubleSpinBox>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTest>
+#include <cmath>
+
+#include "JointPanel.hpp"
+#include "WidgetTestMain.hpp"
+#include "model/RobotLoader.hpp"
+
+using wb::widgets::JointPanel;
+
+class TestJointPanel : public QObject {
+  Q_OBJECT
+ private slots:
+  void rowsFollowTheRobotLimits() {
+    JointPanel p;
+    const auto m = wb::model::loadRobot("rv2f");
+    p.setRobot(m);
+    for (int i = 0; i < 6; ++i) {
+      QCOMPARE(p.spinBox(i)->suffix(), QStringLiteral(" °"));
+      QVERIFY(std::abs(p.spinBox(i)->maximum() - m.joints[i].limits.max * 180 / M_PI) <= 0.005);  // 2 decimals
+      QVERIFY(std::abs(p.slider(i)->minimum() / 10.0 - m.joints[i].limits.min * 180 / M_PI) <= 0.1);
+    }
+    QCOMPARE(p.spinBox(2)->minimum(), 0.0);  // J3: 0..160 deg
+    QVERIFY(std::abs(p.spinBox(2)->maximum() - 160.0) < 1e-3);
+
+    const auto st = wb::model::loadRobot("stanford");
+    p.setRobot(st);
+    QCOMPARE(p.spinBox(2)->suffix(), QStringLiteral(" mm"));  // prismatic joint in millimetres
+    QVERIFY(std::abs(p.spinBox(2)->minimum() - 304.8) < 1e-9);
+    QVERIFY(std::abs(p.spinBox(2)->maximum() - 1219.2) < 1e-9);
+  }
+
+  void movingASliderEmitsSiValues() {
+    JointPanel p;
+    p.setRobot(wb::model::loadRobot("rv2f"));
+    QSignalSpy spy(&p, &JointPanel::jointsChanged);
+    p.slider(1)->setValue(300);  // 30.0 deg
+    QCOMPARE(spy.count(), 1);
+    const auto q = spy.takeFirst().at(0).value<QVector<double>>();
+    QVERIFY(std::abs(q[1] - 30.0 * M_PI / 180) < 1e-12);
+    QVERIFY(std::abs(p.spinBox(1)->value() - 30.0) < 1e-9);  // spin box follows
+
+    // Keyboard, as a user would: PageUp moves one page (1 deg).
+    p.slider(0)->setFocus();
+    QTest::keyClick(p.slider(0), Qt::Key_PageUp);
+    QCOMPARE(spy.count(), 1);
+    QVERIFY(std::abs(p.jointValues()[0] - 1.0 * M_PI / 180) < 1e-12);
+  }
+
+  void spinBoxClampsToTheLimits() {
+    JointPanel p;
+    p.setRobot(wb::model::loadRobot("rv2f"));
+    p.spinBox(2)->setValue(500.0);  // beyond J3's 160 deg
+    QVERIFY(std::abs(p.jointValues()[2] - 2.79253) < 1e-5);
+    QCOMPARE(p.slider(2)->value(), p.slider(2)->maximum());
+  }
+
+  void homeButtonAndSilentUpdates() {
+    JointPanel p;
+    const auto m = wb::model::loadRobot("rv2f");
+    p.setRobot(m);
+    QSignalSpy spy(&p, &JointPanel::jointsChanged);
+    p.setJointValues({0.1, 0.2, 0.3, 0.4, 0.5, 0.6});
+    QCOMPARE(spy.count(), 0);  // programmatic updates (the engine's feedback) are silent
+    QVERIFY(std::abs(p.spinBox(5)->value() - 0.6 * 180 / M_PI) < 1e-2);
+    QTest::mouseClick(p.homeButton(), Qt::LeftButton);
+    QCOMPARE(spy.count(), 1);
+    const auto q = p.jointValues();
+    const Eigen::VectorXd h = m.homeConfiguration();
+    for (int i = 0; i < 6; ++i) QCOMPARE(q[i], h[i]);
+  }
+};
+
+WB_WIDGET_TEST_MAIN(TestJointPanel)
+#include "test_joint_panel.moc"

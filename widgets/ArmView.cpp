@@ -1,0 +1,227 @@
+#include "ArmView.hpp"
+
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkActor.h>
+#include <vtkAxesActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCylinderSource.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkMatrix4x4.h>
+#include <vtkPlaneSource.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyLine.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkTransform.h>
+#include <vtkTubeFilter.h>
+
+#include "kinematics/ForwardKinematics.hpp"
+
+namespace wb::widgets {
+namespace {
+
+vtkSmartPointer<vtkMatrix4x4> toVtk(const math::Transform& T) {
+  auto m = vtkSmartPointer<vtkMatrix4x4>::New();
+  const Eigen::Matrix4d M = T.matrix();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m->SetElement(r, c, M(r, c));
+  return m;
+}
+
+// A rotation taking VTK's cylinder axis (+y) onto `axis`.
+math::Transform cylinderAlong(const Eigen::Vector3d& axis, const Eigen::Vector3d& at) {
+  math::Transform T;
+  T.R = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitY(), axis).toRotationMatrix();
+  T.p = at;
+  return T;
+}
+
+}  // namespace
+
+ArmView::ArmView(QWidget* parent) : QWidget(parent) {
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  vtk_ = new QVTKOpenGLNativeWidget(this);
+  vtk_->setObjectName(QStringLiteral("armView3d"));
+  window_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  vtk_->setRenderWindow(window_);
+  renderer_ = vtkSmartPointer<vtkRenderer>::New();
+  renderer_->GradientBackgroundOn();
+  renderer_->SetBackground(0.16, 0.18, 0.22);
+  renderer_->SetBackground2(0.42, 0.46, 0.52);
+  window_->AddRenderer(renderer_);
+  auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
+  window_->GetInteractor()->SetInteractorStyle(style);
+  layout->addWidget(vtk_, 1);
+
+  auto* reset = new QToolButton(this);
+  reset->setText(tr("Reset view"));
+  reset->setToolTip(tr("Frame the whole arm again (mouse: left orbit, middle pan, right/wheel zoom)"));
+  reset->setObjectName(QStringLiteral("resetView"));
+  reset->move(6, 6);
+  reset->raise();
+  connect(reset, &QToolButton::clicked, this, &ArmView::resetView);
+  setMinimumSize(320, 240);
+}
+
+ArmView::~ArmView() = default;
+
+void ArmView::setRobot(const model::RobotModel& m) {
+  model_ = std::make_unique<model::RobotModel>(m);
+  ws_ = std::make_unique<kinematics::KinematicsWorkspace>(*model_);
+  q_ = model_->homeConfiguration();
+  rebuildScene();
+  updatePose();
+  resetView();
+}
+
+void ArmView::setJointValues(const QVector<double>& q) {
+  if (!model_ || q.size() != model_->dof()) return;
+  for (int i = 0; i < q.size(); ++i) q_[i] = q[i];
+  updatePose();
+  render();
+}
+
+void ArmView::rebuildScene() {
+  renderer_->RemoveAllViewProps();
+  jointActors_.clear();
+  // Size from the arm's extent at home: every frame's distance from the base.
+  kinematics::forwardKinematics(*model_, q_, *ws_);
+  double reach = 0.2;
+  for (const auto& f : ws_->frames) reach = std::max(reach, (f.p - model_->base.p).norm());
+  reach = std::max(reach, (ws_->tool.p - model_->base.p).norm());
+  scale_ = reach;
+
+  // "Up" is against gravity: z for most arms, y for the planar two-link mechanism.
+  up_ = model_->gravity.norm() > 0 ? Eigen::Vector3d(-model_->gravity.normalized()) : Eigen::Vector3d::UnitZ();
+  side_ = std::abs(up_.z()) > 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d(up_.cross(Eigen::Vector3d::UnitZ()).normalized());
+  const Eigen::Vector3d e2 = up_.cross(side_);
+  auto plane = vtkSmartPointer<vtkPlaneSource>::New();
+  const double half = 1.2 * reach;
+  const Eigen::Vector3d o = model_->base.p - half * side_ - half * e2, p1 = o + 2 * half * side_, p2 = o + 2 * half * e2;
+  plane->SetOrigin(o.x(), o.y(), o.z());
+  plane->SetPoint1(p1.x(), p1.y(), p1.z());
+  plane->SetPoint2(p2.x(), p2.y(), p2.z());
+  plane->SetResolution(24, 24);
+  auto floorMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  floorMapper->SetInputConnection(plane->GetOutputPort());
+  floorActor_ = vtkSmartPointer<vtkActor>::New();
+  floorActor_->SetMapper(floorMapper);
+  floorActor_->GetProperty()->SetRepresentationToWireframe();
+  floorActor_->GetProperty()->SetColor(0.62, 0.66, 0.70);
+  floorActor_->GetProperty()->LightingOff();
+  renderer_->AddActor(floorActor_);
+
+  // Pedestal: a flat disc under the base frame.
+  auto disc = vtkSmartPointer<vtkCylinderSource>::New();
+  disc->SetRadius(0.09 * scale_);
+  disc->SetHeight(0.02 * scale_);
+  disc->SetResolution(40);
+  auto discMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  discMapper->SetInputConnection(disc->GetOutputPort());
+  auto discActor = vtkSmartPointer<vtkActor>::New();
+  discActor->SetMapper(discMapper);
+  discActor->GetProperty()->SetColor(0.35, 0.37, 0.40);
+  discActor->SetUserMatrix(toVtk(cylinderAlong(up_, model_->base.p + 0.01 * scale_ * up_)));
+  renderer_->AddActor(discActor);
+
+  const int n = model_->dof();
+  chainPoints_ = vtkSmartPointer<vtkPoints>::New();
+  chainPoints_->SetNumberOfPoints(2 * n + 2);  // base, (axis point, frame) per joint, tool
+  auto line = vtkSmartPointer<vtkPolyLine>::New();
+  line->GetPointIds()->SetNumberOfIds(2 * n + 2);
+  for (int k = 0; k < 2 * n + 2; ++k) line->GetPointIds()->SetId(k, k);
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->InsertNextCell(line);
+  chain_ = vtkSmartPointer<vtkPolyData>::New();
+  chain_->SetPoints(chainPoints_);
+  chain_->SetLines(cells);
+  auto tube = vtkSmartPointer<vtkTubeFilter>::New();
+  tube->SetInputData(chain_);
+  tube->SetRadius(0.022 * scale_);
+  tube->SetNumberOfSides(16);
+  tube->CappingOn();
+  auto chainMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  chainMapper->SetInputConnection(tube->GetOutputPort());
+  chainActor_ = vtkSmartPointer<vtkActor>::New();
+  chainActor_->SetMapper(chainMapper);
+  chainActor_->GetProperty()->SetColor(0.93, 0.55, 0.18);
+  chainActor_->GetProperty()->SetSpecular(0.4);
+  renderer_->AddActor(chainActor_);
+
+  for (int i = 0; i < n; ++i) {
+    auto cyl = vtkSmartPointer<vtkCylinderSource>::New();
+    const bool rev = model_->joints[i].revolute();
+    cyl->SetRadius((rev ? 0.032 : 0.022) * scale_);
+    cyl->SetHeight((rev ? 0.09 : 0.16) * scale_);
+    cyl->SetResolution(24);
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputConnection(cyl->GetOutputPort());
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(rev ? 0.25 : 0.55, rev ? 0.55 : 0.35, rev ? 0.85 : 0.75);
+    renderer_->AddActor(actor);
+    jointActors_.push_back(actor);
+  }
+  auto makeAxes = [&](double len) {
+    auto a = vtkSmartPointer<vtkAxesActor>::New();
+    a->SetTotalLength(len, len, len);
+    a->SetShaftTypeToCylinder();
+    a->SetCylinderRadius(0.03);
+    a->AxisLabelsOff();
+    renderer_->AddActor(a);
+    return a;
+  };
+  baseAxes_ = makeAxes(0.25 * scale_);
+  toolAxes_ = makeAxes(0.15 * scale_);
+}
+
+void ArmView::updatePose() {
+  if (!model_) return;
+  kinematics::forwardKinematics(*model_, q_, *ws_);
+  const int n = model_->dof();
+  auto set = [&](int k, const Eigen::Vector3d& p) { chainPoints_->SetPoint(k, p.x(), p.y(), p.z()); };
+  set(0, ws_->frames[0].p);
+  for (int i = 0; i < n; ++i) {
+    set(1 + 2 * i, ws_->axisPoint[i]);
+    set(2 + 2 * i, ws_->frames[i + 1].p);
+    jointActors_[i]->SetUserMatrix(toVtk(cylinderAlong(ws_->axisDir[i], ws_->axisPoint[i])));
+  }
+  set(2 * n + 1, ws_->tool.p);
+  chainPoints_->Modified();
+  chain_->Modified();
+  baseAxes_->SetUserMatrix(toVtk(ws_->frames[0]));
+  toolAxes_->SetUserMatrix(toVtk(ws_->tool));
+}
+
+void ArmView::resetView() {
+  if (!model_) return;
+  vtkCamera* cam = renderer_->GetActiveCamera();
+  const Eigen::Vector3d e2 = up_.cross(side_);
+  const Eigen::Vector3d focal = model_->base.p + 0.45 * scale_ * up_;
+  const Eigen::Vector3d eye = focal + scale_ * (1.35 * side_ - 1.75 * e2 + 0.85 * up_);
+  cam->SetFocalPoint(focal.x(), focal.y(), focal.z());
+  cam->SetPosition(eye.x(), eye.y(), eye.z());
+  cam->SetViewUp(up_.x(), up_.y(), up_.z());
+  renderer_->ResetCameraClippingRange();
+  render();
+}
+
+void ArmView::render() {
+  if (window_) window_->Render();
+  vtk_->update();
+}
+
+QImage ArmView::grabView() {
+  render();
+  return vtk_->grabFramebuffer();
+}
+
+}  // namespace wb::widgets

@@ -1,0 +1,58 @@
+#pragma once
+#include <QImage>
+#include <QVector>
+#include <QWidget>
+#include <memory>
+#include <vtkSmartPointer.h>
+#include <vector>
+
+#include "kinematics/KinematicsWorkspace.hpp"
+#include "model/RobotModel.hpp"
+
+class QVTKOpenGLNativeWidget;
+class vtkActor;
+class vtkAxesActor;
+class vtkGenericOpenGLRenderWindow;
+class vtkPoints;
+class vtkPolyData;
+class vtkRenderer;
+
+namespace wb::widgets {
+
+/// 3D view of the arm (VTK): links as tubes between frames, joint axes as short cylinders,
+/// base and tool frames, a floor grid. Mouse: left orbits, middle pans, right or wheel zooms.
+class ArmView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ArmView(QWidget* parent = nullptr);
+  ~ArmView() override;
+  void setRobot(const model::RobotModel& m);
+  void setJointValues(const QVector<double>& q);
+  /// The rendered 3D image (renders first).
+  QImage grabView();
+  QVTKOpenGLNativeWidget* vtkWidget() const { return vtk_; }
+
+ public slots:
+  void resetView();
+
+ private:
+  void rebuildScene();
+  void updatePose();
+  void render();
+
+  std::unique_ptr<model::RobotModel> model_;
+  std::unique_ptr<kinematics::KinematicsWorkspace> ws_;
+  Eigen::VectorXd q_;
+  QVTKOpenGLNativeWidget* vtk_ = nullptr;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+  vtkSmartPointer<vtkRenderer> renderer_;
+  vtkSmartPointer<vtkPoints> chainPoints_;
+  vtkSmartPointer<vtkPolyData> chain_;
+  vtkSmartPointer<vtkActor> chainActor_, floorActor_;
+  std::vector<vtkSmartPointer<vtkActor>> jointActors_;
+  vtkSmartPointer<vtkAxesActor> baseAxes_, toolAxes_;
+  double scale_ = 1.0;  // characteristic robot size [m]
+  Eigen::Vector3d up_ = Eigen::Vector3d::UnitZ(), side_ = Eigen::Vector3d::UnitX();
+};
+
+}  // namespace wb::widgets

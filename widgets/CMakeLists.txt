@@ -1,0 +1,14 @@
+# wb_widgets: Qt Widgets, Qwt and VTK panels. They take plain data and never own the engine.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonTransforms FiltersCore FiltersSources GUISupportQt
+  InteractionStyle RenderingAnnotation RenderingCore RenderingOpenGL2)
+add_library(wb_widgets STATIC
+  JointPanel.cpp JointPanel.hpp
+  ArmView.cpp ArmView.hpp
+  PoseText.cpp PoseText.hpp
+)
+set_target_properties(wb_widgets PROPERTIES AUTOMOC ON)
+target_include_directories(wb_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(wb_widgets PUBLIC wb_core wb_core_qt Qt::Widgets ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS wb_widgets MODULES ${VTK_LIBRARIES})
+wb_warnings(wb_widgets)
