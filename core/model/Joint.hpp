@@ -41,7 +41,16 @@ struct Joint {
   JointLimits limits;
   std::optional<Motor> motor;
 
+  // Derived by prepare(): with C a rotation taking z onto `axis`, preZ = pre * C and
+  // postZ = C^T * post, so pre * Motion(axis, v) * post = preZ * Motion(z, v) * postZ and the
+  // kinematic hot loops only ever turn about (or slide along) z.
+  math::Transform preZ, postZ;
+  bool preZIsTranslation = true;  ///< preZ.R is the identity
+  bool postZIsIdentity = true;
+
   bool revolute() const { return type == JointType::Revolute; }
+  /// Recompute the derived fields; call after changing pre, axis or post.
+  void prepare();
 };
 
 }  // namespace wb::model

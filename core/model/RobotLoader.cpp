@@ -238,6 +238,7 @@ Joint readJoint(const Reader& r, Convention conv, const Units& u, int index) {
   if (j.limits.velocity < 0) lim.at("velocity").fail("must be >= 0");
   if (j.limits.acceleration < 0) lim.at("acceleration").fail("must be >= 0");
   if (r.has("motor")) j.motor = readMotor(r.at("motor"));
+  j.prepare();
   return j;
 }
 

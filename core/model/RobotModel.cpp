@@ -1,8 +1,28 @@
 #include "model/RobotModel.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 
 namespace wb::model {
+
+void Joint::prepare() {
+  axis.normalize();
+  math::Transform C;
+  if (axis.z() > 1 - 1e-15) C.R.setIdentity();
+  else if (axis.z() < -1 + 1e-15) C.R = Eigen::Vector3d(1, -1, -1).asDiagonal();  // half turn about x
+  else C.R = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+  // Snap round-off so that canonical axes give exact 0 / +-1 entries.
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      double& v = C.R(r, c);
+      if (std::abs(v) < 1e-15) v = 0;
+      else if (std::abs(std::abs(v) - 1) < 1e-15) v = v > 0 ? 1 : -1;
+    }
+  preZ = pre * C;
+  postZ = C.inverse() * post;
+  preZIsTranslation = preZ.R.isIdentity(0);
+  postZIsIdentity = postZ.R.isIdentity(0) && postZ.p.isZero(0);
+}
 
 const char* conventionName(Convention c) {
   switch (c) {

@@ -18,3 +18,9 @@ target_link_libraries(test_latest_value PRIVATE Threads::Threads)
 
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
 set_tests_properties(layering PROPERTIES LABELS core)
+
+# Agreement with Orocos KDL (the benchmarks' peer) when it is installed.
+if(TARGET wb_kdl_peer)
+  wb_core_test(test_kdl_agreement)
+  target_link_libraries(test_kdl_agreement PRIVATE wb_kdl_peer)
+endif()
