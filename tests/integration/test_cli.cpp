@@ -1,6 +1,7 @@
 // workbench-cli's contract, exercised through the real binary.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -22,7 +23,10 @@ struct CliRun {
 };
 
 CliRun cli(const std::string& args) {
-  const std::string errFile = testing::TempDir() + "wb_cli_stderr.txt";
+  // One file per call: ctest runs these tests in parallel processes.
+  static int calls = 0;
+  const std::string errFile = testing::TempDir() + "wb_cli_stderr_" + std::to_string(getpid()) + "_" +
+                              std::to_string(++calls) + ".txt";
   const std::string cmd = std::string(WB_CLI) + " " + args + " 2>" + errFile;
   CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
@@ -34,6 +38,7 @@ CliRun cli(const std::string& args) {
   std::stringstream ss;
   ss << e.rdbuf();
   r.err = ss.str();
+  std::remove(errFile.c_str());
   return r;
 }
 
