@@ -2,6 +2,7 @@
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonTransforms FiltersCore FiltersSources GUISupportQt
   InteractionStyle RenderingAnnotation RenderingCore RenderingOpenGL2)
+find_package(Qwt REQUIRED)
 add_library(wb_widgets STATIC
   JointPanel.cpp JointPanel.hpp
   ArmView.cpp ArmView.hpp
@@ -9,6 +10,6 @@ add_library(wb_widgets STATIC
 )
 set_target_properties(wb_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(wb_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wb_widgets PUBLIC wb_core wb_core_qt Qt::Widgets ${VTK_LIBRARIES})
+target_link_libraries(wb_widgets PUBLIC wb_core wb_core_qt Qt::Widgets Qwt::Qwt ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS wb_widgets MODULES ${VTK_LIBRARIES})
 wb_warnings(wb_widgets)
