@@ -9,6 +9,11 @@ add_library(wb_core STATIC
   kinematics/SphericalWristIk.cpp
   kinematics/DlsIk.cpp
   kinematics/InverseKinematics.cpp
+  dynamics/NewtonEuler.cpp
+  dynamics/MassMatrix.cpp
+  dynamics/EulerLagrange.cpp
+  dynamics/Actuation.cpp
+  dynamics/ForwardDynamics.cpp
 )
 target_include_directories(wb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wb_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
