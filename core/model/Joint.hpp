@@ -25,6 +25,8 @@ struct Motor {
   double torqueConstant = 0;  ///< Km [N m/A]
   double backEmfConstant = 0; ///< Kb [V s/rad]
   double resistance = 0;      ///< Ra [ohm]
+  double stiffness = 0;       ///< ks [N m/rad] of an elastic transmission (0: rigid)
+  double transmissionDamping = 0;  ///< bs [N m s/rad] across the elastic transmission
 };
 
 /// One joint: T_parent_child(q) = pre * Motion(axis, q + offset) * post.

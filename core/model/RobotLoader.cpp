@@ -154,13 +154,14 @@ LinkInertia readLink(const Reader& r, const Units& u) {
 
 Motor readMotor(const Reader& r) {
   r.allowOnly({"rotor_inertia", "gear_ratio", "viscous_friction", "coulomb_friction", "damping", "torque_constant",
-               "back_emf_constant", "resistance"});
+               "back_emf_constant", "resistance", "stiffness", "transmission_damping"});
   Motor m;
   struct Field { const char* key; double* dst; bool positive; };
   const Field fields[] = {{"rotor_inertia", &m.rotorInertia, false}, {"gear_ratio", &m.gearRatio, true},
                           {"viscous_friction", &m.viscousFriction, false}, {"coulomb_friction", &m.coulombFriction, false},
                           {"damping", &m.damping, false}, {"torque_constant", &m.torqueConstant, false},
-                          {"back_emf_constant", &m.backEmfConstant, false}, {"resistance", &m.resistance, false}};
+                          {"back_emf_constant", &m.backEmfConstant, false}, {"resistance", &m.resistance, false},
+                          {"stiffness", &m.stiffness, false}, {"transmission_damping", &m.transmissionDamping, false}};
   for (const auto& f : fields) {
     if (!r.has(f.key)) continue;
     *f.dst = r.at(f.key).number();

@@ -14,6 +14,8 @@ wb_core_test(test_jacobian)
 wb_core_test(test_inverse_kinematics)
 wb_core_test(test_kinematics_allocation)
 wb_core_test(test_latest_value)
+wb_core_test(test_sim)
+wb_core_test(test_dynamics_allocation)
 target_link_libraries(test_latest_value PRIVATE Threads::Threads)
 
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)

@@ -1,0 +1,66 @@
+// Every per-step dynamics and simulation call runs without touching the heap.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "dynamics/EulerLagrange.hpp"
+#include "dynamics/ForwardDynamics.hpp"
+#include "dynamics/MassMatrix.hpp"
+#include "dynamics/NewtonEuler.hpp"
+#include "model/RobotLoader.hpp"
+#include "sim/Plant.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace wb;
+using Eigen::VectorXd;
+
+TEST(DynamicsAllocation, PerStepCallsAllocateNothing) {
+  for (const char* name : {"rv2f", "stanford", "puma560"}) {
+    const model::RobotModel m = model::loadRobot(name);
+    const int n = m.dof();
+    dynamics::DynamicsWorkspace ws(m);
+    VectorXd q = VectorXd::Constant(n, 0.5), qd = VectorXd::Constant(n, 0.2), qdd = VectorXd::Constant(n, -0.1);
+    VectorXd tau(n), out(n);
+    Eigen::MatrixXd D(n, n), C(n, n);
+    dynamics::DynamicsOptions opt;
+    opt.motors = opt.friction = true;
+    sim::PlantOptions po;
+    po.kind = m.joints[0].motor ? sim::PlantKind::Motors : sim::PlantKind::Rigid;
+    po.method = sim::Method::Ode5;
+    po.substeps = 2;
+    sim::Plant plant(m, po);
+    plant.reset(q, qd);
+    const long before = g_allocations.load();
+    for (int k = 0; k < 50; ++k) {
+      q[0] = 0.01 * k;
+      dynamics::inverseDynamics(m, q, qd, qdd, ws, tau);
+      dynamics::inverseDynamicsFull(m, q, qd, qdd, opt, ws, tau);
+      dynamics::massMatrix(m, q, ws, D);
+      dynamics::gravityTorque(m, q, ws, out);
+      dynamics::coriolisVector(m, q, qd, ws, out);
+      dynamics::coriolisMatrix(m, q, qd, ws, C);
+      dynamics::inverseDynamicsLagrange(m, q, qd, qdd, ws, out);
+      ASSERT_TRUE(dynamics::forwardDynamics(m, q, qd, tau, opt, ws, out));
+      plant.step(tau, 0.001);
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0) << name;
+    EXPECT_TRUE(out.allFinite() && plant.healthy());
+  }
+  const long before = g_allocations.load();
+  static int* volatile keep = nullptr;
+  keep = new int(1);
+  delete keep;
+  EXPECT_EQ(g_allocations.load() - before, 1);  // the counter counts
+}
