@@ -16,6 +16,7 @@ add_library(wb_core STATIC
   dynamics/ForwardDynamics.cpp
   sim/Integrator.cpp
   sim/Plant.cpp
+  sim/IntegratorComparison.cpp
 )
 target_include_directories(wb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wb_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <sstream>
 
 #include "kinematics/ForwardKinematics.hpp"
@@ -164,7 +165,7 @@ TEST(Cli, BadInputIsAClearMessageAndExitCode2) {
 }
 
 TEST(Cli, HelpIsAvailableForEveryCommand) {
-  for (const char* c : {"", "robots ", "fk ", "jacobian ", "ik "}) {
+  for (const char* c : {"", "robots ", "fk ", "jacobian ", "ik ", "dynamics ", "fd ", "integrators "}) {
     const CliRun r = cli(std::string(c) + "--help");
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;
@@ -176,4 +177,76 @@ TEST(Cli, RobotByPath) {
   const std::string path = std::string(WB_RESOURCE_DIR) + "/robots/twolink.json";
   const json j = parse(cli("fk --robot " + path + " --q 0,0 --json"));
   EXPECT_NEAR(j["position"][0].get<double>(), 2.0, 1e-12);
+}
+
+TEST(Cli, DynamicsGivesThePublishedPuma560Gravity) {
+  const CliRun r = cli("dynamics --robot puma560 --q 0,0.7853981633974483,3.141592653589793,0,0.7853981633974483,0 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  const double expected[6] = {0, 31.6399, 6.0351, 0, 0.0283, 0};
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_NEAR(j["g"][i].get<double>(), expected[i], 5e-5);
+    EXPECT_NEAR(j["tau"][i].get<double>(), expected[i], 5e-5);  // at rest tau = g
+    EXPECT_NEAR(j["c"][i].get<double>(), 0.0, 1e-12);
+  }
+  ASSERT_EQ(j["M"].size(), 6u);
+  ASSERT_EQ(j["C"].size(), 6u);
+  for (int r2 = 0; r2 < 6; ++r2)
+    for (int c = 0; c < 6; ++c) EXPECT_NEAR(j["M"][r2][c].get<double>(), j["M"][c][r2].get<double>(), 1e-12);
+}
+
+TEST(Cli, FdInvertsDynamics) {
+  const std::string q = "--q 0.1,0.2,0.3,0.4,0.5,0.6 --qd 0.3,-0.2,0.1,0.5,-0.4,0.2";
+  const json d = parse(cli("dynamics --robot rv2f " + q + " --qdd 1,-1,2,-2,0.5,3 --json"));
+  std::ostringstream tau;
+  tau.precision(17);
+  for (int i = 0; i < 6; ++i) tau << (i ? "," : "") << d["tau"][i].get<double>();
+  const CliRun r = cli("fd --robot rv2f " + q + " --tau " + tau.str() + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json f = parse(r);
+  const double qdd[6] = {1, -1, 2, -2, 0.5, 3};
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(f["qdd"][i].get<double>(), qdd[i], 1e-8);
+}
+
+TEST(Cli, DynamicsOptionsAndErrors) {
+  const json flat = parse(cli("dynamics --robot twolink --q 0,0 --gravity 0,0,-9.81 --json"));
+  EXPECT_NEAR(flat["g"][0].get<double>(), 0.0, 1e-12);  // gravity along the joint axes
+  const json up = parse(cli("dynamics --robot twolink --q 0,0 --json"));
+  EXPECT_NEAR(up["g"][0].get<double>(), 9.81 * 3, 1e-12);
+  const json motors = parse(cli("dynamics --robot puma560 --q 0,0,0,0,0,0 --with-motors --json"));
+  const json rigid = parse(cli("dynamics --robot puma560 --q 0,0,0,0,0,0 --json"));
+  EXPECT_NEAR(motors["M"][0][0].get<double>() - rigid["M"][0][0].get<double>(), 200e-6 * 62.6111 * 62.6111, 1e-9);
+
+  CliRun r = cli("dynamics --robot twolink --q 0,0 --with-motors");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("has no motor data"), std::string::npos);
+  r = cli("dynamics --robot rv2f --q 0,0,0,0,0,0 --gravity 0,-9.81");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--gravity: expected gx,gy,gz"), std::string::npos);
+  r = cli("fd --robot rv2f --q 0,0,0,0,0,0 --tau 1,2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--tau: robot rv2f has 6 joints, got 2 values"), std::string::npos);
+}
+
+TEST(Cli, IntegratorsReproduceTheThesisOrdering) {
+  const CliRun r = cli("integrators --robot stanford --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  EXPECT_DOUBLE_EQ(j["horizon"].get<double>(), 4.0);
+  EXPECT_DOUBLE_EQ(j["step"].get<double>(), 0.01);
+  EXPECT_DOUBLE_EQ(j["reference"]["step"].get<double>(), 0.001);
+  ASSERT_EQ(j["methods"].size(), 4u);
+  std::map<std::string, double> err;
+  std::map<std::string, long> evals;
+  for (const auto& m : j["methods"]) {
+    err[m["method"]] = m["max_error"];
+    evals[m["method"]] = m["evaluations"];
+    EXPECT_GT(m["rms_error"].get<double>(), 0.0);
+  }
+  EXPECT_GT(err["euler"], err["ode3"]);
+  EXPECT_GT(err["ode3"], err["ode4"]);
+  EXPECT_GE(err["ode4"], err["ode5"]);
+  EXPECT_EQ(evals["euler"], 400);  // 4 s / 0.01 s, one evaluation a step
+  EXPECT_EQ(evals["ode5"], 2400);
+  EXPECT_EQ(cli("integrators --step 0.0015").code, 2);  // not a multiple of the reference step
 }

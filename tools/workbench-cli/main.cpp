@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "CliSupport.hpp"
+#include "DynamicsCommands.hpp"
 #include "KinematicsCommands.hpp"
 
 int main(int argc, char** argv) {
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
     return 2;
   };
 
-  CLI::App app{"Tracking Workbench command line: robot models and kinematics, headless.\n"
+  CLI::App app{"Tracking Workbench command line: robot models, kinematics and dynamics, headless.\n"
                "Angles in rad, lengths in m. Errors go to stderr with exit code 2.",
                "workbench-cli"};
   app.set_version_flag("--version", "workbench-cli 0.1.0");
@@ -25,10 +26,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::function<void()> action;
   wb::cli::addKinematicsCommands(app, out, action);
+  wb::cli::addDynamicsCommands(app, out, action);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const auto* sub : app.get_subcommands({})) known |= sub->get_name() == argv[1];
-    if (!known) return fail(std::string("unknown command '") + argv[1] + "' (robots, fk, jacobian, ik; see --help)");
+    if (!known) return fail(std::string("unknown command '") + argv[1] + "' (robots, fk, jacobian, ik, dynamics, fd, integrators; see --help)");
   }
   try {
     app.parse(argc, argv);
