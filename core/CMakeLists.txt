@@ -14,6 +14,7 @@ add_library(wb_core STATIC
   dynamics/EulerLagrange.cpp
   dynamics/Actuation.cpp
   dynamics/ForwardDynamics.cpp
+  dynamics/FeedbackLinearization.cpp
   sim/Integrator.cpp
   sim/Plant.cpp
   sim/IntegratorComparison.cpp

@@ -6,6 +6,7 @@
 #include <new>
 
 #include "dynamics/EulerLagrange.hpp"
+#include "dynamics/FeedbackLinearization.hpp"
 #include "dynamics/ForwardDynamics.hpp"
 #include "dynamics/MassMatrix.hpp"
 #include "dynamics/NewtonEuler.hpp"
@@ -42,6 +43,9 @@ TEST(DynamicsAllocation, PerStepCallsAllocateNothing) {
     po.substeps = 2;
     sim::Plant plant(m, po);
     plant.reset(q, qd);
+    dynamics::FeedbackLinearization flJoint(m, dynamics::OutputMap::Joints, 100, 20);
+    dynamics::FeedbackLinearization flTool(m, dynamics::OutputMap::ToolPosition, 100, 20);
+    const VectorXd s3 = VectorXd::Constant(3, 0.3), z3 = VectorXd::Zero(3);
     const long before = g_allocations.load();
     for (int k = 0; k < 50; ++k) {
       q[0] = 0.01 * k;
@@ -54,6 +58,8 @@ TEST(DynamicsAllocation, PerStepCallsAllocateNothing) {
       dynamics::inverseDynamicsLagrange(m, q, qd, qdd, ws, out);
       ASSERT_TRUE(dynamics::forwardDynamics(m, q, qd, tau, opt, ws, out));
       plant.step(tau, 0.001);
+      flJoint.torque(q, qd, qdd, qd, qdd, out);
+      flTool.torque(q, qd, s3, z3, z3, out);
     }
     EXPECT_EQ(g_allocations.load() - before, 0) << name;
     EXPECT_TRUE(out.allFinite() && plant.healthy());

@@ -1,0 +1,93 @@
+#include "dynamics/FeedbackLinearization.hpp"
+
+#include <stdexcept>
+
+#include "dynamics/NewtonEuler.hpp"
+#include "kinematics/ForwardKinematics.hpp"
+#include "kinematics/Jacobian.hpp"
+
+namespace wb::dynamics {
+
+void outputMap(const model::RobotModel& m, OutputMap h, const Eigen::Ref<const Eigen::VectorXd>& q,
+               DynamicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> y, Eigen::Ref<Eigen::MatrixXd> J) noexcept {
+  if (h == OutputMap::Joints) {
+    y = q;
+    J.setIdentity();
+    return;
+  }
+  kinematics::forwardKinematics(m, q, ws.kin);
+  y = ws.kin.tool.p;
+  const auto& k = ws.kin;
+  for (int i = 0; i < m.dof(); ++i)
+    J.col(i) = m.joints[i].revolute() ? Eigen::Vector3d(k.axisDir[i].cross(k.tool.p - k.axisPoint[i])) : k.axisDir[i];
+}
+
+void outputBiasAcceleration(const model::RobotModel& m, OutputMap h, const Eigen::Ref<const Eigen::VectorXd>& q,
+                            const Eigen::Ref<const Eigen::VectorXd>& qd, DynamicsWorkspace& ws,
+                            Eigen::Ref<Eigen::VectorXd> out) noexcept {
+  if (h == OutputMap::Joints) {
+    out.setZero();
+    return;
+  }
+  // d/dt of column i of the tool's translational Jacobian, summed with qd_i:
+  // revolute: z_i' x (p - p_i) + z_i x (p' - p_i'), prismatic: z_i', with z_i' = w_(i-1) x z_i.
+  kinematics::forwardKinematics(m, q, ws.kin);
+  const auto& k = ws.kin;
+  const int n = m.dof();
+  Eigen::Vector3d vTool = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i)
+    vTool += qd[i] * (m.joints[i].revolute() ? Eigen::Vector3d(k.axisDir[i].cross(k.tool.p - k.axisPoint[i])) : k.axisDir[i]);
+  Eigen::Vector3d w = Eigen::Vector3d::Zero(), acc = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d& z = k.axisDir[i];
+    // Velocity of the axis point p_i (fixed in link i-1).
+    Eigen::Vector3d vp = Eigen::Vector3d::Zero();
+    for (int j = 0; j < i; ++j)
+      vp += qd[j] * (m.joints[j].revolute() ? Eigen::Vector3d(k.axisDir[j].cross(k.axisPoint[i] - k.axisPoint[j]))
+                                            : k.axisDir[j]);
+    const Eigen::Vector3d zd = w.cross(z);
+    if (m.joints[i].revolute()) {
+      acc += qd[i] * (zd.cross(k.tool.p - k.axisPoint[i]) + z.cross(vTool - vp));
+      w += qd[i] * z;
+    } else {
+      acc += qd[i] * zd;
+    }
+  }
+  out = acc;
+}
+
+FeedbackLinearization::FeedbackLinearization(const model::RobotModel& m, OutputMap h, double kp, double kd)
+    : m_(m), h_(h), kp_(kp), kd_(kd), ws_(m) {
+  if (!(kp > 0) || !(kd > 0))
+    throw std::invalid_argument("feedback linearisation: Kp and Kd must be positive (got " + std::to_string(kp) + ", " +
+                                std::to_string(kd) + ") for y'' + Kd y' + Kp y = 0 to be stable");
+  const int p = h == OutputMap::Joints ? m.dof() : 3;
+  y_.resize(p);
+  bias_.resize(p);
+  v_.resize(p);
+  qddStar_.resize(m.dof());
+  J_.resize(p, m.dof());
+  JJt_.resize(p, p);
+  solver_ = Eigen::LDLT<Eigen::MatrixXd>(p);
+}
+
+void FeedbackLinearization::torque(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,
+                                   const Eigen::Ref<const Eigen::VectorXd>& s, const Eigen::Ref<const Eigen::VectorXd>& sd,
+                                   const Eigen::Ref<const Eigen::VectorXd>& sdd, Eigen::Ref<Eigen::VectorXd> tau) noexcept {
+  outputMap(m_, h_, q, ws_, y_, J_);
+  outputBiasAcceleration(m_, h_, q, qd, ws_, bias_);
+  // v = s'' - Kd (J qd - s') - Kp (h - s) - Jdot qd: the wanted J qdd.
+  v_.noalias() = J_ * qd;
+  v_ = sdd - kd_ * (v_ - sd) - kp_ * (y_ - s) - bias_;
+  if (h_ == OutputMap::Joints) {
+    qddStar_ = v_;
+  } else {  // minimum-norm qdd with J qdd = v (J J^T is 3x3)
+    JJt_.noalias() = J_ * J_.transpose();
+    solver_.compute(JJt_);
+    solver_.solveInPlace(v_);
+    qddStar_.noalias() = J_.transpose() * v_;
+  }
+  inverseDynamics(m_, q, qd, qddStar_, m_.gravity, ws_, tau);
+}
+
+}  // namespace wb::dynamics
