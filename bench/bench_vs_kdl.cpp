@@ -44,7 +44,7 @@ void fkWb(benchmark::State& st, const Case* c) {
   kinematics::KinematicsWorkspace ws(c->m);
   std::size_t k = 0;
   for (auto _ : st) {
-    kinematics::forwardKinematics(c->m, c->qs[k++ & 63], ws);
+    kinematics::forwardKinematics(c->m, c->qs[k++ & 63], ws, false);
     benchmark::DoNotOptimize(ws.tool.p.data());
   }
 }
@@ -64,7 +64,7 @@ void jacWb(benchmark::State& st, const Case* c) {
   Eigen::MatrixXd J(6, c->m.dof());
   std::size_t k = 0;
   for (auto _ : st) {
-    kinematics::forwardKinematics(c->m, c->qs[k++ & 63], ws);
+    kinematics::forwardKinematics(c->m, c->qs[k++ & 63], ws, false);
     kinematics::geometricJacobian(c->m, ws, J);
     benchmark::DoNotOptimize(J.data());
   }

@@ -25,4 +25,4 @@ target_compile_definitions(wb_core PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
 set_target_properties(wb_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 wb_warnings(wb_core)
 # sin and cos of one angle fuse into one sincos call only when they need not set errno.
-target_compile_options(wb_core PRIVATE -fno-math-errno)
+target_compile_options(wb_core PRIVATE -fno-math-errno $<$<CONFIG:Release,RelWithDebInfo>:-O3>)

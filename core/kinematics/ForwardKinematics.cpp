@@ -5,18 +5,27 @@
 namespace wb::kinematics {
 
 void forwardKinematics(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& q,
-                       KinematicsWorkspace& ws) noexcept {
-  math::Transform T = m.base;
-  ws.frames[0] = T;
+                       KinematicsWorkspace& ws, bool linkFrames) noexcept {
+  const auto& chain = m.chain.joints;
+  math::Transform T;  // the world; joint 0's fixed transform includes the base
+  ws.frames[0] = m.base;
+
   for (int i = 0; i < m.dof(); ++i) {
-    const model::Joint& j = m.joints[i];
-    // Into the joint's frame, whose z is the joint axis (see Joint::prepare).
-    if (j.preZIsTranslation) T.p.noalias() += T.R * j.preZ.p;
-    else T = T * j.preZ;
+    const model::CompiledJoint& j = chain[i];
+    T.p.noalias() += T.R * j.fixed.p;
+    if (j.fixedIsXRotation) {  // T.R * Rx(alpha): columns 1 and 2 only
+      if (!j.fixedIsTranslation) {
+        const Eigen::Vector3d y = T.R.col(1), z = T.R.col(2);
+        T.R.col(1) = j.cosAlpha * y + j.sinAlpha * z;
+        T.R.col(2) = j.cosAlpha * z - j.sinAlpha * y;
+      }
+    } else {
+      T.R = T.R * j.fixed.R;
+    }
     ws.axisPoint[i] = T.p;
     ws.axisDir[i] = T.R.col(2);
     const double v = q[i] + j.offset;
-    if (j.revolute()) {  // T.R * Rz(v): only the first two columns change
+    if (j.revolute) {  // T.R * Rz(v): only the first two columns change
       const double c = std::cos(v), s = std::sin(v);
       const Eigen::Vector3d x = T.R.col(0), y = T.R.col(1);
       T.R.col(0) = c * x + s * y;
@@ -24,10 +33,10 @@ void forwardKinematics(const model::RobotModel& m, const Eigen::Ref<const Eigen:
     } else {
       T.p += v * T.R.col(2);
     }
-    if (!j.postZIsIdentity) T = T * j.postZ;
-    ws.frames[i + 1] = T;
+    ws.motion[i] = T;
+    if (linkFrames) ws.frames[i + 1] = j.postIsIdentity ? T : T * j.post;
   }
-  ws.tool = T * m.tool;
+  ws.tool = T * m.chain.tool;
 }
 
 math::Transform toolPose(const model::RobotModel& m, const Eigen::VectorXd& q, bool flange) {

@@ -51,7 +51,7 @@ struct Joint {
   bool postZIsIdentity = true;
 
   bool revolute() const { return type == JointType::Revolute; }
-  /// Recompute the derived fields; call after changing pre, axis or post.
+  /// Recompute the derived fields (RobotModel::compile calls it).
   void prepare();
 };
 

@@ -239,7 +239,6 @@ Joint readJoint(const Reader& r, Convention conv, const Units& u, int index) {
   if (j.limits.velocity < 0) lim.at("velocity").fail("must be >= 0");
   if (j.limits.acceleration < 0) lim.at("acceleration").fail("must be >= 0");
   if (r.has("motor")) j.motor = readMotor(r.at("motor"));
-  j.prepare();
   return j;
 }
 
@@ -289,6 +288,7 @@ RobotModel loadRobotFromString(const std::string& text, const std::string& origi
     if (!names.insert(m.joints.back().name).second) jr.at("name").fail("duplicate joint name '" + m.joints.back().name + "'");
     m.links.push_back(jr.has("link") ? readLink(jr.at("link"), u) : LinkInertia{});
   }
+  m.compile();
   return m;
 }
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 
 namespace wb::model {
 
@@ -22,6 +23,34 @@ void Joint::prepare() {
   postZ = C.inverse() * post;
   preZIsTranslation = preZ.R.isIdentity(0);
   postZIsIdentity = postZ.R.isIdentity(0) && postZ.p.isZero(0);
+}
+
+void RobotModel::compile() {
+  chain.joints.assign(joints.size(), CompiledJoint{});
+  math::Transform prevPost = base;  // frame the next fixed transform starts from
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    Joint& j = joints[i];
+    j.prepare();
+    CompiledJoint& c = chain.joints[i];
+    c.fixed = prevPost * j.preZ;
+    c.fixedIsTranslation = c.fixed.R.isIdentity(0);
+    const Eigen::Matrix3d& F = c.fixed.R;
+    c.fixedIsXRotation = std::abs(F(0, 0) - 1) < 1e-15 && std::abs(F(0, 1)) < 1e-15 && std::abs(F(0, 2)) < 1e-15 &&
+                         std::abs(F(1, 0)) < 1e-15 && std::abs(F(2, 0)) < 1e-15;
+    c.cosAlpha = F(1, 1);
+    c.sinAlpha = F(2, 1);
+    c.revolute = j.revolute();
+    c.offset = j.offset;
+    c.post = j.postZ;
+    c.postIsIdentity = j.postZIsIdentity;
+    const LinkInertia& L = links.size() > i + 1 ? links[i + 1] : LinkInertia{};
+    c.mass = L.mass;
+    c.com = j.postZ * L.com;
+    c.inertia = j.postZ.R * L.inertia * j.postZ.R.transpose();
+    prevPost = j.postZ;
+  }
+  chain.tool = prevPost * tool;
+
 }
 
 const char* conventionName(Convention c) {

@@ -2,6 +2,7 @@
 #include <string>
 #include <vector>
 
+#include "model/CompiledChain.hpp"
 #include "model/Joint.hpp"
 #include "model/LinkInertia.hpp"
 
@@ -24,6 +25,10 @@ struct RobotModel {
   Eigen::Vector3d gravity{0, 0, -9.81};
   std::vector<Joint> joints;
   std::vector<LinkInertia> links;  ///< dof + 1 entries, [0] = base
+  CompiledChain chain;             ///< derived by compile(); what the hot loops read
+
+  /// Rebuild `chain` (and each joint's preZ/postZ); call after editing base, joints, links or tool.
+  void compile();
 
   int dof() const { return static_cast<int>(joints.size()); }
   /// q clamped into the joint limits.
