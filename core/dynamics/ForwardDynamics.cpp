@@ -9,8 +9,8 @@ bool forwardDynamics(const model::RobotModel& m, const Eigen::Ref<const Eigen::V
                      const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& tau,
                      const DynamicsOptions& opt, DynamicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> qdd) noexcept {
   ws.tmp.setZero();
-  inverseDynamics(m, q, qd, ws.tmp, m.gravity, ws, ws.rhs);  // c + g, and the kinematics for D
-  massMatrixFromKinematics(m, ws, ws.D);
+  inverseDynamics(m, q, qd, ws.tmp, m.gravity, ws, ws.rhs);  // c + g, and relR / relP for D
+  massMatrixFromRelative(m, ws, ws.D);
   if (opt.motors) addReflectedInertia(m, ws.D);
   ws.rhs = tau - ws.rhs;
   if (opt.motors || opt.friction) {

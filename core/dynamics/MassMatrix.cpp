@@ -1,56 +1,66 @@
 #include "dynamics/MassMatrix.hpp"
 
-#include "kinematics/ForwardKinematics.hpp"
-#include "math/Rotation.hpp"
+#include "dynamics/RelativeTransforms.hpp"
 
 namespace wb::dynamics {
 
-void massMatrixFromKinematics(const model::RobotModel& m, DynamicsWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> D) noexcept {
-  const kinematics::KinematicsWorkspace& k = ws.kin;
+void massMatrixFromRelative(const model::RobotModel& m, DynamicsWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> D) noexcept {
   const int n = m.dof();
-  // Composite inertias, tip to base: I_c(i) = sum over links l >= i of link l's spatial inertia.
-  Matrix6d acc = Matrix6d::Zero();
+  // Composite body of links i..n-1 in frame i: mass, first moment h = m c, rotational inertia
+  // about the origin. Moving a body by (R, p): h' = R h + m p and
+  // I' = R I R^T + 2 (p.h') I3 - h' p^T - p h'^T - m p p^T + ... (parallel axis about the new origin).
   for (int i = n - 1; i >= 0; --i) {
-    const model::LinkInertia& L = m.links[i + 1];
-    const Eigen::Matrix3d& R = k.frames[i + 1].R;
-    const Eigen::Vector3d c = k.frames[i + 1].p + R * L.com;
-    const Eigen::Matrix3d cx = math::skew(c);
-    Eigen::Matrix3d Ic;
-    Ic.noalias() = R * L.inertia * R.transpose();
-    acc.topLeftCorner<3, 3>() += Ic - L.mass * cx * cx;
-    acc.topRightCorner<3, 3>() += L.mass * cx;
-    acc.bottomLeftCorner<3, 3>() -= L.mass * cx;
-    acc.bottomRightCorner<3, 3>().diagonal().array() += L.mass;
-    ws.composite[i] = acc;
-  }
-  // D_ij = S_i^T I_c(max(i, j)) S_j with S the joint's spatial motion axis at the base origin.
-  auto axis = [&](int i) {
-    Vector6d s;
-    const Eigen::Vector3d& z = k.axisDir[i];
-    if (m.joints[i].revolute()) {
-      s.head<3>() = z;
-      s.tail<3>() = k.axisPoint[i].cross(z);
-    } else {
-      s.head<3>().setZero();
-      s.tail<3>() = z;
+    const model::CompiledJoint& j = m.chain.joints[i];
+    const Eigen::Vector3d& c = j.com;
+    double M = j.mass;
+    Eigen::Vector3d h = j.mass * c;
+    Eigen::Matrix3d I = j.inertia + j.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    if (i + 1 < n) {
+      const Eigen::Matrix3d& R = ws.relR[i + 1];
+      const Eigen::Vector3d& p = ws.relP[i + 1];
+      const double Mc = ws.compMass[i + 1];
+      const Eigen::Vector3d hr = R * ws.compH[i + 1];
+      Eigen::Matrix3d Ir;
+      Ir.noalias() = R * ws.compI[i + 1] * R.transpose();
+      const Eigen::Matrix3d cross = hr * p.transpose();
+      Ir += (2.0 * p.dot(hr) + Mc * p.squaredNorm()) * Eigen::Matrix3d::Identity() - cross - cross.transpose() -
+            Mc * p * p.transpose();
+      M += Mc;
+      h += hr + Mc * p;
+      I += Ir;
     }
-    return s;
-  };
-  for (int j = 0; j < n; ++j) {
-    const Vector6d sj = axis(j);
-    const Vector6d F = ws.composite[j] * sj;
-    for (int i = 0; i <= j; ++i) {
-      const double v = axis(i).dot(F);
-      D(i, j) = v;
-      D(j, i) = v;
+    ws.compMass[i] = M;
+    ws.compH[i] = h;
+    ws.compI[i] = I;
+  }
+  // Column j: the momentum of composite j moving with unit qd_j, carried down to every ancestor.
+  for (int jn = 0; jn < n; ++jn) {
+    const Eigen::Vector3d& h = ws.compH[jn];
+    Eigen::Vector3d L, H;
+    if (m.chain.joints[jn].revolute) {
+      L = Eigen::Vector3d(-h.y(), h.x(), 0.0);  // e_z x h
+      H = ws.compI[jn].col(2);
+    } else {
+      L = Eigen::Vector3d(0, 0, ws.compMass[jn]);
+      H = Eigen::Vector3d(h.y(), -h.x(), 0.0);  // h x e_z
+    }
+    D(jn, jn) = m.chain.joints[jn].revolute ? H.z() : L.z();
+    for (int i = jn - 1; i >= 0; --i) {
+      const Eigen::Matrix3d& R = ws.relR[i + 1];
+      const Eigen::Vector3d Lp = R * L;
+      H = R * H + ws.relP[i + 1].cross(Lp);
+      L = Lp;
+      const double v = m.chain.joints[i].revolute ? H.z() : L.z();
+      D(i, jn) = v;
+      D(jn, i) = v;
     }
   }
 }
 
 void massMatrix(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& q, DynamicsWorkspace& ws,
                 Eigen::Ref<Eigen::MatrixXd> D) noexcept {
-  kinematics::forwardKinematics(m, q, ws.kin);
-  massMatrixFromKinematics(m, ws, D);
+  relativeTransforms(m, q, ws);
+  massMatrixFromRelative(m, ws, D);
 }
 
 }  // namespace wb::dynamics

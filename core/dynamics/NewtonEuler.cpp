@@ -1,59 +1,64 @@
 #include "dynamics/NewtonEuler.hpp"
 
+#include "dynamics/RelativeTransforms.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 
 namespace wb::dynamics {
 
+// Local-frame recursive Newton-Euler: every quantity of link i in its own motion frame (z =
+// joint axis, origin on it), so link inertias stay constant and each step is one rotation.
 void inverseDynamics(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                      const Eigen::Ref<const Eigen::VectorXd>& qd, const Eigen::Ref<const Eigen::VectorXd>& qdd,
                      const Eigen::Vector3d& gravity, DynamicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> tau,
                      const Wrench* external) noexcept {
-  kinematics::KinematicsWorkspace& k = ws.kin;
-  kinematics::forwardKinematics(m, q, k);
   const int n = m.dof();
-  // Forward pass in the base frame. The base "accelerates upwards" by -gravity, which puts
-  // gravity into every link's acceleration at no extra cost.
+  relativeTransforms(m, q, ws);
+  // The root "accelerates upwards" by -gravity: gravity reaches every link at no extra cost.
   Eigen::Vector3d w = Eigen::Vector3d::Zero(), dw = Eigen::Vector3d::Zero(), a = -gravity;
-  Eigen::Vector3d o = k.frames[0].p;  // origin of the previous link
   for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d& z = k.axisDir[i];
-    const Eigen::Vector3d& oi = k.frames[i + 1].p;
-    if (m.joints[i].revolute()) {
-      // Point on the axis, fixed in the previous link; then the new link turns about it.
-      const Eigen::Vector3d rp = k.axisPoint[i] - o;
-      const Eigen::Vector3d ap = a + dw.cross(rp) + w.cross(w.cross(rp));
-      dw += qdd[i] * z + qd[i] * w.cross(z);
-      w += qd[i] * z;
-      const Eigen::Vector3d r = oi - k.axisPoint[i];
-      a = ap + dw.cross(r) + w.cross(w.cross(r));
+    const model::CompiledJoint& j = m.chain.joints[i];
+    const Eigen::Matrix3d& R = ws.relR[i];
+    const Eigen::Vector3d& p = ws.relP[i];
+    const Eigen::Vector3d ap = a + dw.cross(p) + w.cross(w.cross(p));  // this origin, as a point of the parent
+    const Eigen::Vector3d wl = R.transpose() * w;
+    dw = R.transpose() * dw;
+    a = R.transpose() * ap;
+    const Eigen::Vector3d wxz(wl.y(), -wl.x(), 0.0);  // wl x e_z
+    if (j.revolute) {
+      w = wl;
+      w.z() += qd[i];
+      dw += qd[i] * wxz;
+      dw.z() += qdd[i];
     } else {
-      const Eigen::Vector3d r = oi - o;
-      a += dw.cross(r) + w.cross(w.cross(r)) + 2.0 * qd[i] * w.cross(z) + qdd[i] * z;
+      w = wl;
+      a += 2.0 * qd[i] * wxz;
+      a.z() += qdd[i];
     }
-    o = oi;
-    const model::LinkInertia& L = m.links[i + 1];
-    const Eigen::Matrix3d& R = k.frames[i + 1].R;
-    const Eigen::Vector3d c = oi + R * L.com;
-    ws.com[i] = c;
-    const Eigen::Vector3d rc = c - oi;
-    const Eigen::Vector3d ac = a + dw.cross(rc) + w.cross(w.cross(rc));
-    Eigen::Matrix3d Iw;
-    Iw.noalias() = R * L.inertia * R.transpose();
-    ws.force[i] = L.mass * ac;
-    ws.moment[i] = Iw * dw + w.cross(Iw * w);  // about the centre of mass
+    const Eigen::Vector3d& c = j.com;
+    const Eigen::Vector3d ac = a + dw.cross(c) + w.cross(w.cross(c));
+    const Eigen::Vector3d F = j.mass * ac;
+    const Eigen::Vector3d Iw = j.inertia * w;
+    ws.force[i] = F;
+    ws.moment[i] = j.inertia * dw + w.cross(Iw) + c.cross(F);  // about this frame's origin
   }
-  // Backward pass: the wrench each joint transmits, moments about the joint's axis point.
-  Eigen::Vector3d f = Eigen::Vector3d::Zero(), nm = Eigen::Vector3d::Zero(), pNext = k.tool.p;
-  if (external) {
-    f = -external->force;
-    nm = -external->moment;
+  // Backward: the wrench joint i transmits, in frame i, moments about its origin (on the axis).
+  Eigen::Vector3d f = Eigen::Vector3d::Zero(), nm = Eigen::Vector3d::Zero();
+  if (external && n > 0) {
+    kinematics::forwardKinematics(m, q, ws.kin, false);
+    const Eigen::Matrix3d& Rw = ws.kin.motion[n - 1].R;
+    f = -(Rw.transpose() * external->force);
+    nm = -(Rw.transpose() * external->moment) + m.chain.tool.p.cross(f);
   }
   for (int i = n - 1; i >= 0; --i) {
-    const Eigen::Vector3d& p = k.axisPoint[i];
-    nm += (pNext - p).cross(f) + ws.moment[i] + (ws.com[i] - p).cross(ws.force[i]);
+    if (i + 1 < n) {  // bring the child's wrench into this frame
+      const Eigen::Matrix3d& R = ws.relR[i + 1];
+      const Eigen::Vector3d fc = R * f;
+      nm = R * nm + ws.relP[i + 1].cross(fc);
+      f = fc;
+    }
     f += ws.force[i];
-    pNext = p;
-    tau[i] = m.joints[i].revolute() ? k.axisDir[i].dot(nm) : k.axisDir[i].dot(f);
+    nm += ws.moment[i];
+    tau[i] = m.chain.joints[i].revolute ? nm.z() : f.z();
   }
 }
 

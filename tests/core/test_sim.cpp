@@ -35,6 +35,7 @@ double oscillatorError(sim::Method method, double h) {
 double energy(const model::RobotModel& m, const VectorXd& q, const VectorXd& qd, dynamics::DynamicsWorkspace& ws) {
   Eigen::MatrixXd D(m.dof(), m.dof());
   dynamics::massMatrix(m, q, ws, D);
+  kinematics::forwardKinematics(m, q, ws.kin);
   double V = 0;
   for (int l = 0; l < m.dof(); ++l)
     V -= m.links[l + 1].mass * m.gravity.dot(ws.kin.frames[l + 1].p + ws.kin.frames[l + 1].R * m.links[l + 1].com);
