@@ -14,7 +14,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
     for (const auto& r : runs) {
       if (r.run_type != Run::RT_Iteration || r.iterations == 0) continue;
-      const std::string name = r.benchmark_name();
+      const std::string name = r.run_name.function_name;
       const auto slash = name.rfind('/');
       if (slash == std::string::npos) continue;
       ns_[name.substr(0, slash)][name.substr(slash + 1)] = r.GetAdjustedCPUTime();

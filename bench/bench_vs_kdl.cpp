@@ -6,6 +6,7 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
+#include <cstdio>
 #include <random>
 
 #include "KdlChain.hpp"
@@ -154,23 +155,72 @@ void fdKdl(benchmark::State& st, const Case* c) {
   }
 }
 
+// Both sides must compute the same numbers before their speed means anything.
+double verify(const Case& c) {
+  const int n = c.m.dof();
+  kinematics::KinematicsWorkspace kws(c.m);
+  dynamics::DynamicsWorkspace ws(c.m);
+  KDL::ChainFkSolverPos_recursive fk(c.chain);
+  KDL::ChainJntToJacSolver jac(c.chain);
+  KDL::ChainIdSolver_RNE rne(c.chain, gravityOf(&c));
+  KDL::ChainDynParam dyn(c.chain, gravityOf(&c));
+  KDL::ChainFdSolver_RNE fdk(c.chain, gravityOf(&c));
+  KDL::Wrenches f(c.chain.getNrOfSegments(), KDL::Wrench::Zero());
+  Eigen::MatrixXd J(6, n), D(n, n);
+  Eigen::VectorXd tau(n), qdd(n);
+  double worst = 0;
+  for (std::size_t k = 0; k < c.qs.size(); ++k) {
+    const Eigen::VectorXd &q = c.qs[k], &qd = c.qs[(k + 1) & 63], &a = c.qs[(k + 2) & 63];
+    const KDL::JntArray kq = bench::toKdl(q), kqd = bench::toKdl(qd), ka = bench::toKdl(a);
+    kinematics::forwardKinematics(c.m, q, kws, false);
+    kinematics::geometricJacobian(c.m, kws, J);
+    KDL::Frame F;
+    fk.JntToCart(kq, F);
+    for (int r = 0; r < 3; ++r) worst = std::max(worst, std::abs(F.p(r) - kws.tool.p[r]));
+    KDL::Jacobian Jk(n);
+    jac.JntToJac(kq, Jk);
+    worst = std::max(worst, (Jk.data - J).cwiseAbs().maxCoeff());
+    dynamics::inverseDynamics(c.m, q, qd, a, ws, tau);
+    KDL::JntArray tk(n);
+    rne.CartToJnt(kq, kqd, ka, f, tk);
+    worst = std::max(worst, (tk.data - tau).cwiseAbs().maxCoeff() / std::max(1.0, tau.cwiseAbs().maxCoeff()));
+    dynamics::massMatrix(c.m, q, ws, D);
+    KDL::JntSpaceInertiaMatrix Mk(n);
+    dyn.JntToMass(kq, Mk);
+    worst = std::max(worst, (Mk.data - D).cwiseAbs().maxCoeff());
+    dynamics::forwardDynamics(c.m, q, qd, a, {}, ws, qdd);
+    KDL::JntArray qk(n);
+    fdk.CartToJnt(kq, kqd, ka, f, qk);
+    worst = std::max(worst, (qk.data - qdd).cwiseAbs().maxCoeff() / std::max(1.0, qdd.cwiseAbs().maxCoeff()));
+  }
+  return worst;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   static std::vector<Case> cases;
   for (const char* r : {"puma560", "rv2f"}) cases.push_back(makeCase(r));
   for (const auto& c : cases) {
+    const double worst = verify(c);
+    std::printf("%s: largest (relative) difference to KDL over FK, Jacobian, RNE, M, FD: %.2e\n", c.m.name.c_str(), worst);
+    if (worst > 1e-9) {
+      std::fprintf(stderr, "bench_vs_kdl: %s disagrees with KDL; timings would be meaningless\n", c.m.name.c_str());
+      return 1;
+    }
+  }
+  for (const auto& c : cases) {
     const std::string n = c.m.name;
-    benchmark::RegisterBenchmark(("fk/" + n + "/wb").c_str(), fkWb, &c);
-    benchmark::RegisterBenchmark(("fk/" + n + "/kdl").c_str(), fkKdl, &c);
-    benchmark::RegisterBenchmark(("jacobian/" + n + "/wb").c_str(), jacWb, &c);
-    benchmark::RegisterBenchmark(("jacobian/" + n + "/kdl").c_str(), jacKdl, &c);
-    benchmark::RegisterBenchmark(("rne/" + n + "/wb").c_str(), rneWb, &c);
-    benchmark::RegisterBenchmark(("rne/" + n + "/kdl").c_str(), rneKdl, &c);
-    benchmark::RegisterBenchmark(("mass_matrix/" + n + "/wb").c_str(), massWb, &c);
-    benchmark::RegisterBenchmark(("mass_matrix/" + n + "/kdl").c_str(), massKdl, &c);
-    benchmark::RegisterBenchmark(("forward_dynamics/" + n + "/wb").c_str(), fdWb, &c);
-    benchmark::RegisterBenchmark(("forward_dynamics/" + n + "/kdl").c_str(), fdKdl, &c);
+    benchmark::RegisterBenchmark(("fk/" + n + "/wb").c_str(), fkWb, &c)->MinWarmUpTime(0.05);
+    benchmark::RegisterBenchmark(("fk/" + n + "/kdl").c_str(), fkKdl, &c)->MinWarmUpTime(0.05);
+    benchmark::RegisterBenchmark(("jacobian/" + n + "/wb").c_str(), jacWb, &c)->MinWarmUpTime(0.05);
+    benchmark::RegisterBenchmark(("jacobian/" + n + "/kdl").c_str(), jacKdl, &c)->MinWarmUpTime(0.05);
+    benchmark::RegisterBenchmark(("rne/" + n + "/wb").c_str(), rneWb, &c)->MinWarmUpTime(0.05);
+    benchmark::RegisterBenchmark(("rne/" + n + "/kdl").c_str(), rneKdl, &c)->MinWarmUpTime(0.05);
+    benchmark::RegisterBenchmark(("mass_matrix/" + n + "/wb").c_str(), massWb, &c)->MinWarmUpTime(0.05);
+    benchmark::RegisterBenchmark(("mass_matrix/" + n + "/kdl").c_str(), massKdl, &c)->MinWarmUpTime(0.05);
+    benchmark::RegisterBenchmark(("forward_dynamics/" + n + "/wb").c_str(), fdWb, &c)->MinWarmUpTime(0.05);
+    benchmark::RegisterBenchmark(("forward_dynamics/" + n + "/kdl").c_str(), fdKdl, &c)->MinWarmUpTime(0.05);
   }
   benchmark::Initialize(&argc, argv);
   wb::bench::RatioReporter reporter;

@@ -11,10 +11,9 @@ void massMatrixFromRelative(const model::RobotModel& m, DynamicsWorkspace& ws, E
   // I' = R I R^T + 2 (p.h') I3 - h' p^T - p h'^T - m p p^T + ... (parallel axis about the new origin).
   for (int i = n - 1; i >= 0; --i) {
     const model::CompiledJoint& j = m.chain.joints[i];
-    const Eigen::Vector3d& c = j.com;
     double M = j.mass;
-    Eigen::Vector3d h = j.mass * c;
-    Eigen::Matrix3d I = j.inertia + j.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    Eigen::Vector3d h = j.firstMoment;
+    Eigen::Matrix3d I = j.inertiaOrigin;
     if (i + 1 < n) {
       const Eigen::Matrix3d& R = ws.relR[i + 1];
       const Eigen::Vector3d& p = ws.relP[i + 1];

@@ -36,7 +36,12 @@ void forwardKinematics(const model::RobotModel& m, const Eigen::Ref<const Eigen:
     ws.motion[i] = T;
     if (linkFrames) ws.frames[i + 1] = j.postIsIdentity ? T : T * j.post;
   }
-  ws.tool = T * m.chain.tool;
+  if (m.chain.toolIsTranslation) {
+    ws.tool.R = T.R;
+    ws.tool.p.noalias() = T.p + T.R * m.chain.tool.p;
+  } else {
+    ws.tool = T * m.chain.tool;
+  }
 }
 
 math::Transform toolPose(const model::RobotModel& m, const Eigen::VectorXd& q, bool flange) {

@@ -24,11 +24,14 @@ struct CompiledJoint {
   double mass = 0;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();          ///< in the motion frame
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();      ///< about the COM, motion-frame axes
+  Eigen::Vector3d firstMoment = Eigen::Vector3d::Zero();  ///< mass * com
+  Eigen::Matrix3d inertiaOrigin = Eigen::Matrix3d::Zero();  ///< about the motion frame's origin
 };
 
 struct CompiledChain {
   std::vector<CompiledJoint> joints;
   math::Transform tool;  ///< last motion frame -> tool (world -> tool when there are no joints)
+  bool toolIsTranslation = true;
 };
 
 }  // namespace wb::model

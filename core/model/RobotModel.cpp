@@ -47,9 +47,12 @@ void RobotModel::compile() {
     c.mass = L.mass;
     c.com = j.postZ * L.com;
     c.inertia = j.postZ.R * L.inertia * j.postZ.R.transpose();
+    c.firstMoment = c.mass * c.com;
+    c.inertiaOrigin = c.inertia + c.mass * (c.com.squaredNorm() * Eigen::Matrix3d::Identity() - c.com * c.com.transpose());
     prevPost = j.postZ;
   }
   chain.tool = prevPost * tool;
+  chain.toolIsTranslation = chain.tool.R.isIdentity(0);
 
 }
 
