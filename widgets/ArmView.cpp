@@ -105,7 +105,12 @@ void ArmView::rebuildScene() {
   const Eigen::Vector3d e2 = up_.cross(side_);
   auto plane = vtkSmartPointer<vtkPlaneSource>::New();
   const double half = 1.2 * reach;
-  const Eigen::Vector3d o = model_->base.p - half * side_ - half * e2, p1 = o + 2 * half * side_, p2 = o + 2 * half * e2;
+  // Textbook models put frame 0 at the shoulder (the Puma's first axis point is at the base
+  // origin): stand those on a pedestal so the arm does not reach through the floor.
+  const double rise = model_->dof() > 0 ? (ws_->axisPoint[0] - model_->base.p).dot(up_) : 0.0;
+  pedestal_ = rise < 0.05 * reach ? 0.6 * reach : 0.0;
+  const Eigen::Vector3d floorCentre = model_->base.p - pedestal_ * up_;
+  const Eigen::Vector3d o = floorCentre - half * side_ - half * e2, p1 = o + 2 * half * side_, p2 = o + 2 * half * e2;
   plane->SetOrigin(o.x(), o.y(), o.z());
   plane->SetPoint1(p1.x(), p1.y(), p1.z());
   plane->SetPoint2(p2.x(), p2.y(), p2.z());
@@ -119,17 +124,19 @@ void ArmView::rebuildScene() {
   floorActor_->GetProperty()->LightingOff();
   renderer_->AddActor(floorActor_);
 
-  // Pedestal: a flat disc under the base frame.
+  // Pedestal: a flat disc under the base frame, or a column from the floor up to it.
   auto disc = vtkSmartPointer<vtkCylinderSource>::New();
-  disc->SetRadius(0.09 * scale_);
-  disc->SetHeight(0.02 * scale_);
+  disc->SetRadius((pedestal_ > 0 ? 0.06 : 0.09) * scale_);
+  disc->SetHeight(pedestal_ > 0 ? pedestal_ : 0.02 * scale_);
   disc->SetResolution(40);
   auto discMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   discMapper->SetInputConnection(disc->GetOutputPort());
   auto discActor = vtkSmartPointer<vtkActor>::New();
   discActor->SetMapper(discMapper);
   discActor->GetProperty()->SetColor(0.35, 0.37, 0.40);
-  discActor->SetUserMatrix(toVtk(cylinderAlong(up_, model_->base.p + 0.01 * scale_ * up_)));
+  const Eigen::Vector3d discCentre =
+      pedestal_ > 0 ? Eigen::Vector3d(model_->base.p - 0.5 * pedestal_ * up_) : Eigen::Vector3d(model_->base.p + 0.01 * scale_ * up_);
+  discActor->SetUserMatrix(toVtk(cylinderAlong(up_, discCentre)));
   renderer_->AddActor(discActor);
 
   const int n = model_->dof();
@@ -205,7 +212,7 @@ void ArmView::resetView() {
   if (!model_) return;
   vtkCamera* cam = renderer_->GetActiveCamera();
   const Eigen::Vector3d e2 = up_.cross(side_);
-  const Eigen::Vector3d focal = model_->base.p + 0.45 * scale_ * up_;
+  const Eigen::Vector3d focal = model_->base.p + (0.45 * scale_ - 0.5 * pedestal_) * up_;
   const Eigen::Vector3d eye = focal + scale_ * (1.35 * side_ - 1.75 * e2 + 0.85 * up_);
   cam->SetFocalPoint(focal.x(), focal.y(), focal.z());
   cam->SetPosition(eye.x(), eye.y(), eye.z());

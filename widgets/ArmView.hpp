@@ -51,7 +51,8 @@ class ArmView : public QWidget {
   vtkSmartPointer<vtkActor> chainActor_, floorActor_;
   std::vector<vtkSmartPointer<vtkActor>> jointActors_;
   vtkSmartPointer<vtkAxesActor> baseAxes_, toolAxes_;
-  double scale_ = 1.0;  // characteristic robot size [m]
+  double scale_ = 1.0;     // characteristic robot size [m]
+  double pedestal_ = 0.0;  // height of the drawn column under frame 0 [m]
   Eigen::Vector3d up_ = Eigen::Vector3d::UnitZ(), side_ = Eigen::Vector3d::UnitX();
 };
 
