@@ -1,9 +1,8 @@
 // Every per-step dynamics and simulation call runs without touching the heap.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
+#include "CountingAllocator.hpp"
+
 
 #include "dynamics/EulerLagrange.hpp"
 #include "dynamics/FeedbackLinearization.hpp"
@@ -13,16 +12,6 @@
 #include "model/RobotLoader.hpp"
 #include "sim/Plant.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace wb;
 using Eigen::VectorXd;
@@ -46,7 +35,7 @@ TEST(DynamicsAllocation, PerStepCallsAllocateNothing) {
     dynamics::FeedbackLinearization flJoint(m, dynamics::OutputMap::Joints, 100, 20);
     dynamics::FeedbackLinearization flTool(m, dynamics::OutputMap::ToolPosition, 100, 20);
     const VectorXd s3 = VectorXd::Constant(3, 0.3), z3 = VectorXd::Zero(3);
-    const long before = g_allocations.load();
+    const long before = test::allocations();
     for (int k = 0; k < 50; ++k) {
       q[0] = 0.01 * k;
       dynamics::inverseDynamics(m, q, qd, qdd, ws, tau);
@@ -61,12 +50,8 @@ TEST(DynamicsAllocation, PerStepCallsAllocateNothing) {
       flJoint.torque(q, qd, qdd, qd, qdd, out);
       flTool.torque(q, qd, s3, z3, z3, out);
     }
-    EXPECT_EQ(g_allocations.load() - before, 0) << name;
+    EXPECT_EQ(test::allocations() - before, 0) << name;
     EXPECT_TRUE(out.allFinite() && plant.healthy());
   }
-  const long before = g_allocations.load();
-  static int* volatile keep = nullptr;
-  keep = new int(1);
-  delete keep;
-  EXPECT_EQ(g_allocations.load() - before, 1);  // the counter counts
+  EXPECT_TRUE(test::counterCounts());
 }
