@@ -18,6 +18,10 @@ add_library(wb_core STATIC
   sim/Integrator.cpp
   sim/Plant.cpp
   sim/IntegratorComparison.cpp
+  trajectory/CartesianPath.cpp
+  trajectory/Knots.cpp
+  trajectory/JointTrajectory.cpp
+  trajectory/ErrorAnalysis.cpp
 )
 target_include_directories(wb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wb_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

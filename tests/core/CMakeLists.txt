@@ -16,6 +16,7 @@ wb_core_test(test_kinematics_allocation)
 wb_core_test(test_latest_value)
 wb_core_test(test_sim)
 wb_core_test(test_feedback_linearization)
+wb_core_test(test_trajectory)
 wb_core_test(test_dynamics_allocation)
 target_link_libraries(test_latest_value PRIVATE Threads::Threads)
 
