@@ -253,7 +253,7 @@ RobotModel loadRobotFromString(const std::string& text, const std::string& origi
   }
   const Reader root(doc, "", origin);
   root.allowOnly({"format", "name", "display_name", "source", "units", "convention", "gravity", "base", "base_link",
-                  "tool", "joints"});
+                  "tool", "preset_rpy", "joints"});
   if (root.has("format") && root.at("format").string() != "wb-robot/1")
     root.at("format").fail("unsupported format '" + root.at("format").string() + "' (this build reads wb-robot/1)");
 
@@ -271,6 +271,7 @@ RobotModel loadRobotFromString(const std::string& text, const std::string& origi
 
   const Units u = readUnits(root);
   if (root.has("gravity")) m.gravity = root.at("gravity").vec3();
+  if (root.has("preset_rpy")) m.presetOrientation = math::rpyToRotation(root.at("preset_rpy").vec3() * u.angle);
   if (root.has("base")) m.base = readPlacement(root.at("base"), u);
   if (root.has("tool")) {
     m.tool = readPlacement(root.at("tool"), u);

@@ -23,6 +23,8 @@ struct RobotModel {
   math::Transform tool;    ///< last link frame -> tool (identity when the robot has none)
   bool hasTool = false;
   Eigen::Vector3d gravity{0, 0, -9.81};
+  /// Tool orientation the trajectory presets hold (default: tool z pointing down).
+  Eigen::Matrix3d presetOrientation = (Eigen::Matrix3d() << 1, 0, 0, 0, -1, 0, 0, 0, -1).finished();
   std::vector<Joint> joints;
   std::vector<LinkInertia> links;  ///< dof + 1 entries, [0] = base
   CompiledChain chain;             ///< derived by compile(); what the hot loops read

@@ -165,7 +165,7 @@ TEST(Cli, BadInputIsAClearMessageAndExitCode2) {
 }
 
 TEST(Cli, HelpIsAvailableForEveryCommand) {
-  for (const char* c : {"", "robots ", "fk ", "jacobian ", "ik ", "dynamics ", "fd ", "integrators "}) {
+  for (const char* c : {"", "robots ", "fk ", "jacobian ", "ik ", "dynamics ", "fd ", "integrators ", "trajectory "}) {
     const CliRun r = cli(std::string(c) + "--help");
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;
@@ -249,4 +249,69 @@ TEST(Cli, IntegratorsReproduceTheThesisOrdering) {
   EXPECT_EQ(evals["euler"], 400);  // 4 s / 0.01 s, one evaluation a step
   EXPECT_EQ(evals["ode5"], 2400);
   EXPECT_EQ(cli("integrators --step 0.0015").code, 2);  // not a multiple of the reference step
+}
+
+TEST(Cli, TrajectoryFollowsTheJsonContract) {
+  const std::string csv = testing::TempDir() + "wb_traj_" + std::to_string(getpid()) + ".csv";
+  const CliRun r = cli("trajectory --robot rv2f --preset helix --method spline3 --samples 201 --csv " + csv + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  ASSERT_EQ(j["knots"]["t"].size(), 6u);  // the preset's 6 knots
+  EXPECT_EQ(j["knots"]["q"][0].size(), 6u);
+  EXPECT_EQ(j["knots"]["x"][0].size(), 3u);
+  const json& s = j["samples"];
+  for (const char* key : {"t", "q", "qd", "qdd", "x", "x_ref", "error"}) EXPECT_EQ(s[key].size(), 201u) << key;
+  double mx = 0;
+  for (const auto& e : s["error"]) mx = std::max(mx, e.get<double>());
+  EXPECT_DOUBLE_EQ(mx, j["max_error"].get<double>());
+  EXPECT_LE(j["rms_error"].get<double>(), mx);
+  EXPECT_LT(s["error"][0].get<double>(), 1e-9);  // a knot
+  std::ifstream f(csv);
+  std::string header;
+  std::getline(f, header);
+  EXPECT_NE(header.find("J1 q [rad]"), std::string::npos);
+  EXPECT_NE(header.find("error [m]"), std::string::npos);
+  int lines = 0;
+  for (std::string line; std::getline(f, line);) ++lines;
+  EXPECT_EQ(lines, 201);
+  std::remove(csv.c_str());
+}
+
+TEST(Cli, TrajectoryCompareRunsEveryMethodOnBothRobots) {
+  for (const char* robot : {"irp6", "rv2f"})
+    for (const char* preset : {"line", "helix", "ellipse"})
+      for (const char* placement : {"time", "curvature"}) {
+        const CliRun r = cli(std::string("trajectory --robot ") + robot + " --preset " + preset + " --knot-placement " +
+                             placement + " --compare --json");
+        ASSERT_EQ(r.code, 0) << robot << " " << preset << ": " << r.err;
+        const json j = parse(r);
+        ASSERT_EQ(j["methods"].size(), 5u);
+        for (const auto& m : j["methods"]) {
+          EXPECT_GT(m["max_error"].get<double>(), 0.0);
+          EXPECT_TRUE(m["violations"].is_array());
+        }
+        if (std::string(preset) == "ellipse") {  // the thesis's U, V are orthonormalised, and that is said
+          ASSERT_FALSE(j["warnings"].empty());
+          EXPECT_NE(j["warnings"][0].get<std::string>().find("Gram-Schmidt"), std::string::npos);
+        }
+      }
+}
+
+TEST(Cli, TrajectoryErrorsAreClear) {
+  struct Case {
+    std::string args, needle;
+  } cases[] = {
+      {"trajectory --robot rv2f --preset irp6-line", "knot 5 of 11"},  // the thesis line is beyond the RV-2F
+      {"trajectory --robot rv2f --path helix --centre 0.35,0,0.3 --a 0 --b 0.1", "radii a and b must be positive"},
+      {"trajectory --robot rv2f --preset helix --duration -1", "duration must be a positive"},
+      {"trajectory --robot rv2f --preset helix --method cubic", "'cubic' is not one of"},
+      {"trajectory --robot rv2f --preset nosuch", "preset 'nosuch' not found"},
+      {"trajectory --robot rv2f", "give --preset NAME or --path"},
+      {"trajectory --robot rv2f --preset helix --knots 1", "at least 2"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = cli(c.args);
+    EXPECT_EQ(r.code, 2) << c.args;
+    EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << " -> " << r.err;
+  }
 }

@@ -6,6 +6,7 @@
 #include "CliSupport.hpp"
 #include "DynamicsCommands.hpp"
 #include "KinematicsCommands.hpp"
+#include "TrajectoryCommands.hpp"
 
 int main(int argc, char** argv) {
   wb::cli::Output out;
@@ -17,7 +18,7 @@ int main(int argc, char** argv) {
     return 2;
   };
 
-  CLI::App app{"Tracking Workbench command line: robot models, kinematics and dynamics, headless.\n"
+  CLI::App app{"Tracking Workbench command line: robot models, kinematics, dynamics and trajectories, headless.\n"
                "Angles in rad, lengths in m. Errors go to stderr with exit code 2.",
                "workbench-cli"};
   app.set_version_flag("--version", "workbench-cli 0.1.0");
@@ -27,10 +28,11 @@ int main(int argc, char** argv) {
   std::function<void()> action;
   wb::cli::addKinematicsCommands(app, out, action);
   wb::cli::addDynamicsCommands(app, out, action);
+  wb::cli::addTrajectoryCommands(app, out, action);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const auto* sub : app.get_subcommands({})) known |= sub->get_name() == argv[1];
-    if (!known) return fail(std::string("unknown command '") + argv[1] + "' (robots, fk, jacobian, ik, dynamics, fd, integrators; see --help)");
+    if (!known) return fail(std::string("unknown command '") + argv[1] + "' (robots, fk, jacobian, ik, dynamics, fd, integrators, trajectory; see --help)");
   }
   try {
     app.parse(argc, argv);

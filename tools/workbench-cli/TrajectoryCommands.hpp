@@ -1,0 +1,12 @@
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+
+#include "CliSupport.hpp"
+
+namespace wb::cli {
+
+/// Adds trajectory (one method, or --compare for all).
+void addTrajectoryCommands(CLI::App& app, const Output& out, std::function<void()>& action);
+
+}  // namespace wb::cli
