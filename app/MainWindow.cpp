@@ -18,6 +18,8 @@
 #include "ArmView.hpp"
 #include "JointPanel.hpp"
 #include "PoseText.hpp"
+#include "SplineErrorPanel.hpp"
+#include "TrajectoryPanel.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 #include "model/ModelError.hpp"
 #include "model/RobotLoader.hpp"
@@ -38,6 +40,32 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   jointDock->setWidget(scroll);
   addDockWidget(Qt::LeftDockWidgetArea, jointDock);
 
+  trajectoryPanel_ = new widgets::TrajectoryPanel;
+  auto* trajScroll = new QScrollArea;
+  trajScroll->setWidget(trajectoryPanel_);
+  trajScroll->setWidgetResizable(true);
+  auto* trajDock = new QDockWidget(tr("Trajectory"), this);
+  trajDock->setObjectName(QStringLiteral("dock_trajectory"));
+  trajDock->setWidget(trajScroll);
+  addDockWidget(Qt::LeftDockWidgetArea, trajDock);
+  tabifyDockWidget(jointDock, trajDock);
+  jointDock->raise();
+  splineErrorPanel_ = new widgets::SplineErrorPanel;
+  auto* errDock = new QDockWidget(tr("Spline errors"), this);
+  errDock->setObjectName(QStringLiteral("dock_spline_errors"));
+  errDock->setWidget(splineErrorPanel_);
+  addDockWidget(Qt::BottomDockWidgetArea, errDock);
+  resizeDocks({errDock}, {280}, Qt::Vertical);
+  connect(trajectoryPanel_, &widgets::TrajectoryPanel::studyChanged, this,
+          [this](std::shared_ptr<const trajectory::StudyResult> s) {
+            splineErrorPanel_->setStudy(s);
+            armView_->setTrajectoryOverlay(s);
+          });
+  connect(trajectoryPanel_, &widgets::TrajectoryPanel::animatedJoints, this, [this](const QVector<double>& q) {
+    jointPanel_->setJointValues(q);
+    publishJoints(q);
+  });
+
   auto* fileMenu = menuBar()->addMenu(tr("&File"));
   QAction* open = fileMenu->addAction(tr("&Open robot file..."), this, &MainWindow::openRobotFile);
   open->setShortcut(QKeySequence::Open);
@@ -46,6 +74,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   quit->setShortcut(QKeySequence::Quit);
   auto* viewMenu = menuBar()->addMenu(tr("&View"));
   viewMenu->addAction(jointDock->toggleViewAction());
+  viewMenu->addAction(trajDock->toggleViewAction());
+  viewMenu->addAction(errDock->toggleViewAction());
   viewMenu->addAction(tr("&Reset 3D view"), armView_, &widgets::ArmView::resetView);
 
   auto* tools = addToolBar(tr("Robot"));
@@ -95,6 +125,7 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
   }
   armView_->setRobot(*robot_);
   jointPanel_->setRobot(*robot_);
+  trajectoryPanel_->setRobot(*robot_);
   setWindowTitle(tr("Tracking Workbench - %1").arg(QString::fromStdString(robot_->displayName)));
   const bool isFile = nameOrPath.contains(QLatin1Char('/')) || nameOrPath.endsWith(QLatin1String(".json"));
   QSettings().setValue(QStringLiteral("robot/last"), isFile ? QFileInfo(nameOrPath).absoluteFilePath() : nameOrPath);

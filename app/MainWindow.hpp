@@ -15,6 +15,8 @@ class ArmStateSource;
 namespace wb::widgets {
 class ArmView;
 class JointPanel;
+class SplineErrorPanel;
+class TrajectoryPanel;
 }  // namespace wb::widgets
 
 namespace wb::app {
@@ -35,6 +37,8 @@ class MainWindow : public QMainWindow {
 
   widgets::ArmView* armView() const { return armView_; }
   widgets::JointPanel* jointPanel() const { return jointPanel_; }
+  widgets::TrajectoryPanel* trajectoryPanel() const { return trajectoryPanel_; }
+  widgets::SplineErrorPanel* splineErrorPanel() const { return splineErrorPanel_; }
   QString poseText() const;
   /// Publish joint values to the arm-state buffer (what the engine will do).
   void publishJoints(const QVector<double>& q);
@@ -55,6 +59,8 @@ class MainWindow : public QMainWindow {
   coreqt::ArmStateSource* armSource_ = nullptr;
   widgets::ArmView* armView_ = nullptr;
   widgets::JointPanel* jointPanel_ = nullptr;
+  widgets::TrajectoryPanel* trajectoryPanel_ = nullptr;
+  widgets::SplineErrorPanel* splineErrorPanel_ = nullptr;
   QComboBox* robotSelector_ = nullptr;
   QLabel* poseLabel_ = nullptr;
 };

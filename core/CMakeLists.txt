@@ -23,6 +23,7 @@ add_library(wb_core STATIC
   trajectory/JointTrajectory.cpp
   trajectory/ErrorAnalysis.cpp
   trajectory/Preset.cpp
+  trajectory/Study.cpp
 )
 target_include_directories(wb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wb_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

@@ -22,6 +22,9 @@
 #include <vtkTransform.h>
 #include <vtkTubeFilter.h>
 
+#include <vtkSphereSource.h>
+
+#include "MethodStyle.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 
 namespace wb::widgets {
@@ -92,6 +95,7 @@ void ArmView::setJointValues(const QVector<double>& q) {
 void ArmView::rebuildScene() {
   renderer_->RemoveAllViewProps();
   jointActors_.clear();
+  overlay_.clear();
   // Size from the arm's extent at home: every frame's distance from the base.
   kinematics::forwardKinematics(*model_, q_, *ws_);
   double reach = 0.2;
@@ -206,6 +210,51 @@ void ArmView::updatePose() {
   chain_->Modified();
   baseAxes_->SetUserMatrix(toVtk(ws_->frames[0]));
   toolAxes_->SetUserMatrix(toVtk(ws_->tool));
+}
+
+void ArmView::setTrajectoryOverlay(std::shared_ptr<const trajectory::StudyResult> study) {
+  for (auto& a : overlay_) renderer_->RemoveActor(a);
+  overlay_.clear();
+  if (study) {
+    auto polyline = [&](const std::vector<Eigen::Vector3d>& pts, const QColor& c, double width) {
+      auto points = vtkSmartPointer<vtkPoints>::New();
+      auto line = vtkSmartPointer<vtkPolyLine>::New();
+      line->GetPointIds()->SetNumberOfIds(static_cast<vtkIdType>(pts.size()));
+      for (std::size_t k = 0; k < pts.size(); ++k) {
+        points->InsertNextPoint(pts[k].x(), pts[k].y(), pts[k].z());
+        line->GetPointIds()->SetId(static_cast<vtkIdType>(k), static_cast<vtkIdType>(k));
+      }
+      auto cells = vtkSmartPointer<vtkCellArray>::New();
+      cells->InsertNextCell(line);
+      auto poly = vtkSmartPointer<vtkPolyData>::New();
+      poly->SetPoints(points);
+      poly->SetLines(cells);
+      auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+      mapper->SetInputData(poly);
+      auto actor = vtkSmartPointer<vtkActor>::New();
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(c.redF(), c.greenF(), c.blueF());
+      actor->GetProperty()->SetLineWidth(static_cast<float>(width));
+      actor->GetProperty()->LightingOff();
+      renderer_->AddActor(actor);
+      overlay_.push_back(actor);
+    };
+    if (!study->entries.empty()) polyline(study->entries.front().sampled.xRef, Qt::white, 3.0);
+    for (const auto& e : study->entries) polyline(e.sampled.x, methodColor(e.method), 2.0);
+    for (const auto& x : study->knots.x) {
+      auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+      sphere->SetCenter(x.x(), x.y(), x.z());
+      sphere->SetRadius(0.008 * scale_);
+      auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+      mapper->SetInputConnection(sphere->GetOutputPort());
+      auto actor = vtkSmartPointer<vtkActor>::New();
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(1.0, 1.0, 0.3);
+      renderer_->AddActor(actor);
+      overlay_.push_back(actor);
+    }
+  }
+  render();
 }
 
 void ArmView::resetView() {

@@ -8,6 +8,7 @@
 
 #include "kinematics/KinematicsWorkspace.hpp"
 #include "model/RobotModel.hpp"
+#include "trajectory/Study.hpp"
 
 class QVTKOpenGLNativeWidget;
 class vtkActor;
@@ -28,6 +29,10 @@ class ArmView : public QWidget {
   ~ArmView() override;
   void setRobot(const model::RobotModel& m);
   void setJointValues(const QVector<double>& q);
+  /// Draw a study over the arm: the reference path (white), its knots, and each method's tool
+  /// path in the method's colour. nullptr clears it.
+  void setTrajectoryOverlay(std::shared_ptr<const trajectory::StudyResult> study);
+  int overlayCurveCount() const { return static_cast<int>(overlay_.size()); }
   /// The rendered 3D image (renders first).
   QImage grabView();
   QVTKOpenGLNativeWidget* vtkWidget() const { return vtk_; }
@@ -50,6 +55,7 @@ class ArmView : public QWidget {
   vtkSmartPointer<vtkPolyData> chain_;
   vtkSmartPointer<vtkActor> chainActor_, floorActor_;
   std::vector<vtkSmartPointer<vtkActor>> jointActors_;
+  std::vector<vtkSmartPointer<vtkActor>> overlay_;
   vtkSmartPointer<vtkAxesActor> baseAxes_, toolAxes_;
   double scale_ = 1.0;     // characteristic robot size [m]
   double pedestal_ = 0.0;  // height of the drawn column under frame 0 [m]

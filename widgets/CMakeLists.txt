@@ -7,6 +7,9 @@ add_library(wb_widgets STATIC
   JointPanel.cpp JointPanel.hpp
   ArmView.cpp ArmView.hpp
   PoseText.cpp PoseText.hpp
+  TrajectoryPanel.cpp TrajectoryPanel.hpp
+  SplineErrorPanel.cpp SplineErrorPanel.hpp
+  MethodStyle.hpp
 )
 set_target_properties(wb_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(wb_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

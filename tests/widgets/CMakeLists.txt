@@ -13,6 +13,7 @@ endfunction()
 
 wb_widget_test(test_joint_panel offscreen)
 wb_widget_test(test_main_window xcb)
+wb_widget_test(test_trajectory_panels offscreen)
 
 # The app's own command line, as README uses it for the screenshot.
 add_test(NAME workbench_screenshot

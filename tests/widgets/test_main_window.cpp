@@ -67,6 +67,7 @@ class TestMainWindow : public QObject {
     QVERIFY(a.width() > 200 && a.height() > 200);
     QVERIFY2(distinctColours(a) > 20, "the 3D view is not one flat colour");
     QVERIFY2(orangePixels(a) > 200, "the arm's links are visible");
+    QVERIFY2(w.armView()->overlayCurveCount() >= 6, "the reference path and every method's path are drawn");
     w.jointPanel()->slider(1)->setValue(600);  // J2 to 60 deg: the arm leans over
     QTRY_VERIFY(w.poseText().contains(QStringLiteral("pitch")));
     QTest::qWait(100);

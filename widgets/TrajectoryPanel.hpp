@@ -1,0 +1,75 @@
+#pragma once
+#include <QMap>
+#include <QTimer>
+#include <QVector>
+#include <QWidget>
+#include <memory>
+
+#include "model/RobotModel.hpp"
+#include "trajectory/Study.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QFormLayout;
+class QLabel;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+
+namespace wb::widgets {
+
+/// Path type and parameters (presets selectable, every value editable, units shown), knots
+/// and their placement, the methods to show; recomputes on every change. A bad value keeps
+/// the last valid trajectory and says why. Also plays the arm along one approximation.
+class TrajectoryPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit TrajectoryPanel(QWidget* parent = nullptr);
+  void setRobot(const model::RobotModel& m);
+  std::shared_ptr<const trajectory::StudyResult> study() const { return study_; }
+  QString message() const;
+
+  QComboBox* pathType() const { return type_; }
+  QComboBox* presetBox() const { return preset_; }
+  QSpinBox* knotCount() const { return knots_; }
+  QComboBox* placementBox() const { return placement_; }
+  QCheckBox* methodBox(trajectory::Method m) const { return methods_.value(static_cast<int>(m)); }
+  QDoubleSpinBox* field(const QString& name) const { return fields_.value(name); }
+  QSlider* scrubber() const { return scrub_; }
+
+ public slots:
+  void recompute();
+  void applyPreset(int index);
+  void setPlaying(bool on);
+
+ signals:
+  void studyChanged(std::shared_ptr<const trajectory::StudyResult> study);
+  /// The arm pose along the animated approximation (SI joint values).
+  void animatedJoints(const QVector<double>& q);
+
+ private:
+  QDoubleSpinBox* addField(QFormLayout* form, const QString& key, const QString& label, double lo, double hi,
+                           double step, const QString& unit);
+  void showFieldsFor(const QString& type);
+  trajectory::PathSpec spec() const;
+  void showFrame(double t);
+
+  std::unique_ptr<model::RobotModel> robot_;
+  std::shared_ptr<const trajectory::StudyResult> study_;
+  QComboBox *type_ = nullptr, *preset_ = nullptr, *placement_ = nullptr, *animMethod_ = nullptr;
+  QSpinBox* knots_ = nullptr;
+  QMap<int, QCheckBox*> methods_;
+  QMap<QString, QDoubleSpinBox*> fields_;
+  QMap<QString, QWidget*> rows_;
+  QFormLayout* form_ = nullptr;
+  QLabel* message_ = nullptr;
+  QPushButton* play_ = nullptr;
+  QSlider* scrub_ = nullptr;
+  QDoubleSpinBox* speed_ = nullptr;
+  QTimer timer_;
+  double animTime_ = 0;
+  bool loading_ = false;
+};
+
+}  // namespace wb::widgets
