@@ -12,6 +12,7 @@
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 
 #include "qt/ArmStateSource.hpp"
@@ -55,7 +56,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   errDock->setObjectName(QStringLiteral("dock_spline_errors"));
   errDock->setWidget(splineErrorPanel_);
   addDockWidget(Qt::BottomDockWidgetArea, errDock);
-  resizeDocks({errDock}, {280}, Qt::Vertical);
+
   connect(trajectoryPanel_, &widgets::TrajectoryPanel::studyChanged, this,
           [this](std::shared_ptr<const trajectory::StudyResult> s) {
             splineErrorPanel_->setStudy(s);
@@ -102,7 +103,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   QSettings settings;
   restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
   restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
-  if (!settings.contains(QStringLiteral("window/geometry"))) resize(1280, 800);
+  if (!settings.contains(QStringLiteral("window/geometry"))) resize(1400, 900);
+  firstLayout_ = !settings.contains(QStringLiteral("window/state"));
 }
 
 MainWindow::~MainWindow() = default;
@@ -177,7 +179,27 @@ void MainWindow::showArmState(const QVector<double>& q) {
   poseLabel_->setText(widgets::poseText(kinematics::toolPose(*robot_, qe)));
 }
 
+void MainWindow::raisePanel(const QString& name) {
+  if (auto* dock = findChild<QDockWidget*>(QStringLiteral("dock_") + name)) {
+    dock->show();
+    dock->raise();
+  }
+}
+
 QString MainWindow::poseText() const { return poseLabel_->text(); }
+
+void MainWindow::showEvent(QShowEvent* e) {
+  QMainWindow::showEvent(e);
+  if (!firstLayout_) return;
+  firstLayout_ = false;
+  // First start: give the 3D view most of the height and the panels room for their fields.
+  QTimer::singleShot(50, this, [this] {
+    auto* err = findChild<QDockWidget*>(QStringLiteral("dock_spline_errors"));
+    auto* joints = findChild<QDockWidget*>(QStringLiteral("dock_joints"));
+    if (err) resizeDocks({err}, {height() * 2 / 5}, Qt::Vertical);
+    if (joints) resizeDocks({joints}, {470}, Qt::Horizontal);
+  });
+}
 
 void MainWindow::closeEvent(QCloseEvent* e) {
   QSettings settings;

@@ -40,6 +40,8 @@ class MainWindow : public QMainWindow {
   widgets::TrajectoryPanel* trajectoryPanel() const { return trajectoryPanel_; }
   widgets::SplineErrorPanel* splineErrorPanel() const { return splineErrorPanel_; }
   QString poseText() const;
+  /// Bring the "joints" or "trajectory" dock to the front of its tab group.
+  void raisePanel(const QString& name);
   /// Publish joint values to the arm-state buffer (what the engine will do).
   void publishJoints(const QVector<double>& q);
 
@@ -48,6 +50,7 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* e) override;
+  void showEvent(QShowEvent* e) override;
 
  private:
   void showArmState(const QVector<double>& q);
@@ -63,6 +66,7 @@ class MainWindow : public QMainWindow {
   widgets::SplineErrorPanel* splineErrorPanel_ = nullptr;
   QComboBox* robotSelector_ = nullptr;
   QLabel* poseLabel_ = nullptr;
+  bool firstLayout_ = false;
 };
 
 }  // namespace wb::app

@@ -35,7 +35,9 @@ int main(int argc, char** argv) {
                                QStringLiteral("Initial joint values q1,...,qn [rad, m] (with --screenshot: the pose shown)."),
                                QStringLiteral("q"));
   QCommandLineOption resetOpt(QStringLiteral("reset-layout"), QStringLiteral("Forget the saved window layout."));
-  cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt});
+  QCommandLineOption panelOpt(QStringLiteral("panel"), QStringLiteral("Bring a docked panel to the front: joints or trajectory."),
+                              QStringLiteral("name"));
+  cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt});
   cli.process(app);
 
   if (cli.isSet(resetOpt)) QSettings().remove(QStringLiteral("window"));
@@ -66,6 +68,14 @@ int main(int argc, char** argv) {
     }
     window.jointPanel()->setJointValues(q);
     window.publishJoints(window.jointPanel()->jointValues());  // the panel clamps to the limits
+  }
+  if (cli.isSet(panelOpt)) {
+    const QString name = cli.value(panelOpt);
+    if (name != QLatin1String("joints") && name != QLatin1String("trajectory")) {
+      std::fprintf(stderr, "workbench: --panel: '%s' is not joints or trajectory\n", qPrintable(name));
+      return 2;
+    }
+    window.raisePanel(name);
   }
   window.show();
 

@@ -39,6 +39,7 @@ SplineErrorPanel::SplineErrorPanel(QWidget* parent) : QWidget(parent) {
   layout->addLayout(bar);
   plot_ = new QwtPlot(this);
   plot_->setCanvasBackground(Qt::white);
+  plot_->setMinimumSize(240, 160);  // below Qwt's size hint, so the dock can be made short
   plot_->setAxisTitle(QwtPlot::xBottom, tr("time [s]"));
   auto* grid = new QwtPlotGrid;
   grid->setPen(QColor(220, 220, 220), 0.0, Qt::DotLine);
@@ -57,7 +58,8 @@ SplineErrorPanel::SplineErrorPanel(QWidget* parent) : QWidget(parent) {
   table_->setHorizontalHeaderLabels({tr("method"), tr("max error [mm]"), tr("RMS [mm]"), tr("t of max [s]"), tr("limit violations")});
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->verticalHeader()->hide();
-  table_->setMaximumHeight(170);
+  table_->setMaximumHeight(125);
+  table_->setMinimumHeight(60);
   layout->addWidget(table_);
   connect(quantity_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { rebuild(); });
   connect(joint_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { rebuild(); });
