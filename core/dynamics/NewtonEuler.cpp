@@ -45,7 +45,7 @@ void inverseDynamics(const model::RobotModel& m, const Eigen::Ref<const Eigen::V
   Eigen::Vector3d f = Eigen::Vector3d::Zero(), nm = Eigen::Vector3d::Zero();
   if (external && n > 0) {
     kinematics::forwardKinematics(m, q, ws.kin, false);
-    const Eigen::Matrix3d& Rw = ws.kin.motion[n - 1].R;
+    const Eigen::Matrix3d Rw = ws.kin.tool.R * m.chain.tool.R.transpose();  // the last motion frame
     f = -(Rw.transpose() * external->force);
     nm = -(Rw.transpose() * external->moment) + m.chain.tool.p.cross(f);
   }

@@ -12,7 +12,7 @@ void forwardKinematics(const model::RobotModel& m, const Eigen::Ref<const Eigen:
 
   for (int i = 0; i < m.dof(); ++i) {
     const model::CompiledJoint& j = chain[i];
-    T.p.noalias() += T.R * j.fixed.p;
+    if (!j.fixedIsRotation) T.p.noalias() += T.R * j.fixed.p;
     if (j.fixedIsXRotation) {  // T.R * Rx(alpha): columns 1 and 2 only
       if (!j.fixedIsTranslation) {
         const Eigen::Vector3d y = T.R.col(1), z = T.R.col(2);
@@ -33,7 +33,6 @@ void forwardKinematics(const model::RobotModel& m, const Eigen::Ref<const Eigen:
     } else {
       T.p += v * T.R.col(2);
     }
-    ws.motion[i] = T;
     if (linkFrames) ws.frames[i + 1] = j.postIsIdentity ? T : T * j.post;
   }
   if (m.chain.toolIsTranslation) {

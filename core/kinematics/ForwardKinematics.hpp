@@ -5,7 +5,7 @@
 
 namespace wb::kinematics {
 
-/// Joint axes, motion frames and the tool for configuration q (size dof), and with
+/// Joint axes and the tool for configuration q (size dof), and with
 /// linkFrames the link frames of the robot file too (ws.frames). No allocation.
 void forwardKinematics(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& q,
                        KinematicsWorkspace& ws, bool linkFrames = true) noexcept;

@@ -13,6 +13,7 @@ namespace wb::model {
 struct CompiledJoint {
   math::Transform fixed;  ///< previous motion frame (the world for joint 0) -> this joint's frame at zero motion
   bool fixedIsTranslation = false;
+  bool fixedIsRotation = false;  ///< fixed.p is zero
   /// fixed.R is a rotation about x by alpha (true of DH links and of axis-offset chains with
   /// x/y/z axes): composing with it touches two columns only.
   bool fixedIsXRotation = false;

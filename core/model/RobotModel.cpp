@@ -34,6 +34,7 @@ void RobotModel::compile() {
     CompiledJoint& c = chain.joints[i];
     c.fixed = prevPost * j.preZ;
     c.fixedIsTranslation = c.fixed.R.isIdentity(0);
+    c.fixedIsRotation = c.fixed.p.isZero(0);
     const Eigen::Matrix3d& F = c.fixed.R;
     c.fixedIsXRotation = std::abs(F(0, 0) - 1) < 1e-15 && std::abs(F(0, 1)) < 1e-15 && std::abs(F(0, 2)) < 1e-15 &&
                          std::abs(F(1, 0)) < 1e-15 && std::abs(F(2, 0)) < 1e-15;
