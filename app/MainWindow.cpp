@@ -32,30 +32,29 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   armView_ = new widgets::ArmView(this);
   setCentralWidget(armView_);
 
+  // A dock per panel; object names keep QSettings' saved layout stable.
+  auto dock = [this](QWidget* panel, const QString& title, const char* name, Qt::DockWidgetArea area, bool scrolled) {
+    QWidget* content = panel;
+    if (scrolled) {
+      auto* scroll = new QScrollArea;
+      scroll->setWidget(panel);
+      scroll->setWidgetResizable(true);
+      content = scroll;
+    }
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(QString::fromLatin1(name));
+    d->setWidget(content);
+    addDockWidget(area, d);
+    return d;
+  };
   jointPanel_ = new widgets::JointPanel;
-  auto* scroll = new QScrollArea;
-  scroll->setWidget(jointPanel_);
-  scroll->setWidgetResizable(true);
-  auto* jointDock = new QDockWidget(tr("Joints"), this);
-  jointDock->setObjectName(QStringLiteral("dock_joints"));
-  jointDock->setWidget(scroll);
-  addDockWidget(Qt::LeftDockWidgetArea, jointDock);
-
   trajectoryPanel_ = new widgets::TrajectoryPanel;
-  auto* trajScroll = new QScrollArea;
-  trajScroll->setWidget(trajectoryPanel_);
-  trajScroll->setWidgetResizable(true);
-  auto* trajDock = new QDockWidget(tr("Trajectory"), this);
-  trajDock->setObjectName(QStringLiteral("dock_trajectory"));
-  trajDock->setWidget(trajScroll);
-  addDockWidget(Qt::LeftDockWidgetArea, trajDock);
+  splineErrorPanel_ = new widgets::SplineErrorPanel;
+  auto* jointDock = dock(jointPanel_, tr("Joints"), "dock_joints", Qt::LeftDockWidgetArea, true);
+  auto* trajDock = dock(trajectoryPanel_, tr("Trajectory"), "dock_trajectory", Qt::LeftDockWidgetArea, true);
+  auto* errDock = dock(splineErrorPanel_, tr("Spline errors"), "dock_spline_errors", Qt::BottomDockWidgetArea, false);
   tabifyDockWidget(jointDock, trajDock);
   jointDock->raise();
-  splineErrorPanel_ = new widgets::SplineErrorPanel;
-  auto* errDock = new QDockWidget(tr("Spline errors"), this);
-  errDock->setObjectName(QStringLiteral("dock_spline_errors"));
-  errDock->setWidget(splineErrorPanel_);
-  addDockWidget(Qt::BottomDockWidgetArea, errDock);
 
   connect(trajectoryPanel_, &widgets::TrajectoryPanel::studyChanged, this,
           [this](std::shared_ptr<const trajectory::StudyResult> s) {

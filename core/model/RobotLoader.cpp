@@ -12,10 +12,7 @@
 
 #include "math/Rotation.hpp"
 #include "model/ModelError.hpp"
-
-#ifndef WB_RESOURCE_DIR
-#define WB_RESOURCE_DIR "resources"
-#endif
+#include "util/SearchPath.hpp"
 
 namespace wb::model {
 namespace {
@@ -301,17 +298,7 @@ RobotModel loadRobotFile(const std::string& path) {
   return loadRobotFromString(ss.str(), path);
 }
 
-std::vector<std::string> robotSearchPath() {
-  std::vector<std::string> dirs;
-  if (const char* env = std::getenv("WB_ROBOT_PATH")) {
-    std::stringstream ss(env);
-    std::string d;
-    while (std::getline(ss, d, ':'))
-      if (!d.empty()) dirs.push_back(d);
-  }
-  dirs.push_back(std::string(WB_RESOURCE_DIR) + "/robots");
-  return dirs;
-}
+std::vector<std::string> robotSearchPath() { return util::resourceSearchPath("WB_ROBOT_PATH", "robots"); }
 
 std::vector<std::string> listRobots() {
   std::set<std::string> names;

@@ -7,9 +7,7 @@
 #include <set>
 #include <sstream>
 
-#ifndef WB_RESOURCE_DIR
-#define WB_RESOURCE_DIR "resources"
-#endif
+#include "util/SearchPath.hpp"
 
 namespace wb::trajectory {
 namespace fs = std::filesystem;
@@ -24,17 +22,7 @@ std::shared_ptr<CartesianPath> makePath(const PathSpec& s) {
 
 namespace {
 
-std::vector<std::string> presetDirs() {
-  std::vector<std::string> dirs;
-  if (const char* env = std::getenv("WB_PRESET_PATH")) {
-    std::stringstream ss(env);
-    std::string d;
-    while (std::getline(ss, d, ':'))
-      if (!d.empty()) dirs.push_back(d);
-  }
-  dirs.push_back(std::string(WB_RESOURCE_DIR) + "/presets");
-  return dirs;
-}
+std::vector<std::string> presetDirs() { return util::resourceSearchPath("WB_PRESET_PATH", "presets"); }
 
 Preset parse(const std::string& file) {
   std::ifstream in(file);
