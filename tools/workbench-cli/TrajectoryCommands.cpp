@@ -6,8 +6,7 @@
 #include <memory>
 #include <sstream>
 
-#include "trajectory/ErrorAnalysis.hpp"
-#include "trajectory/Preset.hpp"
+#include "trajectory/Study.hpp"
 
 namespace wb::cli {
 namespace {
@@ -86,22 +85,24 @@ void run(const Output& out, const Args& a) {
       throw UsageError("--method: '" + a.method + "' is not one of ptp3, ptp5, spline3, spline5, bspline2");
     methods = {meth};
   }
-  std::shared_ptr<tr::CartesianPath> path;
+  const Eigen::VectorXd seed = a.seed.empty() ? m.homeConfiguration() : parseJoints(m, a.seed, "--seed");
+  tr::StudyRequest req;
+  req.path = spec, req.knots = knots, req.placement = placement, req.methods = methods, req.samples = a.samples;
+  tr::StudyResult study;
   try {
-    path = tr::makePath(spec);
+    study = tr::runStudy(m, req, seed);
+  } catch (const tr::TrajectoryError& e) {
+    throw UsageError(e.what());
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("path: ") + e.what());
   }
-  const Eigen::VectorXd seed = a.seed.empty() ? m.homeConfiguration() : parseJoints(m, a.seed, "--seed");
-  tr::Knots k;
-  try {
-    k = tr::solveKnots(m, *path, m.presetOrientation, knots, placement, seed);
-  } catch (const tr::TrajectoryError& e) {
-    throw UsageError(e.what());
-  }
+  const tr::CartesianPath* path = study.path.get();
+  const tr::Knots& k = study.knots;
   json warnings = json::array();
-  for (const auto& w : k.warnings) warnings.push_back(w);
-  for (const auto& w : k.warnings) std::cerr << "warning: " << w << "\n";
+  for (const auto& w : study.warnings) {
+    warnings.push_back(w);
+    std::cerr << "warning: " << w << "\n";
+  }
   json knotsJson{{"t", k.t}, {"q", rows(k.q)}, {"x", rows3(k.x)}};
 
   json list = json::array();
@@ -109,12 +110,11 @@ void run(const Output& out, const Args& a) {
   text << m.name << ", " << path->kind() << ", " << knots << " knots (" << tr::placementName(placement) << ")\n"
        << std::left << std::setw(10) << "method" << std::setw(14) << "max error" << std::setw(14) << "rms error"
        << std::setw(12) << "t of max" << "limit violations\n";
-  for (tr::Method meth : methods) {
-    const auto traj = tr::approximate(meth, k);
-    const tr::Sampled s = tr::sampleAndCompare(m, *path, *traj, a.samples);
-    json entry{{"method", tr::methodName(meth)}, {"max_error", s.maxError}, {"rms_error", s.rmsError},
-               {"time_of_max", s.timeOfMax}, {"violations", violationsJson(s)}};
-    for (int kk : traj->kinks()) warnings.push_back(std::string(tr::methodName(meth)) + ": only C0 at knot " + std::to_string(kk + 1));
+  for (const auto& entry : study.entries) {
+    const tr::Method meth = entry.method;
+    const tr::Sampled& s = entry.sampled;
+    json item{{"method", tr::methodName(meth)}, {"max_error", s.maxError}, {"rms_error", s.rmsError},
+              {"time_of_max", s.timeOfMax}, {"violations", violationsJson(s)}};
     std::string viol;
     for (const auto& v : s.violations) {
       std::ostringstream os;
@@ -125,7 +125,7 @@ void run(const Output& out, const Args& a) {
     text << std::setw(10) << tr::methodName(meth) << std::setw(14) << s.maxError << std::setw(14) << s.rmsError
          << std::setw(12) << s.timeOfMax << (viol.empty() ? "none" : viol) << "\n";
     if (!a.compare) {
-      entry["samples"] = {{"t", s.t}, {"q", rows(s.q)}, {"qd", rows(s.qd)}, {"qdd", rows(s.qdd)}, {"x", rows3(s.x)},
+      item["samples"] = {{"t", s.t}, {"q", rows(s.q)}, {"qd", rows(s.qd)}, {"qdd", rows(s.qdd)}, {"x", rows3(s.x)},
                           {"x_ref", rows3(s.xRef)}, {"error", s.error}};
       if (!a.csv.empty()) {
         std::ofstream f(a.csv);
@@ -145,7 +145,7 @@ void run(const Output& out, const Args& a) {
         }
       }
     }
-    list.push_back(entry);
+    list.push_back(item);
   }
   json j{{"robot", m.name}, {"path", path->kind()}, {"placement", tr::placementName(placement)}, {"knots", knotsJson},
          {"warnings", warnings}};
