@@ -9,6 +9,7 @@ add_library(wb_core STATIC
   kinematics/SphericalWristIk.cpp
   kinematics/DlsIk.cpp
   kinematics/InverseKinematics.cpp
+  kinematics/BiasAcceleration.cpp
   dynamics/NewtonEuler.cpp
   dynamics/MassMatrix.cpp
   dynamics/EulerLagrange.cpp

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "dynamics/NewtonEuler.hpp"
+#include "kinematics/BiasAcceleration.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 #include "kinematics/Jacobian.hpp"
 
@@ -29,31 +30,8 @@ void outputBiasAcceleration(const model::RobotModel& m, OutputMap h, const Eigen
     out.setZero();
     return;
   }
-  // d/dt of column i of the tool's translational Jacobian, summed with qd_i:
-  // revolute: z_i' x (p - p_i) + z_i x (p' - p_i'), prismatic: z_i', with z_i' = w_(i-1) x z_i.
-  kinematics::forwardKinematics(m, q, ws.kin);
-  const auto& k = ws.kin;
-  const int n = m.dof();
-  Eigen::Vector3d vTool = Eigen::Vector3d::Zero();
-  for (int i = 0; i < n; ++i)
-    vTool += qd[i] * (m.joints[i].revolute() ? Eigen::Vector3d(k.axisDir[i].cross(k.tool.p - k.axisPoint[i])) : k.axisDir[i]);
-  Eigen::Vector3d w = Eigen::Vector3d::Zero(), acc = Eigen::Vector3d::Zero();
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d& z = k.axisDir[i];
-    // Velocity of the axis point p_i (fixed in link i-1).
-    Eigen::Vector3d vp = Eigen::Vector3d::Zero();
-    for (int j = 0; j < i; ++j)
-      vp += qd[j] * (m.joints[j].revolute() ? Eigen::Vector3d(k.axisDir[j].cross(k.axisPoint[i] - k.axisPoint[j]))
-                                            : k.axisDir[j]);
-    const Eigen::Vector3d zd = w.cross(z);
-    if (m.joints[i].revolute()) {
-      acc += qd[i] * (zd.cross(k.tool.p - k.axisPoint[i]) + z.cross(vTool - vp));
-      w += qd[i] * z;
-    } else {
-      acc += qd[i] * zd;
-    }
-  }
-  out = acc;
+  kinematics::forwardKinematics(m, q, ws.kin, false);
+  out = kinematics::toolBiasAcceleration(m, ws.kin, qd).head<3>();
 }
 
 FeedbackLinearization::FeedbackLinearization(const model::RobotModel& m, OutputMap h, double kp, double kd)

@@ -47,7 +47,6 @@ struct Joint {
   // postZ = C^T * post, so pre * Motion(axis, v) * post = preZ * Motion(z, v) * postZ and the
   // kinematic hot loops only ever turn about (or slide along) z.
   math::Transform preZ, postZ;
-  bool preZIsTranslation = true;  ///< preZ.R is the identity
   bool postZIsIdentity = true;
 
   bool revolute() const { return type == JointType::Revolute; }

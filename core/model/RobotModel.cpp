@@ -21,7 +21,6 @@ void Joint::prepare() {
     }
   preZ = pre * C;
   postZ = C.inverse() * post;
-  preZIsTranslation = preZ.R.isIdentity(0);
   postZIsIdentity = postZ.R.isIdentity(0) && postZ.p.isZero(0);
 }
 

@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "kinematics/BiasAcceleration.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 #include "kinematics/InverseKinematics.hpp"
 #include "kinematics/Jacobian.hpp"
@@ -48,37 +49,6 @@ std::vector<double> knotTimes(const CartesianPath& path, int count, KnotPlacemen
   }
   return t;
 }
-
-namespace {
-
-// 6-D bias Jdot qd of the tool (translation, rotation), zero joint acceleration.
-Eigen::Matrix<double, 6, 1> toolBias(const model::RobotModel& m, const kinematics::KinematicsWorkspace& k,
-                                     const Eigen::VectorXd& qd) {
-  const int n = m.dof();
-  Eigen::Vector3d vTool = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero(), lin = Eigen::Vector3d::Zero(),
-                  ang = Eigen::Vector3d::Zero();
-  for (int i = 0; i < n; ++i)
-    vTool += qd[i] * (m.joints[i].revolute() ? Eigen::Vector3d(k.axisDir[i].cross(k.tool.p - k.axisPoint[i])) : k.axisDir[i]);
-  for (int i = 0; i < n; ++i) {
-    const Eigen::Vector3d& z = k.axisDir[i];
-    Eigen::Vector3d vp = Eigen::Vector3d::Zero();
-    for (int j = 0; j < i; ++j)
-      vp += qd[j] * (m.joints[j].revolute() ? Eigen::Vector3d(k.axisDir[j].cross(k.axisPoint[i] - k.axisPoint[j])) : k.axisDir[j]);
-    const Eigen::Vector3d zd = w.cross(z);
-    if (m.joints[i].revolute()) {
-      lin += qd[i] * (zd.cross(k.tool.p - k.axisPoint[i]) + z.cross(vTool - vp));
-      ang += qd[i] * zd;
-      w += qd[i] * z;
-    } else {
-      lin += qd[i] * zd;
-    }
-  }
-  Eigen::Matrix<double, 6, 1> b;
-  b << lin, ang;
-  return b;
-}
-
-}  // namespace
 
 Knots solveKnots(const model::RobotModel& m, const CartesianPath& path, const Eigen::Matrix3d& R, int count,
                  KnotPlacement placement, const Eigen::VectorXd& seed) {
@@ -140,7 +110,7 @@ Knots solveKnots(const model::RobotModel& m, const CartesianPath& path, const Ei
     out.x.push_back(targetAt(k).p);
     out.q.push_back(q);
     out.qd.push_back(qd);
-    out.qdd.push_back(Jp * (xdd - toolBias(m, ws, qd)));
+    out.qdd.push_back(Jp * (xdd - kinematics::toolBiasAcceleration(m, ws, qd)));
   }
   return out;
 }

@@ -2,6 +2,9 @@
 
 #include "TestRobots.hpp"
 #include "dynamics/FeedbackLinearization.hpp"
+#include "kinematics/BiasAcceleration.hpp"
+#include "kinematics/ForwardKinematics.hpp"
+#include "kinematics/Jacobian.hpp"
 #include "sim/Plant.hpp"
 
 using namespace wb;
@@ -85,4 +88,27 @@ TEST(FeedbackLinearization, RejectsUnstableGains) {
   const model::RobotModel m = model::loadRobot("twolink");
   EXPECT_THROW(dynamics::FeedbackLinearization(m, dynamics::OutputMap::Joints, -1, 5), std::invalid_argument);
   EXPECT_THROW(dynamics::FeedbackLinearization(m, dynamics::OutputMap::Joints, 10, 0), std::invalid_argument);
+}
+
+TEST(BiasAcceleration, SixDimensionalToolBiasMatchesFiniteDifferences) {
+  std::mt19937 rng(6);
+  const double h = 1e-6;
+  for (const auto& name : test::shippedRobots()) {
+    const model::RobotModel m = model::loadRobot(name);
+    kinematics::KinematicsWorkspace ws(m);
+    Eigen::MatrixXd Jp(6, m.dof()), Jm(6, m.dof());
+    for (int trial = 0; trial < 20; ++trial) {
+      const VectorXd q = test::randomConfiguration(m, rng);
+      VectorXd qd(m.dof());
+      for (int i = 0; i < m.dof(); ++i) qd[i] = std::cos(2.0 + i + trial);
+      kinematics::forwardKinematics(m, q, ws);
+      const Eigen::Matrix<double, 6, 1> bias = kinematics::toolBiasAcceleration(m, ws, qd);
+      kinematics::forwardKinematics(m, q + h * qd, ws);
+      kinematics::geometricJacobian(m, ws, Jp);
+      kinematics::forwardKinematics(m, q - h * qd, ws);
+      kinematics::geometricJacobian(m, ws, Jm);
+      const VectorXd fd = (Jp - Jm) * qd / (2 * h);  // d/dt (J qd) along q(t) = q + t qd
+      EXPECT_LT((bias - fd).cwiseAbs().maxCoeff(), 1e-6 * std::max(1.0, fd.norm())) << name;
+    }
+  }
 }
