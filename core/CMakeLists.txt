@@ -25,9 +25,25 @@ add_library(wb_core STATIC
   trajectory/ErrorAnalysis.cpp
   trajectory/Preset.cpp
   trajectory/Study.cpp
+  trajectory/JointMove.cpp
+  engine/Clock.cpp
+  engine/TimingStats.cpp
+  engine/Status.cpp
+  engine/Safety.cpp
+  engine/FollowTrajectory.cpp
+  engine/JogController.cpp
+  engine/Engine.cpp
+  link/ControllerEmulator.cpp
+  link/SimulatedLink.cpp
+  link/MelfaPacket.cpp
+  link/UdpSocket.cpp
+  link/MelfaLink.cpp
+  record/CsvRecorder.cpp
+  record/SampleDrain.cpp
 )
 target_include_directories(wb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wb_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(wb_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(wb_core PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
 set_target_properties(wb_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 wb_warnings(wb_core)

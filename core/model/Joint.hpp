@@ -29,6 +29,13 @@ struct Motor {
   double transmissionDamping = 0;  ///< bs [N m s/rad] across the elastic transmission
 };
 
+/// The controller's position servo of one axis as the simulated controller models it:
+/// a second-order response to the commanded position.
+struct Servo {
+  double naturalFrequency = 0;  ///< wn [rad/s]
+  double damping = 0;           ///< zeta [-]
+};
+
 /// One joint: T_parent_child(q) = pre * Motion(axis, q + offset) * post.
 /// Every convention in a robot file maps onto this form (see resources/robots/README.md):
 /// standard DH puts the joint first (pre = identity), modified DH and the axis-offset form
@@ -42,6 +49,7 @@ struct Joint {
   double offset = 0;  ///< added to q before the motion (rad or m)
   JointLimits limits;
   std::optional<Motor> motor;
+  std::optional<Servo> servo;
 
   // Derived by prepare(): with C a rotation taking z onto `axis`, preZ = pre * C and
   // postZ = C^T * post, so pre * Motion(axis, v) * post = preZ * Motion(z, v) * postZ and the

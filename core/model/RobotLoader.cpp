@@ -168,6 +168,16 @@ Motor readMotor(const Reader& r) {
   return m;
 }
 
+Servo readServo(const Reader& r) {
+  r.allowOnly({"natural_frequency", "damping"});
+  Servo s;
+  s.naturalFrequency = r.at("natural_frequency").number();
+  s.damping = r.at("damping").number();
+  if (!(s.naturalFrequency > 0)) r.at("natural_frequency").fail("must be > 0 rad/s");
+  if (!(s.damping > 0)) r.at("damping").fail("must be > 0 (a stable servo)");
+  return s;
+}
+
 Eigen::Vector3d readAxis(const Reader& r) {
   if (r.raw().is_string()) {
     const std::string s = r.string();
@@ -195,7 +205,7 @@ Joint readJoint(const Reader& r, Convention conv, const Units& u, int index) {
   switch (conv) {
     case Convention::StandardDH:
     case Convention::ModifiedDH: {
-      r.allowOnly({"name", "type", "d", "a", "alpha", "theta", "limits", "link", "motor"});
+      r.allowOnly({"name", "type", "d", "a", "alpha", "theta", "limits", "link", "motor", "servo"});
       const double d = r.numberOr("d", 0) * u.length, a = r.numberOr("a", 0) * u.length;
       const double alpha = r.numberOr("alpha", 0) * u.angle, theta = r.numberOr("theta", 0) * u.angle;
       const math::Transform Rz = math::Transform::rotation(math::rotZ(theta));
@@ -215,7 +225,7 @@ Joint readJoint(const Reader& r, Convention conv, const Units& u, int index) {
       break;
     }
     case Convention::AxisOffset: {
-      r.allowOnly({"name", "type", "xyz", "rpy", "axis", "offset", "limits", "link", "motor"});
+      r.allowOnly({"name", "type", "xyz", "rpy", "axis", "offset", "limits", "link", "motor", "servo"});
       if (r.has("xyz")) j.pre.p = r.at("xyz").vec3() * u.length;
       if (r.has("rpy")) j.pre.R = math::rpyToRotation(r.at("rpy").vec3() * u.angle);
       j.axis = readAxis(r.at("axis"));
@@ -236,6 +246,7 @@ Joint readJoint(const Reader& r, Convention conv, const Units& u, int index) {
   if (j.limits.velocity < 0) lim.at("velocity").fail("must be >= 0");
   if (j.limits.acceleration < 0) lim.at("acceleration").fail("must be >= 0");
   if (r.has("motor")) j.motor = readMotor(r.at("motor"));
+  if (r.has("servo")) j.servo = readServo(r.at("servo"));
   return j;
 }
 

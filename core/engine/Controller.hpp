@@ -1,0 +1,45 @@
+#pragma once
+// What the engine runs each cycle between safety and the link. Built on the GUI (or CLI)
+// side, handed to the engine as shared_ptr, stepped on the engine thread only.
+#include <Eigen/Core>
+
+namespace wb::engine {
+
+enum class ControlStatus { Running, Finished, Fault };
+
+/// The measured state and time of one cycle.
+struct ControlInput {
+  double t = 0;                   ///< s since the run started
+  double dt = 0;                  ///< the period, s
+  const Eigen::VectorXd* q = nullptr;    ///< measured position
+  const Eigen::VectorXd* qd = nullptr;   ///< measured velocity
+  const Eigen::VectorXd* lastCommand = nullptr;  ///< what safety let through last cycle
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual const char* name() const noexcept = 0;
+  /// Called in the cycle when this controller takes over. No allocation.
+  virtual void start(const ControlInput& in) noexcept = 0;
+  /// One cycle: the reference and the position target to command. No allocation, no throw.
+  virtual ControlStatus step(const ControlInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept = 0;
+};
+
+/// Holds the last commanded position.
+class HoldPosition final : public Controller {
+ public:
+  explicit HoldPosition(int dof) : hold_(Eigen::VectorXd::Zero(dof)) {}
+  const char* name() const noexcept override { return "hold"; }
+  void start(const ControlInput& in) noexcept override { hold_ = *in.lastCommand; }
+  ControlStatus step(const ControlInput&, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept override {
+    qRef = hold_;
+    qCmd = hold_;
+    return ControlStatus::Running;
+  }
+
+ private:
+  Eigen::VectorXd hold_;
+};
+
+}  // namespace wb::engine

@@ -1,0 +1,339 @@
+#include "engine/Engine.hpp"
+
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+
+namespace wb::engine {
+
+namespace {
+// Say once per process that real-time scheduling was not granted (not once per engine).
+std::atomic<bool> gRealtimeWarned{false};
+
+std::string tryRealtime() {
+  std::string note;
+  sched_param sp{};
+  sp.sched_priority = std::min(80, sched_get_priority_max(SCHED_FIFO));
+  const int r = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+  note += r == 0 ? "SCHED_FIFO priority " + std::to_string(sp.sched_priority)
+                 : std::string("SCHED_FIFO not permitted (") + std::strerror(r) + "), normal scheduling";
+  if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) note += ", memory locked";
+  else note += std::string(", mlockall not permitted (") + std::strerror(errno) + ")";
+  if (r != 0 && !gRealtimeWarned.exchange(true))
+    std::fprintf(stderr, "workbench engine: %s; the cycle runs but its jitter is the scheduler's\n", note.c_str());
+  return note;
+}
+}  // namespace
+
+Engine::Engine(std::shared_ptr<const model::RobotModel> model, std::unique_ptr<link::RobotLink> link, EngineConfig cfg)
+    : model_(std::move(model)), link_(std::move(link)), cfg_(cfg), n_(model_ ? model_->dof() : 0),
+      dt_(link_ ? link_->period() : 0), periodNs_(static_cast<std::int64_t>(dt_ * 1e9 + 0.5)),
+      safety_([&] {
+        if (!model_ || !link_) throw std::invalid_argument("engine: needs a robot model and a link");
+        if (link_->dof() != model_->dof())
+          throw std::invalid_argument("engine: the link has " + std::to_string(link_->dof()) + " joints, the robot " +
+                                      model_->name + " has " + std::to_string(model_->dof()));
+        if (!(link_->period() > 0)) throw std::invalid_argument("engine: the link's period must be > 0 s");
+        SafetyLimits l = SafetyLimits::fromModel(*model_, cfg.softMargin);
+        l.followingError = cfg.followingError;
+        return SafetyFilter(std::move(l), link_->period());
+      }()),
+      hold_(n_), jog_(*model_), samples_(cfg.sampleCapacity) {
+  if (cfg_.virtualTime) clock_ = std::make_unique<VirtualClock>();
+  else clock_ = std::make_unique<MonotonicClock>();
+  q_ = qPrev_ = qd_ = qRef_ = desired_ = cmd_ = Eigen::VectorXd::Zero(n_);
+  active_ = &hold_;
+}
+
+Engine::~Engine() { stop(); }
+
+bool Engine::open(std::string& error) {
+  if (opened_) return true;
+  if (!link_->open(fb_, error)) return false;
+  for (int i = 0; i < n_; ++i) q_[i] = fb_.q[static_cast<std::size_t>(i)];
+  const int bad = safety_.feedbackOutsideLimits(q_);
+  if (bad >= 0) {
+    error = "engine: the arm reports joint " + model_->joints[static_cast<std::size_t>(bad)].name + " at " +
+            std::to_string(q_[bad]) + ", outside its limits; move it back with the maker's tools first";
+    link_->close();
+    return false;
+  }
+  qPrev_ = q_;
+  qd_.setZero();
+  safety_.reset(q_);
+  cmd_ = safety_.lastCommand();
+  qRef_ = cmd_;
+  const ControlInput in{0, dt_, &q_, &qd_, &safety_.lastCommand()};
+  hold_.start(in);
+  active_ = &hold_;
+  opened_ = true;
+  ArmState a;
+  a.dof = n_;
+  for (int i = 0; i < n_; ++i) a.q[static_cast<std::size_t>(i)] = q_[i];
+  armState_.publish(a);
+  return true;
+}
+
+void Engine::start() {
+  if (thread_.joinable()) return;
+  stopRequested_ = false;
+  finished_ = false;
+  thread_ = std::thread([this] { threadMain(); });
+}
+
+void Engine::threadMain() {
+  if (cfg_.realtime && !cfg_.virtualTime) realtimeNote_ = tryRealtime();
+  loop(0, false);
+  finished_ = true;
+}
+
+void Engine::stop() {
+  stopRequested_ = true;
+  if (thread_.joinable()) thread_.join();
+  if (opened_) link_->close();
+  opened_ = false;
+}
+
+std::uint64_t Engine::runCycles(std::uint64_t cycles, bool untilTaskDone) {
+  const std::uint64_t before = cycles_;
+  loop(cycles, untilTaskDone);
+  return cycles_ - before;
+}
+
+void Engine::loop(std::uint64_t maxCycles, bool untilTaskDone) {
+  if (!opened_) return;
+  if (!started_) {
+    nextWake_ = clock_->nowNs() + periodNs_;
+    t0_ = nextWake_;
+    prevWoke_ = t0_ - periodNs_;
+    started_ = true;
+  }
+  taskDone_ = false;
+  std::uint64_t ran = 0;
+  while (!lost_ && !stopRequested_.load(std::memory_order_relaxed) && (maxCycles == 0 || ran < maxCycles)) {
+    clock_->sleepUntilNs(nextWake_);
+    const std::int64_t woke = clock_->nowNs();
+    cycle(nextWake_, woke);
+    ++ran;
+    nextWake_ += periodNs_;
+    const std::int64_t now = clock_->nowNs();
+    if (now > nextWake_) {  // missed the next deadline: count it and rejoin the grid
+      ++overruns_;
+      overrunPending_ = true;
+      while (nextWake_ < now) nextWake_ += periodNs_;
+    }
+    if (untilTaskDone && taskDone_) break;
+  }
+}
+
+void Engine::enterStop(StopReason r) noexcept {
+  if (stop_ == StopReason::None) stop_ = r;
+  jog_.stop();
+}
+
+void Engine::release(std::shared_ptr<Controller> c) noexcept {
+  if (!c) return;
+  for (auto& p : pending_)
+    if (p && returns_.tryPush(std::move(p))) p.reset();
+  if (returns_.tryPush(std::move(c))) return;
+  for (auto& p : pending_)
+    if (!p) { p = std::move(c); return; }
+  // Both full means the GUI stopped collecting for a long time: only then free here.
+}
+
+void Engine::switchTo(Controller* c, std::shared_ptr<Controller> owner, const ControlInput& in) noexcept {
+  if (c == active_) return;
+  release(std::move(activeOwner_));
+  activeOwner_ = std::move(owner);
+  active_ = c;
+  active_->start(in);
+}
+
+void Engine::drainCommands(const ControlInput& in) noexcept {
+  EngineCommand c;
+  for (int k = 0; k < 8 && commands_.tryPop(c); ++k) {  // bounded work per cycle
+    using T = EngineCommand::Type;
+    const bool motion = c.type == T::RunController || c.type == T::JogJoint || c.type == T::JogCartesian;
+    if (motion && stop_ != StopReason::None) {
+      ++ignored_;
+      release(std::move(c.controller));
+      continue;
+    }
+    switch (c.type) {
+      case T::RunController:
+        if (c.controller) { Controller* raw = c.controller.get(); switchTo(raw, std::move(c.controller), in); }
+        break;
+      case T::JogJoint:
+        switchTo(&jog_, nullptr, in);
+        jog_.jogJoint(c.axis, c.value, in.t);
+        break;
+      case T::JogCartesian:
+        switchTo(&jog_, nullptr, in);
+        jog_.jogCartesian(c.twist.data(), c.toolFrame, in.t);
+        break;
+      case T::JogStop: jog_.stop(); break;
+      case T::Hold: switchTo(&hold_, nullptr, in); break;
+      case T::EStop: enterStop(StopReason::EStop); break;
+      case T::ResetStop:
+        if (stop_ != StopReason::None && !lost_) {
+          stop_ = StopReason::None;
+          missed_ = 0;
+          switchTo(&hold_, nullptr, in);
+          hold_.start(in);
+        }
+        break;
+      case T::None: break;
+    }
+    release(std::move(c.controller));
+  }
+}
+
+void Engine::cycle(std::int64_t scheduled, std::int64_t woke) noexcept {
+  const double t = static_cast<double>(scheduled - t0_) * 1e-9;
+  CycleSample& s = sample_;
+  s.flags = 0;
+  // 1. feedback
+  std::int64_t budget = 0;
+  if (!clock_->isVirtual())
+    budget = std::max<std::int64_t>(0, scheduled + static_cast<std::int64_t>(cfg_.receiveShare * periodNs_) - clock_->nowNs());
+  const link::LinkResult r = link_->receive(fb_, budget);
+  const bool ok = r == link::LinkResult::Ok;
+  if (ok) {
+    for (int i = 0; i < n_; ++i) q_[i] = fb_.q[static_cast<std::size_t>(i)];
+    if (prevOk_) qd_ = (q_ - qPrev_) / dt_;
+    qPrev_ = q_;
+    missed_ = 0;
+    s.flags |= kFeedbackOk;
+    if (fb_.status != 0) s.flags |= kRejectedByController;
+  } else {
+    ++missed_;
+    if (r == link::LinkResult::Lost) {
+      lost_ = true;
+      enterStop(StopReason::LinkLost);
+    }
+  }
+  prevOk_ = ok;
+  const ControlInput in{t, dt_, &q_, &qd_, &safety_.lastCommand()};
+  // 2. commands
+  drainCommands(in);
+  // 3. safety checks on what the robot reports
+  if (stop_ == StopReason::None) {
+    if (missed_ >= cfg_.watchdogCycles) enterStop(StopReason::Watchdog);
+    else if (ok && safety_.feedbackOutsideLimits(q_) >= 0) enterStop(StopReason::FeedbackLimit);
+    else if (ok && (q_ - safety_.lastCommand()).cwiseAbs().maxCoeff() > safety_.limits().followingError)
+      enterStop(StopReason::FollowingError);
+  }
+  // 4. controller
+  if (stop_ == StopReason::None) {
+    const ControlStatus cs = active_->step(in, qRef_, desired_);
+    if (cs == ControlStatus::Fault) {
+      enterStop(StopReason::ControllerFault);
+    } else if (cs == ControlStatus::Finished) {
+      s.flags |= kControllerDone;
+      ++tasksFinished_;
+      taskDone_ = true;
+      switchTo(&hold_, nullptr, in);
+      hold_.start(ControlInput{t, dt_, &q_, &qd_, &desired_});
+    }
+  }
+  // 5. clamp
+  if (stop_ != StopReason::None) {
+    safety_.hold(cmd_);
+    s.flags |= kStopped;
+  } else {
+    s.flags |= safety_.apply(desired_, cmd_);
+  }
+  // 6. send (also when stopped: the controller expects an exchange every period)
+  if (!lost_) {
+    for (int i = 0; i < n_; ++i) out_.q[static_cast<std::size_t>(i)] = cmd_[i];
+    if (link_->send(out_) != link::LinkResult::Ok) enterStop(StopReason::LinkError);
+  }
+  // 7. record
+  const std::int64_t done = clock_->nowNs();
+  if (overrunPending_) {
+    s.flags |= kOverrun;
+    overrunPending_ = false;
+  }
+  s.cycle = cycles_++;
+  s.t = t;
+  s.dof = n_;
+  for (int i = 0; i < n_; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    s.q[k] = q_[i];
+    s.qd[k] = qd_[i];
+    s.qRef[k] = qRef_[i];
+    s.qCmd[k] = cmd_[i];
+  }
+  s.stop = stop_;
+  s.wakeLatencyNs = woke - scheduled;
+  s.computeNs = done - woke;
+  s.periodNs = woke - prevWoke_;
+  prevWoke_ = woke;
+  wake_.add(s.wakeLatencyNs);
+  compute_.add(s.computeNs);
+  periodStats_.add(s.periodNs);
+  if (!samples_.tryPush(s)) ++dropped_;
+  publish(s);
+}
+
+void Engine::publish(const CycleSample& s) noexcept {
+  ArmState a;
+  a.sequence = s.cycle;
+  a.time = s.t;
+  a.dof = n_;
+  a.q = s.q;
+  a.qd = s.qd;
+  armState_.publish(a);
+  EngineStatus st;
+  st.cycles = cycles_;
+  st.t = s.t;
+  st.stop = stop_;
+  st.linkLost = lost_;
+  st.feedbackOk = (s.flags & kFeedbackOk) != 0;
+  const auto& c = link_->counters();
+  st.timeouts = c.timeouts;
+  st.malformed = c.malformed;
+  st.foreign = c.foreign;
+  st.stale = c.stale;
+  st.rejected = c.rejected;
+  st.lastTargetStatus = fb_.status;
+  st.overruns = overruns_;
+  st.samplesDropped = dropped_;
+  st.tasksFinished = tasksFinished_;
+  st.commandsIgnored = ignored_;
+  std::strncpy(st.controller, stop_ == StopReason::None ? active_->name() : "stopped", sizeof st.controller - 1);
+  status_.publish(st);
+}
+
+bool Engine::post(EngineCommand c) {
+  collectReleased();
+  return commands_.tryPush(std::move(c));
+}
+
+void Engine::collectReleased() {
+  std::shared_ptr<Controller> p;
+  while (returns_.tryPop(p)) p.reset();
+}
+
+EngineSummary Engine::summary() const {
+  EngineSummary s;
+  s.cycles = cycles_;
+  s.overruns = overruns_;
+  s.samplesDropped = dropped_;
+  s.tasksFinished = tasksFinished_;
+  s.stop = stop_;
+  s.linkLost = lost_;
+  s.link = link_->counters();
+  s.wakeLatency = wake_.summary();
+  s.compute = compute_.summary();
+  s.period = periodStats_.summary();
+  return s;
+}
+
+}  // namespace wb::engine

@@ -1,0 +1,135 @@
+#pragma once
+// The real-time engine: one thread, an absolute-deadline cycle at the link's period.
+// Each cycle: receive feedback -> safety checks -> controller -> clamp -> send -> record.
+// The cycle never allocates, throws or takes a lock; commands come in through a bounded SPSC
+// queue, samples leave through a lossless SPSC ring, the arm state and the engine status
+// through latest-value buffers, and controllers the engine lets go of go back through a
+// return queue so they are freed on the sender's thread.
+// With a virtual clock the same cycle runs as fast as the CPU allows, deterministically.
+#include <atomic>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "engine/ArmState.hpp"
+#include "engine/Clock.hpp"
+#include "engine/EngineCommand.hpp"
+#include "engine/JogController.hpp"
+#include "engine/LatestValue.hpp"
+#include "engine/Safety.hpp"
+#include "engine/Sample.hpp"
+#include "engine/SpscRing.hpp"
+#include "engine/TimingStats.hpp"
+#include "link/RobotLink.hpp"
+
+namespace wb::engine {
+
+struct EngineConfig {
+  bool virtualTime = false;      ///< simulated clock: no sleeping, timings read 0
+  bool realtime = true;          ///< try SCHED_FIFO and mlockall (says once if not permitted)
+  int watchdogCycles = 25;       ///< cycles without feedback before a stop
+  double softMargin = 0.01;      ///< fraction of each joint range kept free at both ends
+  double followingError = 0.5;   ///< rad (or m): measured vs commanded before a stop
+  double receiveShare = 0.75;    ///< share of the period the receive may wait (the rest is for compute)
+  std::size_t sampleCapacity = 1 << 16;  ///< ~3.8 min at 286 Hz: the reader has ample time
+};
+
+struct EngineSummary {
+  std::uint64_t cycles = 0, overruns = 0, samplesDropped = 0, tasksFinished = 0;
+  StopReason stop = StopReason::None;
+  bool linkLost = false;
+  link::LinkCounters link;
+  Percentiles wakeLatency, compute, period;
+};
+
+class Engine {
+ public:
+  /// The model must outlive the engine. Throws std::invalid_argument on a mismatched link.
+  Engine(std::shared_ptr<const model::RobotModel> model, std::unique_ptr<link::RobotLink> link, EngineConfig cfg = {});
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  /// Open the link and read the arm's position. False with `error` set.
+  bool open(std::string& error);
+  /// Run the cycle on its own thread until stop() or the link is lost.
+  void start();
+  /// Stop the thread (if any), close the link.
+  void stop();
+  bool running() const { return thread_.joinable() && !finished_.load(); }
+  /// Run up to `cycles` cycles on the calling thread (virtual-time batches, the CLI).
+  /// untilTaskDone: also return after the cycle in which a controller finished.
+  std::uint64_t runCycles(std::uint64_t cycles, bool untilTaskDone = false);
+
+  // --- any one other thread (the GUI) ---
+  /// Queue a command; false when the queue is full. Frees released controllers first.
+  bool post(EngineCommand c);
+  /// Free what the engine released (post() does this too).
+  void collectReleased();
+  SpscRing<CycleSample>& samples() { return samples_; }
+  LatestValue<ArmState>& armState() { return armState_; }
+  LatestValue<EngineStatus>& status() { return status_; }
+
+  // --- after a run (or from the thread that runs runCycles) ---
+  EngineSummary summary() const;
+  const TimingStats& wakeLatencyStats() const { return wake_; }
+  const TimingStats& computeStats() const { return compute_; }
+  const link::RobotLink& link() const { return *link_; }
+  const model::RobotModel& model() const { return *model_; }
+  double period() const { return dt_; }
+  const SafetyFilter& safety() const { return safety_; }
+  /// One line about real-time scheduling (empty until the thread started).
+  const std::string& realtimeNote() const { return realtimeNote_; }
+
+ private:
+  void threadMain();
+  void loop(std::uint64_t maxCycles, bool untilTaskDone);
+  void cycle(std::int64_t scheduled, std::int64_t woke) noexcept;
+  void drainCommands(const ControlInput& in) noexcept;
+  void switchTo(Controller* c, std::shared_ptr<Controller> owner, const ControlInput& in) noexcept;
+  void release(std::shared_ptr<Controller> c) noexcept;
+  void enterStop(StopReason r) noexcept;
+  void publish(const CycleSample& s) noexcept;
+
+  std::shared_ptr<const model::RobotModel> model_;
+  std::unique_ptr<link::RobotLink> link_;
+  EngineConfig cfg_;
+  int n_;
+  double dt_;
+  std::int64_t periodNs_;
+  std::unique_ptr<Clock> clock_;
+  SafetyFilter safety_;
+  HoldPosition hold_;
+  JogController jog_;
+  Controller* active_ = nullptr;
+  std::shared_ptr<Controller> activeOwner_;
+  static constexpr int kPending = 16;
+  std::shared_ptr<Controller> pending_[kPending];  // releases waiting for room in the return queue
+
+  SpscRing<EngineCommand> commands_{64};
+  SpscRing<std::shared_ptr<Controller>> returns_{256};
+  SpscRing<CycleSample> samples_;
+  LatestValue<ArmState> armState_;
+  LatestValue<EngineStatus> status_;
+
+  // cycle state (engine thread only)
+  link::LinkFeedback fb_;
+  link::LinkCommand out_;
+  Eigen::VectorXd q_, qPrev_, qd_, qRef_, desired_, cmd_;
+  bool prevOk_ = false;
+  int missed_ = 0;
+  std::uint64_t cycles_ = 0, overruns_ = 0, dropped_ = 0, tasksFinished_ = 0, ignored_ = 0;
+  bool overrunPending_ = false, taskDone_ = false;
+  StopReason stop_ = StopReason::None;
+  bool lost_ = false, opened_ = false;
+  std::int64_t t0_ = 0, prevWoke_ = 0, nextWake_ = 0;
+  bool started_ = false;
+  TimingStats wake_, compute_, periodStats_;
+  CycleSample sample_;
+
+  std::thread thread_;
+  std::atomic<bool> stopRequested_{false}, finished_{false};
+  std::string realtimeNote_;
+};
+
+}  // namespace wb::engine

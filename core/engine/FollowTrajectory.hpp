@@ -1,0 +1,28 @@
+#pragma once
+// Follows a joint trajectory in time: q_cmd = q_ref(t - t_start). Refuses to start (Fault)
+// when the trajectory does not begin where the arm is commanded, so it can never jump.
+#include <memory>
+
+#include "engine/Controller.hpp"
+#include "trajectory/JointTrajectory.hpp"
+
+namespace wb::engine {
+
+class FollowTrajectory final : public Controller {
+ public:
+  /// startTolerance: largest allowed |q_traj(start) - last command| per joint (rad or m).
+  explicit FollowTrajectory(std::shared_ptr<const trajectory::JointTrajectory> traj, double startTolerance = 0.02);
+  const char* name() const noexcept override { return "trajectory"; }
+  void start(const ControlInput& in) noexcept override;
+  ControlStatus step(const ControlInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept override;
+  const trajectory::JointTrajectory& trajectory() const { return *traj_; }
+
+ private:
+  std::shared_ptr<const trajectory::JointTrajectory> traj_;
+  double tolerance_;
+  double t0_ = 0;
+  bool badStart_ = false;
+  Eigen::VectorXd qd_, qdd_;
+};
+
+}  // namespace wb::engine

@@ -1,0 +1,62 @@
+#pragma once
+// The robot controller as the simulated link and melfa-sim present it: it takes an absolute
+// joint target every period, refuses what the maker's controller refuses (a target outside
+// the joint ranges, a step beyond speed x period, non-finite values) by holding the previous
+// target and reporting a status code, and moves each axis with its position servo: a
+// second-order response (wn, zeta from the robot file's `servo`, default 60 rad/s, 1) that
+// drives the rigid-body dynamics (torque = diag(M(q)) * servo acceleration + g(q), the
+// cross-coupling left to the plant), integrated with RK4 at about 2 kHz.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+
+#include "dynamics/DynamicsWorkspace.hpp"
+#include "link/RobotLink.hpp"
+#include "model/RobotModel.hpp"
+#include "sim/Plant.hpp"
+
+namespace wb::link {
+
+/// Status codes the emulated controller returns for the last target.
+enum TargetStatus : std::uint16_t {
+  kTargetAccepted = 0,
+  kTargetOutsideLimits = 1,
+  kTargetStepTooLarge = 2,
+  kTargetNonFinite = 3,
+  kPacketMalformed = 4,
+};
+const char* targetStatusText(std::uint16_t code) noexcept;
+
+class ControllerEmulator {
+ public:
+  static constexpr double kDefaultNaturalFrequency = 60.0;  ///< rad/s
+  static constexpr double kDefaultDamping = 1.0;
+
+  ControllerEmulator(const model::RobotModel& m, double period);
+  void reset(const Eigen::VectorXd& q) noexcept;
+  /// Check and take a target for the next period; returns a TargetStatus code.
+  std::uint16_t setTarget(const Joints& target) noexcept;
+  /// Move the servos on by one period.
+  void advance() noexcept;
+
+  const model::RobotModel& model() const { return m_; }
+  int dof() const { return m_.dof(); }
+  double period() const { return dt_; }
+  double time() const { return plant_.time(); }
+  auto q() const { return plant_.q(); }
+  auto qd() const { return plant_.qd(); }
+  const Eigen::VectorXd& target() const { return target_; }
+  std::uint64_t rejectedTargets() const { return rejected_; }
+
+ private:
+  const model::RobotModel& m_;
+  double dt_;
+  int substeps_;
+  sim::Plant plant_;
+  dynamics::DynamicsWorkspace ws_;
+  Eigen::VectorXd wn_, zeta_, target_, tau_, g_;
+  Eigen::MatrixXd M_;
+  std::uint64_t rejected_ = 0;
+};
+
+}  // namespace wb::link

@@ -1,0 +1,57 @@
+#pragma once
+// The engine's view of a robot controller: one exchange per cycle. open/close may block
+// and throw-free report errors as text; receive/send are called in the cycle and never
+// throw, allocate or block beyond their timeout.
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "engine/ArmState.hpp"
+
+namespace wb::link {
+
+using Joints = std::array<double, engine::ArmState::kMaxJoints>;
+
+struct LinkFeedback {
+  Joints q{};                  ///< measured joint positions (rad)
+  std::uint32_t counter = 0;   ///< the controller's exchange counter
+  std::uint16_t missed = 0;    ///< the controller's count of missed exchanges (TCount)
+  std::uint16_t status = 0;    ///< the controller's status code for the last target (0 = accepted)
+};
+
+struct LinkCommand {
+  Joints q{};  ///< absolute joint targets (rad)
+};
+
+enum class LinkResult : std::uint8_t { Ok, Timeout, Lost, Error };
+
+/// Counters every link keeps (read after a run or between cycles by the owner thread).
+struct LinkCounters {
+  std::uint64_t sent = 0, received = 0;
+  std::uint64_t timeouts = 0;          ///< cycles without a reply
+  std::uint64_t consecutiveTimeouts = 0;
+  std::uint64_t malformed = 0;         ///< packets that failed to decode
+  std::uint64_t foreign = 0;           ///< packets from a peer other than the controller
+  std::uint64_t stale = 0;             ///< duplicated or out-of-order replies dropped
+  std::uint64_t rejected = 0;          ///< targets the controller reported as rejected
+};
+
+class RobotLink {
+ public:
+  virtual ~RobotLink() = default;
+  /// Connect and read the current position into `initial`. False with `error` set on failure.
+  virtual bool open(LinkFeedback& initial, std::string& error) = 0;
+  /// Wait up to timeoutNs for this cycle's feedback.
+  virtual LinkResult receive(LinkFeedback& fb, std::int64_t timeoutNs) noexcept = 0;
+  virtual LinkResult send(const LinkCommand& cmd) noexcept = 0;
+  virtual void close() noexcept = 0;
+  virtual int dof() const noexcept = 0;
+  virtual double period() const noexcept = 0;  ///< s
+  virtual std::string describe() const = 0;   ///< e.g. "sim" or "melfa://127.0.0.1:10000"
+  const LinkCounters& counters() const noexcept { return counters_; }
+
+ protected:
+  LinkCounters counters_;
+};
+
+}  // namespace wb::link
