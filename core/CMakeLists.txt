@@ -38,6 +38,8 @@ add_library(wb_core STATIC
   link/MelfaPacket.cpp
   link/UdpSocket.cpp
   link/MelfaLink.cpp
+  link/LinkFactory.cpp
+  engine/BareLoop.cpp
   record/CsvRecorder.cpp
   record/SampleDrain.cpp
 )

@@ -1,1 +1,2 @@
 add_subdirectory(workbench-cli)
+add_subdirectory(melfa-sim)

@@ -47,7 +47,7 @@ Engine::Engine(std::shared_ptr<const model::RobotModel> model, std::unique_ptr<l
       hold_(n_), jog_(*model_), samples_(cfg.sampleCapacity) {
   if (cfg_.virtualTime) clock_ = std::make_unique<VirtualClock>();
   else clock_ = std::make_unique<MonotonicClock>();
-  q_ = qPrev_ = qd_ = qRef_ = desired_ = cmd_ = Eigen::VectorXd::Zero(n_);
+  q_ = qIn_ = qPrev_ = qd_ = qRef_ = desired_ = cmd_ = Eigen::VectorXd::Zero(n_);
   active_ = &hold_;
 }
 
@@ -203,9 +203,17 @@ void Engine::cycle(std::int64_t scheduled, std::int64_t woke) noexcept {
   if (!clock_->isVirtual())
     budget = std::max<std::int64_t>(0, scheduled + static_cast<std::int64_t>(cfg_.receiveShare * periodNs_) - clock_->nowNs());
   const link::LinkResult r = link_->receive(fb_, budget);
-  const bool ok = r == link::LinkResult::Ok;
+  bool ok = r == link::LinkResult::Ok;
   if (ok) {
-    for (int i = 0; i < n_; ++i) q_[i] = fb_.q[static_cast<std::size_t>(i)];
+    for (int i = 0; i < n_; ++i) qIn_[i] = fb_.q[static_cast<std::size_t>(i)];
+    // A packet that decodes but jumps further than the arm can move is treated as lost.
+    if (!safety_.plausibleFeedback(qIn_, qPrev_, missed_ + 1)) {
+      ok = false;
+      ++implausible_;
+    }
+  }
+  if (ok) {
+    q_ = qIn_;
     if (prevOk_) qd_ = (q_ - qPrev_) / dt_;
     qPrev_ = q_;
     missed_ = 0;
@@ -307,6 +315,7 @@ void Engine::publish(const CycleSample& s) noexcept {
   st.samplesDropped = dropped_;
   st.tasksFinished = tasksFinished_;
   st.commandsIgnored = ignored_;
+  st.implausible = implausible_;
   std::strncpy(st.controller, stop_ == StopReason::None ? active_->name() : "stopped", sizeof st.controller - 1);
   status_.publish(st);
 }
@@ -327,6 +336,7 @@ EngineSummary Engine::summary() const {
   s.overruns = overruns_;
   s.samplesDropped = dropped_;
   s.tasksFinished = tasksFinished_;
+  s.implausibleFeedback = implausible_;
   s.stop = stop_;
   s.linkLost = lost_;
   s.link = link_->counters();

@@ -36,6 +36,7 @@ struct EngineConfig {
 
 struct EngineSummary {
   std::uint64_t cycles = 0, overruns = 0, samplesDropped = 0, tasksFinished = 0;
+  std::uint64_t implausibleFeedback = 0;  ///< decodable feedback that jumped further than the arm can move
   StopReason stop = StopReason::None;
   bool linkLost = false;
   link::LinkCounters link;
@@ -115,10 +116,10 @@ class Engine {
   // cycle state (engine thread only)
   link::LinkFeedback fb_;
   link::LinkCommand out_;
-  Eigen::VectorXd q_, qPrev_, qd_, qRef_, desired_, cmd_;
+  Eigen::VectorXd q_, qIn_, qPrev_, qd_, qRef_, desired_, cmd_;
   bool prevOk_ = false;
   int missed_ = 0;
-  std::uint64_t cycles_ = 0, overruns_ = 0, dropped_ = 0, tasksFinished_ = 0, ignored_ = 0;
+  std::uint64_t cycles_ = 0, overruns_ = 0, dropped_ = 0, tasksFinished_ = 0, ignored_ = 0, implausible_ = 0;
   bool overrunPending_ = false, taskDone_ = false;
   StopReason stop_ = StopReason::None;
   bool lost_ = false, opened_ = false;

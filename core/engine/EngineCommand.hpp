@@ -48,6 +48,7 @@ struct EngineStatus {
   std::uint64_t samplesDropped = 0;  ///< samples the ring could not take (the reader fell behind)
   std::uint64_t tasksFinished = 0;   ///< controllers (e.g. trajectories) that ran to their end
   std::uint64_t commandsIgnored = 0; ///< motion commands refused while stopped
+  std::uint64_t implausible = 0;     ///< feedback packets dropped as physically impossible
   char controller[24] = {};          ///< name of the active controller
 };
 

@@ -51,7 +51,10 @@ SafetyFilter::SafetyFilter(SafetyLimits limits, double period) : lim_(std::move(
 }
 
 void SafetyFilter::reset(const Eigen::VectorXd& q) noexcept {
-  for (int i = 0; i < last_.size(); ++i) last_[i] = std::clamp(std::isfinite(q[i]) ? q[i] : 0.0, lim_.softMin[i], lim_.softMax[i]);
+  // Start exactly where the arm is, even between a soft and a hard limit (no jump); the
+  // filter then only lets it move back inside.
+  for (int i = 0; i < last_.size(); ++i)
+    last_[i] = std::clamp(std::isfinite(q[i]) ? q[i] : 0.0, lim_.hardMin[i], lim_.hardMax[i]);
   lastStep_.setZero();
 }
 
@@ -79,8 +82,10 @@ std::uint16_t SafetyFilter::apply(const Eigen::VectorXd& desired, Eigen::VectorX
     if (d < -downMax) { d = -downMax; flags |= kBraking; }
     double q = last_[i] + d;
     // Last resort (braking keeps it from happening beyond rounding, which is not flagged).
-    if (q > lim_.softMax[i]) { if (q - lim_.softMax[i] > 1e-12) flags |= kClampPosition; q = lim_.softMax[i]; }
-    if (q < lim_.softMin[i]) { if (lim_.softMin[i] - q > 1e-12) flags |= kClampPosition; q = lim_.softMin[i]; }
+    // An arm that starts outside the soft range may stay there but not go further out.
+    const double top = std::max(lim_.softMax[i], last_[i]), bottom = std::min(lim_.softMin[i], last_[i]);
+    if (q > top) { if (q - top > 1e-12) flags |= kClampPosition; q = top; }
+    if (q < bottom) { if (bottom - q > 1e-12) flags |= kClampPosition; q = bottom; }
     lastStep_[i] = q - last_[i];
     last_[i] = q;
     command[i] = q;
@@ -91,6 +96,12 @@ std::uint16_t SafetyFilter::apply(const Eigen::VectorXd& desired, Eigen::VectorX
 void SafetyFilter::hold(Eigen::VectorXd& command) noexcept {
   lastStep_.setZero();
   command = last_;
+}
+
+bool SafetyFilter::plausibleFeedback(const Eigen::VectorXd& q, const Eigen::VectorXd& lastGood, int cycles) const noexcept {
+  for (int i = 0; i < q.size(); ++i)
+    if (!(std::abs(q[i] - lastGood[i]) <= 2 * lim_.velocity[i] * dt_ * cycles + 0.01)) return false;
+  return true;
 }
 
 int SafetyFilter::feedbackOutsideLimits(const Eigen::VectorXd& q, double tol) const noexcept {

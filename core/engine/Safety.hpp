@@ -1,7 +1,7 @@
 #pragma once
 // Always-on safety between the controller and the link. Whatever the controller asks for
 // (NaN and inf included), the command that leaves has: position inside the soft limits
-// (which lie inside the hard ones), a step per cycle within velocity x period, a change of
+// (which lie inside the hard ones; an arm that starts between the two may only move back in), a step per cycle within velocity x period, a change of
 // step within acceleration x period^2 unless braking for a limit demands more, and it slows
 // down in time to stop before a soft limit.
 #include <Eigen/Core>
@@ -37,6 +37,9 @@ class SafetyFilter {
   /// Hold the last command exactly (E-stop and stops: no motion is commanded from now on).
   void hold(Eigen::VectorXd& command) noexcept;
   const Eigen::VectorXd& lastCommand() const { return last_; }
+  /// False when the feedback moved further than the arm physically can since the last good
+  /// feedback `cycles` periods ago (twice the speed limit, plus 0.01): a corrupted packet.
+  bool plausibleFeedback(const Eigen::VectorXd& q, const Eigen::VectorXd& lastGood, int cycles) const noexcept;
   /// Index of the first measured joint outside the hard limits (with tolerance), or -1.
   int feedbackOutsideLimits(const Eigen::VectorXd& q, double tol = 0.01) const noexcept;
 

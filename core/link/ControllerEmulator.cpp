@@ -45,7 +45,7 @@ ControllerEmulator::ControllerEmulator(const model::RobotModel& m, double period
   tau_ = Eigen::VectorXd::Zero(n);
   g_ = Eigen::VectorXd::Zero(n);
   M_ = Eigen::MatrixXd::Zero(n, n);
-  reset(m.homeConfiguration());
+  reset(m.readyPose());
 }
 
 void ControllerEmulator::reset(const Eigen::VectorXd& q) noexcept {

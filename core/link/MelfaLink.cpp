@@ -46,6 +46,8 @@ bool MelfaLink::open(LinkFeedback& initial, std::string& error) {
     const std::int64_t wait = std::min<std::int64_t>(100000000, deadline - monotonicNs());
     if (awaitReply(initial, wait) == LinkResult::Ok) {
       counters_.consecutiveTimeouts = 0;
+      last_ = initial;
+      outstanding_ = false;
       return true;
     }
   }
@@ -94,10 +96,16 @@ LinkResult MelfaLink::awaitReply(LinkFeedback& fb, std::int64_t timeoutNs) noexc
 
 LinkResult MelfaLink::receive(LinkFeedback& fb, std::int64_t timeoutNs) noexcept {
   if (!sock_.isOpen()) return LinkResult::Error;
+  if (!outstanding_) {  // nothing sent since the last reply (the first cycle after open)
+    fb = last_;
+    return LinkResult::Ok;
+  }
   const auto limit = static_cast<std::int64_t>(cfg_.replyTimeoutPeriods * cfg_.period * 1e9);
   const LinkResult r = awaitReply(fb, timeoutNs < limit ? timeoutNs : limit);
   if (r == LinkResult::Ok) {
     counters_.consecutiveTimeouts = 0;
+    outstanding_ = false;
+    last_ = fb;
     return r;
   }
   if (r == LinkResult::Timeout) {
@@ -114,7 +122,9 @@ LinkResult MelfaLink::send(const LinkCommand& cmd) noexcept {
   p.recvType = melfa::kJoint;
   for (int i = 0; i < cfg_.dof; ++i) p.dat.setJoint(i, static_cast<float>(cmd.q[static_cast<std::size_t>(i)]));
   p.cCount = ++sendCount_;
-  return sendPacket(p) ? LinkResult::Ok : LinkResult::Error;
+  if (!sendPacket(p)) return LinkResult::Error;
+  outstanding_ = true;
+  return LinkResult::Ok;
 }
 
 void MelfaLink::close() noexcept {

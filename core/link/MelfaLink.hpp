@@ -34,6 +34,8 @@ class MelfaLink final : public RobotLink {
   double period() const noexcept override { return cfg_.period; }
   std::string describe() const override { return "melfa://" + cfg_.controller.toString(); }
   const MelfaLinkConfig& config() const { return cfg_; }
+  /// The local address replies must reach (valid after open).
+  UdpAddress localAddress() const { return sock_.localAddress(); }
   /// The last decode failure, for the log.
   DecodeStatus lastDecodeError() const { return lastDecodeError_; }
 
@@ -47,6 +49,8 @@ class MelfaLink final : public RobotLink {
   std::uint32_t sendCount_ = 0;
   std::uint32_t lastAccepted_ = 0;
   bool haveAccepted_ = false;
+  bool outstanding_ = false;  // a packet was sent and its reply has not come yet
+  LinkFeedback last_;         // the last accepted feedback
   DecodeStatus lastDecodeError_ = DecodeStatus::Ok;
   std::array<std::uint8_t, 512> buf_{};
 };

@@ -3,7 +3,7 @@
 namespace wb::link {
 
 SimulatedLink::SimulatedLink(const model::RobotModel& model, double period, Eigen::VectorXd initial)
-    : emu_(model, period), initial_(initial.size() ? std::move(initial) : model.homeConfiguration()) {}
+    : emu_(model, period), initial_(initial.size() ? std::move(initial) : model.readyPose()) {}
 
 bool SimulatedLink::open(LinkFeedback& initial, std::string& error) {
   if (initial_.size() != emu_.dof()) {

@@ -11,7 +11,7 @@ namespace wb::link {
 
 class SimulatedLink final : public RobotLink {
  public:
-  /// `model` must outlive the link. initial: the arm's position at open (home when empty).
+  /// `model` must outlive the link. initial: the arm's position at open (the robot's ready pose when empty).
   SimulatedLink(const model::RobotModel& model, double period, Eigen::VectorXd initial = {});
   bool open(LinkFeedback& initial, std::string& error) override;
   LinkResult receive(LinkFeedback& fb, std::int64_t timeoutNs) noexcept override;

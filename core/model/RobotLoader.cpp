@@ -261,7 +261,7 @@ RobotModel loadRobotFromString(const std::string& text, const std::string& origi
   }
   const Reader root(doc, "", origin);
   root.allowOnly({"format", "name", "display_name", "source", "units", "convention", "gravity", "base", "base_link",
-                  "tool", "preset_rpy", "joints"});
+                  "tool", "preset_rpy", "ready_pose", "joints"});
   if (root.has("format") && root.at("format").string() != "wb-robot/1")
     root.at("format").fail("unsupported format '" + root.at("format").string() + "' (this build reads wb-robot/1)");
 
@@ -296,6 +296,15 @@ RobotModel loadRobotFromString(const std::string& text, const std::string& origi
     m.joints.push_back(readJoint(jr, m.convention, u, static_cast<int>(i)));
     if (!names.insert(m.joints.back().name).second) jr.at("name").fail("duplicate joint name '" + m.joints.back().name + "'");
     m.links.push_back(jr.has("link") ? readLink(jr.at("link"), u) : LinkInertia{});
+  }
+  if (root.has("ready_pose")) {
+    const Reader rp = root.at("ready_pose");
+    if (rp.arraySize() != n) rp.fail("expected " + std::to_string(n) + " joint values, got " + std::to_string(rp.arraySize()));
+    m.ready.resize(static_cast<int>(n));
+    for (std::size_t i = 0; i < n; ++i)
+      m.ready[static_cast<int>(i)] = rp.at(i).number() * (m.joints[i].revolute() ? u.angle : u.length);
+    const int bad = m.firstJointOutsideLimits(m.ready);
+    if (bad >= 0) rp.at(static_cast<std::size_t>(bad)).fail("outside the limits of joint " + m.joints[static_cast<std::size_t>(bad)].name);
   }
   m.compile();
   return m;

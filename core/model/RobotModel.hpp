@@ -26,6 +26,9 @@ struct RobotModel {
   /// Tool orientation the trajectory presets hold (default: tool z pointing down).
   Eigen::Matrix3d presetOrientation = (Eigen::Matrix3d() << 1, 0, 0, 0, -1, 0, 0, 0, -1).finished();
   std::vector<Joint> joints;
+  /// The pose a simulated arm starts in and jog's Home goes to (robot file `ready_pose`;
+  /// empty: homeConfiguration()).
+  Eigen::VectorXd ready;
   std::vector<LinkInertia> links;  ///< dof + 1 entries, [0] = base
   CompiledChain chain;             ///< derived by compile(); what the hot loops read
 
@@ -39,6 +42,8 @@ struct RobotModel {
   int firstJointOutsideLimits(const Eigen::VectorXd& q, double tol = 1e-9) const;
   /// A configuration inside the limits: 0 where allowed, else the middle of the range.
   Eigen::VectorXd homeConfiguration() const;
+  /// `ready` when the file gives one, else homeConfiguration().
+  Eigen::VectorXd readyPose() const { return ready.size() == dof() ? ready : homeConfiguration(); }
 };
 
 }  // namespace wb::model

@@ -107,6 +107,22 @@ TEST(RobotLoader, MalformedFilesNameFileFieldAndReason) {
   expectError(d, "/joints/0/link/inertia", "not symmetric");
 
   d = minimalRobot();
+  d["joints"][0]["servo"] = {{"natural_frequency", -5}, {"damping", 1}};
+  expectError(d, "/joints/0/servo/natural_frequency", "must be > 0");
+
+  d = minimalRobot();
+  d["joints"][0]["servo"] = {{"natural_frequency", 50}};
+  expectError(d, "/joints/0/servo/damping", "missing required field");
+
+  d = minimalRobot();
+  d["ready_pose"] = {0};
+  expectError(d, "/ready_pose", "expected 2 joint values");
+
+  d = minimalRobot();
+  d["ready_pose"] = {0, 1000};
+  expectError(d, "/ready_pose/1", "outside the limits");
+
+  d = minimalRobot();
   d["joints"][0]["limits"]["position"] = {90, -90};
   expectError(d, "/joints/0/limits/position", "min > max");
 

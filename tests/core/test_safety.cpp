@@ -24,7 +24,7 @@ TEST(Safety, NoCommandOutsideTheLimitsEverLeaves) {
                               -std::numeric_limits<double>::infinity(), 1e300, -1e300};
     const int n = m.dof();
     Eigen::VectorXd desired(n), cmd(n), prev(n), prevStep = Eigen::VectorXd::Zero(n);
-    f.reset(m.homeConfiguration());
+    f.reset(0.5 * (L.hardMin + L.hardMax));
     prev = f.lastCommand();
     int brakingCycles = 0, accelChecked = 0;
     for (int k = 0; k < 200000; ++k) {
@@ -77,6 +77,23 @@ TEST(Safety, BrakesToAStopInsideTheSoftLimitAtTheAccelerationLimit) {
   }
   EXPECT_NEAR(prev, L.softMax[0], 1e-6);
   EXPECT_EQ(positionClamps, 0) << "braking alone stops it, the last-resort clamp is never needed";
+}
+
+TEST(Safety, AnArmStartingAtAHardLimitDoesNotJumpAndMayOnlyMoveBackIn) {
+  const auto m = model::loadRobot("rv2f");
+  engine::SafetyFilter f(engine::SafetyLimits::fromModel(m), 3.5e-3);
+  Eigen::VectorXd q = m.readyPose(), cmd(6);
+  q[2] = 0;  // J3 at its lower hard limit, below the soft one
+  f.reset(q);
+  EXPECT_EQ(f.lastCommand()[2], 0.0);
+  Eigen::VectorXd d = q;
+  d[2] = -1;  // further out: refused
+  f.apply(d, cmd);
+  EXPECT_EQ(cmd[2], 0.0);
+  d[2] = 1;  // back in: allowed, at the acceleration limit
+  f.apply(d, cmd);
+  EXPECT_GT(cmd[2], 0.0);
+  EXPECT_LE(cmd[2], f.limits().acceleration[2] * 3.5e-3 * 3.5e-3 * (1 + 1e-12));
 }
 
 TEST(Safety, NonFiniteOutputIsHeldAndFlagged) {

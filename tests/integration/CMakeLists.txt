@@ -1,6 +1,15 @@
 add_executable(test_cli test_cli.cpp)
 target_link_libraries(test_cli PRIVATE wb_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(test_cli PRIVATE WB_CLI="$<TARGET_FILE:workbench-cli>" WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
-add_dependencies(test_cli workbench-cli)
+target_compile_definitions(test_cli PRIVATE WB_CLI="$<TARGET_FILE:workbench-cli>" WB_MELFA_SIM="$<TARGET_FILE:melfa-sim>"
+                                           WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
+add_dependencies(test_cli workbench-cli melfa-sim)
 wb_warnings(test_cli)
 gtest_discover_tests(test_cli PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
+add_executable(test_melfa_loopback test_melfa_loopback.cpp)
+target_link_libraries(test_melfa_loopback PRIVATE wb_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(test_melfa_loopback PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(test_melfa_loopback PRIVATE WB_MELFA_SIM="$<TARGET_FILE:melfa-sim>")
+add_dependencies(test_melfa_loopback melfa-sim)
+wb_warnings(test_melfa_loopback)
+gtest_discover_tests(test_melfa_loopback PROPERTIES LABELS integration TIMEOUT 60 DISCOVERY_TIMEOUT 60)

@@ -1,8 +1,10 @@
 // workbench-cli's contract, exercised through the real binary.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -314,4 +316,169 @@ TEST(Cli, TrajectoryErrorsAreClear) {
     EXPECT_EQ(r.code, 2) << c.args;
     EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << " -> " << r.err;
   }
+}
+
+// --- the engine: run and jitter ---
+
+TEST(CliRun, RejectsBadArgumentsClearly) {
+  CliRun r = cli("run --json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(parse(r)["error"].get<std::string>().find("exactly one of --hold"), std::string::npos);
+  r = cli("run --link tcp://x --hold 1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("unknown link 'tcp://x'"), std::string::npos) << r.err;
+  r = cli("run --link melfa://127.0.0.1:99999 --hold 1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("bad port"), std::string::npos) << r.err;
+  r = cli("run --link melfa://127.0.0.1:9 --hold 1 --virtual-time");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--virtual-time needs --link sim"), std::string::npos) << r.err;
+  r = cli("run --hold 1 --start 0,0,-1,0,0,0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("J3"), std::string::npos) << r.err;
+  r = cli("run --trajectory /nonexistent.json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("cannot open"), std::string::npos) << r.err;
+}
+
+TEST(CliRun, NoControllerOnThePortIsAClearError) {
+  // Port 9 (discard) on loopback: nothing answers.
+  const CliRun r = cli("run --link melfa://127.0.0.1:9 --hold 1 --json");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(parse(r)["error"].get<std::string>().find("no reply from 127.0.0.1:9"), std::string::npos);
+}
+
+TEST(CliRun, VirtualTimePresetRunRecordsCsvAndSidecar) {
+  const std::string csv = testing::TempDir() + "wb_run_" + std::to_string(getpid()) + ".csv";
+  const CliRun r = cli("run --preset rv2f-line --virtual-time --record " + csv + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  EXPECT_TRUE(j["completed"].get<bool>());
+  EXPECT_EQ(j["stop_reason"], "none");
+  EXPECT_GT(j["cycles"].get<int>(), 100);
+  EXPECT_EQ(j["overruns"], 0);
+  EXPECT_LT(j["max_tracking_error_rad"].get<double>(), 0.3);
+  std::ifstream f(csv);
+  std::string header, line;
+  std::getline(f, header);
+  EXPECT_EQ(header.rfind("t_s,q1_rad,", 0), 0u) << header;
+  EXPECT_NE(header.find("wake_latency_us,compute_us"), std::string::npos);
+  int rows = 0, columns = 0;
+  while (std::getline(f, line)) {
+    ++rows;
+    columns = 1 + static_cast<int>(std::count(line.begin(), line.end(), ','));
+  }
+  EXPECT_EQ(rows, j["cycles"].get<int>());
+  EXPECT_EQ(columns, 1 + std::count(header.begin(), header.end(), ','));
+  std::ifstream side(csv + ".json");
+  const json meta = json::parse(side);
+  EXPECT_EQ(meta["robot"], "rv2f");
+  EXPECT_EQ(meta["link"], "sim");
+  EXPECT_DOUBLE_EQ(meta["period_s"].get<double>(), 3.5e-3);
+  EXPECT_TRUE(meta.contains("start_time_utc"));
+  EXPECT_TRUE(meta.contains("version"));
+  std::remove(csv.c_str());
+  std::remove((csv + ".json").c_str());
+}
+
+TEST(CliRun, VirtualTimeRunsRecordIdenticalFiles) {
+  const std::string a = testing::TempDir() + "wb_det_a_" + std::to_string(getpid()) + ".csv";
+  const std::string b = testing::TempDir() + "wb_det_b_" + std::to_string(getpid()) + ".csv";
+  ASSERT_EQ(cli("run --preset rv2f-helix --method bspline2 --virtual-time --record " + a).code, 0);
+  ASSERT_EQ(cli("run --preset rv2f-helix --method bspline2 --virtual-time --record " + b).code, 0);
+  auto slurp = [](const std::string& p) {
+    std::ifstream f(p, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+  };
+  const std::string ta = slurp(a), tb = slurp(b);
+  EXPECT_GT(ta.size(), 10000u);
+  EXPECT_TRUE(ta == tb) << "bit-identical logs";
+  for (const auto& p : {a, b}) {
+    std::remove(p.c_str());
+    std::remove((p + ".json").c_str());
+  }
+}
+
+TEST(CliRun, RecordingSurvivesKillNine) {
+  const std::string csv = testing::TempDir() + "wb_kill_" + std::to_string(getpid()) + ".csv";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    execl(WB_CLI, WB_CLI, "run", "--hold", "30", "--record", csv.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the recording has rows (bounded), then let it run a little more.
+  for (int k = 0; k < 200; ++k) {
+    std::ifstream f(csv);
+    std::string l1, l2;
+    if (std::getline(f, l1) && std::getline(f, l2)) break;
+    usleep(20000);
+  }
+  usleep(600000);
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::ifstream f(csv);
+  std::string header, line, last;
+  std::getline(f, header);
+  const auto columns = std::count(header.begin(), header.end(), ',');
+  int rows = 0;
+  while (std::getline(f, line)) {
+    ASSERT_EQ(std::count(line.begin(), line.end(), ','), columns) << "every line complete: " << line;
+    last = line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 100) << "0.6 s at 286 Hz minus at most ~100 ms unflushed";
+  std::remove(csv.c_str());
+  std::remove((csv + ".json").c_str());
+}
+
+TEST(CliRun, RunsAgainstMelfaSimEndToEnd) {
+  // Start melfa-sim on a free port, read the port, run a preset over UDP, stop it.
+  const std::string portFile = testing::TempDir() + "wb_msim_" + std::to_string(getpid()) + ".txt";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    if (!freopen(portFile.c_str(), "w", stdout)) _exit(126);
+    execl(WB_MELFA_SIM, WB_MELFA_SIM, "--port", "0", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int port = 0;
+  for (int k = 0; k < 200 && port == 0; ++k) {
+    std::ifstream f(portFile);
+    std::string l;
+    if (std::getline(f, l) && l.find("127.0.0.1:") != std::string::npos) port = std::atoi(l.c_str() + l.find("127.0.0.1:") + 10);
+    else usleep(10000);
+  }
+  ASSERT_GT(port, 0);
+  const CliRun r = cli("run --link melfa://127.0.0.1:" + std::to_string(port) + " --preset rv2f-line --json");
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::remove(portFile.c_str());
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  const json j = parse(r);
+  EXPECT_EQ(j["link"], "melfa://127.0.0.1:" + std::to_string(port));
+  EXPECT_TRUE(j["completed"].get<bool>());
+  EXPECT_EQ(j["rejected_by_controller"], 0);
+  EXPECT_GT(j["wake_latency_s"]["count"].get<int>(), 100);
+}
+
+TEST(CliJitter, ReportsBareLoopAndEnginePercentiles) {
+  const CliRun r = cli("jitter --seconds 0.3 --period-ms 2 --load 1 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  for (const char* k : {"bare_loop_wake_latency_s", "engine_wake_latency_s", "engine_compute_s"}) {
+    const json& p = j[k];
+    EXPECT_GT(p["count"].get<int>(), 100) << k;
+    EXPECT_LE(p["min"].get<double>(), p["p50"].get<double>()) << k;
+    EXPECT_LE(p["p50"].get<double>(), p["p99"].get<double>()) << k;
+    EXPECT_LE(p["p99"].get<double>(), p["p99_9"].get<double>()) << k;
+    EXPECT_LE(p["p99_9"].get<double>(), p["max"].get<double>()) << k;
+  }
+  EXPECT_EQ(j["load_threads"], 1);
+  EXPECT_TRUE(j["ratio_engine_to_bare"].contains("p99"));
+  EXPECT_EQ(cli("jitter --seconds -1").code, 2);
 }

@@ -5,6 +5,7 @@
 
 #include "CliSupport.hpp"
 #include "DynamicsCommands.hpp"
+#include "EngineCommands.hpp"
 #include "KinematicsCommands.hpp"
 #include "TrajectoryCommands.hpp"
 
@@ -18,7 +19,7 @@ int main(int argc, char** argv) {
     return 2;
   };
 
-  CLI::App app{"Tracking Workbench command line: robot models, kinematics, dynamics and trajectories, headless.\n"
+  CLI::App app{"Tracking Workbench command line: robot models, kinematics, dynamics, trajectories and the real-time engine, headless.\n"
                "Angles in rad, lengths in m. Errors go to stderr with exit code 2.",
                "workbench-cli"};
   app.set_version_flag("--version", "workbench-cli 0.1.0");
@@ -29,10 +30,11 @@ int main(int argc, char** argv) {
   wb::cli::addKinematicsCommands(app, out, action);
   wb::cli::addDynamicsCommands(app, out, action);
   wb::cli::addTrajectoryCommands(app, out, action);
+  wb::cli::addEngineCommands(app, out, action);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const auto* sub : app.get_subcommands({})) known |= sub->get_name() == argv[1];
-    if (!known) return fail(std::string("unknown command '") + argv[1] + "' (robots, fk, jacobian, ik, dynamics, fd, integrators, trajectory; see --help)");
+    if (!known) return fail(std::string("unknown command '") + argv[1] + "' (robots, fk, jacobian, ik, dynamics, fd, integrators, trajectory, run, jitter; see --help)");
   }
   try {
     app.parse(argc, argv);
@@ -50,6 +52,9 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const wb::cli::UsageError& e) {
     return fail(e.what());
+  } catch (const wb::cli::RunStopped& e) {
+    std::cerr << "workbench-cli: " << e.what() << "\n";
+    return wb::cli::kExitStopped;
   } catch (const std::exception& e) {
     return fail(std::string("internal error: ") + e.what());
   }
