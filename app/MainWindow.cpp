@@ -1,6 +1,8 @@
 #include "MainWindow.hpp"
 
 #include <QAction>
+#include <QDateTime>
+#include <QShortcut>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
@@ -16,6 +18,12 @@
 #include <QToolBar>
 
 #include "qt/ArmStateSource.hpp"
+#include "qt/EngineController.hpp"
+#include "JitterPanel.hpp"
+#include "JogPanel.hpp"
+#include "engine/FollowTrajectory.hpp"
+#include "engine/MoveTo.hpp"
+#include "engine/Sequence.hpp"
 #include "ArmView.hpp"
 #include "JointPanel.hpp"
 #include "PoseText.hpp"
@@ -53,15 +61,61 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto* jointDock = dock(jointPanel_, tr("Joints"), "dock_joints", Qt::LeftDockWidgetArea, true);
   auto* trajDock = dock(trajectoryPanel_, tr("Trajectory"), "dock_trajectory", Qt::LeftDockWidgetArea, true);
   auto* errDock = dock(splineErrorPanel_, tr("Spline errors"), "dock_spline_errors", Qt::BottomDockWidgetArea, false);
+  jogPanel_ = new widgets::JogPanel;
+  jitterPanel_ = new widgets::JitterPanel;
+  auto* jogDock = dock(jogPanel_, tr("Jog"), "dock_jog", Qt::LeftDockWidgetArea, true);
+  auto* jitterDock = dock(jitterPanel_, tr("Jitter"), "dock_jitter", Qt::BottomDockWidgetArea, false);
   tabifyDockWidget(jointDock, trajDock);
+  tabifyDockWidget(trajDock, jogDock);
+  tabifyDockWidget(errDock, jitterDock);
   jointDock->raise();
+  errDock->raise();
+
+  engine_ = new coreqt::EngineController(this);
+  connect(engine_, &coreqt::EngineController::samplesArrived, jitterPanel_, &widgets::JitterPanel::addSamples);
+  connect(engine_, &coreqt::EngineController::statusChanged, jogPanel_, &widgets::JogPanel::setStatus);
+  connect(jogPanel_, &widgets::JogPanel::connectRequested, this,
+          [this](const QString& spec, double period) { connectEngine(spec, period); });
+  connect(jogPanel_, &widgets::JogPanel::disconnectRequested, this, &MainWindow::disconnectEngine);
+  connect(jogPanel_, &widgets::JogPanel::jogJoint, this,
+          [this](int axis, double v) { engine_->post(engine::EngineCommand::jogJoint(axis, v)); });
+  connect(jogPanel_, &widgets::JogPanel::jogCartesian, this, [this](const QVector<double>& tw, bool tool) {
+    std::array<double, 6> twist{};
+    for (int i = 0; i < 6 && i < tw.size(); ++i) twist[static_cast<std::size_t>(i)] = tw[i];
+    engine_->post(engine::EngineCommand::jogCartesian(twist, tool));
+  });
+  connect(jogPanel_, &widgets::JogPanel::jogStopped, this,
+          [this] { engine_->post(engine::EngineCommand::simple(engine::EngineCommand::Type::JogStop)); });
+  connect(jogPanel_, &widgets::JogPanel::moveRequested, this, &MainWindow::moveTo);
+  connect(jogPanel_, &widgets::JogPanel::homeRequested, this, [this] {
+    if (!robot_) return;
+    const Eigen::VectorXd r = robot_->readyPose();
+    moveTo(QVector<double>(r.data(), r.data() + r.size()));
+  });
+  connect(jogPanel_, &widgets::JogPanel::eStop, this,
+          [this] { engine_->post(engine::EngineCommand::simple(engine::EngineCommand::Type::EStop)); });
+  connect(jogPanel_, &widgets::JogPanel::resetStop, this,
+          [this] { engine_->post(engine::EngineCommand::simple(engine::EngineCommand::Type::ResetStop)); });
+  connect(jogPanel_, &widgets::JogPanel::runTrajectoryRequested, this, &MainWindow::runTrajectory);
+  connect(jogPanel_, &widgets::JogPanel::recordToggled, this, &MainWindow::toggleRecording);
+  // Esc is the E-stop wherever the focus is.
+  auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
+  esc->setContext(Qt::ApplicationShortcut);
+  connect(esc, &QShortcut::activated, jogPanel_, &widgets::JogPanel::eStop);
 
   connect(trajectoryPanel_, &widgets::TrajectoryPanel::studyChanged, this,
           [this](std::shared_ptr<const trajectory::StudyResult> s) {
             splineErrorPanel_->setStudy(s);
             armView_->setTrajectoryOverlay(s);
+            jogPanel_->setTrajectoryAvailable(s != nullptr);
           });
   connect(trajectoryPanel_, &widgets::TrajectoryPanel::animatedJoints, this, [this](const QVector<double>& q) {
+    if (engine_->connected()) {
+      // A preview: the 3D view shows it for a moment, then the live arm again.
+      previewUntilMs_ = QDateTime::currentMSecsSinceEpoch() + 500;
+      showArmState(q);
+      return;
+    }
     jointPanel_->setJointValues(q);
     publishJoints(q);
   });
@@ -76,6 +130,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   viewMenu->addAction(jointDock->toggleViewAction());
   viewMenu->addAction(trajDock->toggleViewAction());
   viewMenu->addAction(errDock->toggleViewAction());
+  viewMenu->addAction(jogDock->toggleViewAction());
+  viewMenu->addAction(jitterDock->toggleViewAction());
   viewMenu->addAction(tr("&Reset 3D view"), armView_, &widgets::ArmView::resetView);
 
   auto* tools = addToolBar(tr("Robot"));
@@ -90,6 +146,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(robotSelector_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
     if (!loadRobot(robotSelector_->itemData(index).toString())) refreshRobotSelector();
   });
+  tools->addSeparator();
+  QAction* estop = tools->addAction(tr("E-STOP"));
+  estop->setObjectName(QStringLiteral("action_estop"));
+  estop->setToolTip(tr("Stop commanding motion now (Esc)"));
+  connect(estop, &QAction::triggered, jogPanel_, &widgets::JogPanel::eStop);
+  if (auto* b = tools->widgetForAction(estop))
+    b->setStyleSheet(QStringLiteral("background: #c62828; color: white; font-weight: bold; padding: 3px 10px"));
 
   poseLabel_ = new QLabel;
   poseLabel_->setObjectName(QStringLiteral("poseLabel"));
@@ -97,7 +160,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   armSource_ = new coreqt::ArmStateSource(armState_, 60.0, this);
   connect(armSource_, &coreqt::ArmStateSource::armStateChanged, this, &MainWindow::showArmState);
-  connect(jointPanel_, &widgets::JointPanel::jointsChanged, this, &MainWindow::publishJoints);
+  connect(jointPanel_, &widgets::JointPanel::jointsChanged, this, [this](const QVector<double>& q) {
+    if (engine_->connected()) moveTo(q);  // the real (or simulated) arm moves there
+    else publishJoints(q);
+  });
 
   QSettings settings;
   restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
@@ -106,7 +172,89 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   firstLayout_ = !settings.contains(QStringLiteral("window/state"));
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() { disconnectEngine(); }
+
+bool MainWindow::connectEngine(const QString& spec, double period) {
+  disconnectEngine();
+  QString error;
+  Eigen::VectorXd start;
+  if (robot_ && simStart_.size() == robot_->dof()) start = Eigen::Map<const Eigen::VectorXd>(simStart_.constData(), simStart_.size());
+  if (!robot_ || !engine_->connectLink(spec, robot_, period, error, start)) {
+    jogPanel_->setError(error);
+    statusBar()->showMessage(tr("Not connected: %1").arg(error), 10000);
+    return false;
+  }
+  liveSource_ = new coreqt::ArmStateSource(*engine_->armState(), 60.0, this);
+  connect(liveSource_, &coreqt::ArmStateSource::armStateChanged, this, &MainWindow::showLiveState);
+  jogPanel_->setConnected(true, engine_->linkName());
+  jitterPanel_->clear();
+  liveSource_->poll();
+  statusBar()->showMessage(tr("Engine running on %1").arg(engine_->linkName()), 5000);
+  return true;
+}
+
+void MainWindow::disconnectEngine() {
+  if (!engine_ || !engine_->connected()) return;
+  delete liveSource_;
+  liveSource_ = nullptr;
+  engine_->disconnectLink();
+  jogPanel_->setConnected(false, QString());
+  publishJoints(jointPanel_->jointValues());
+}
+
+void MainWindow::showLiveState(const QVector<double>& q) {
+  jogPanel_->setJointValues(q);
+  if (!jointPanel_->isSliderDown()) jointPanel_->setJointValues(q);
+  if (QDateTime::currentMSecsSinceEpoch() < previewUntilMs_) return;
+  showArmState(q);
+}
+
+void MainWindow::moveTo(const QVector<double>& target) {
+  if (!robot_ || !engine_->connected()) return;
+  try {
+    const Eigen::VectorXd t = Eigen::Map<const Eigen::VectorXd>(target.constData(), target.size());
+    engine_->post(engine::EngineCommand::run(std::make_shared<engine::MoveTo>(*robot_, t, jogPanel_->speedFraction())));
+  } catch (const std::exception& e) {
+    jogPanel_->setError(QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::runTrajectory() {
+  const auto traj = trajectoryPanel_->currentTrajectory();
+  if (!traj || !robot_ || !engine_->connected()) return;
+  if (traj->dof() != robot_->dof()) return;
+  Eigen::VectorXd first(traj->dof()), qd(traj->dof()), qdd(traj->dof());
+  traj->evaluate(traj->startTime(), first, qd, qdd);
+  try {
+    auto lead = std::make_shared<engine::MoveTo>(*robot_, first, 0.3);
+    auto follow = std::make_shared<engine::FollowTrajectory>(traj);
+    engine_->post(engine::EngineCommand::run(std::make_shared<engine::Sequence>(lead, follow)));
+    statusBar()->showMessage(tr("Running the %1 trajectory (%2 s) after a move to its start")
+                                 .arg(trajectoryPanel_->currentMethodName())
+                                 .arg(traj->endTime() - traj->startTime(), 0, 'f', 2),
+                             5000);
+  } catch (const std::exception& e) {
+    jogPanel_->setError(QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::toggleRecording(bool on) {
+  if (!on) {
+    engine_->stopRecording();
+    statusBar()->showMessage(tr("Recording stopped"), 5000);
+    return;
+  }
+  const QString path = QFileDialog::getSaveFileName(
+      this, tr("Record to"), QStringLiteral("run-%1.csv").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))),
+      tr("CSV (*.csv)"));
+  QString error;
+  if (path.isEmpty() || !engine_->startRecording(path, error)) {
+    if (!path.isEmpty()) jogPanel_->setError(error);
+    jogPanel_->setRecording(false);
+    return;
+  }
+  statusBar()->showMessage(tr("Recording to %1 (and %1.json)").arg(path), 5000);
+}
 
 bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
   try {
@@ -114,7 +262,11 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
     if (m->dof() > engine::ArmState::kMaxJoints)
       throw model::ModelError(m->filePath, "/joints",
                               "the workbench drives at most " + std::to_string(engine::ArmState::kMaxJoints) + " joints");
+    const bool wasSim = engine_->connected() && engine_->linkName() == QLatin1String("sim");
+    if (engine_->connected()) disconnectEngine();  // the engine runs one robot model
     robot_ = std::move(m);
+    reconnectSim_ = wasSim;
+    simStart_.clear();
   } catch (const std::exception& e) {
     if (!quiet)
       QMessageBox::critical(this, tr("Cannot load robot"),
@@ -126,6 +278,7 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
   }
   armView_->setRobot(*robot_);
   jointPanel_->setRobot(*robot_);
+  jogPanel_->setRobot(*robot_);
   trajectoryPanel_->setRobot(*robot_);
   setWindowTitle(tr("Tracking Workbench - %1").arg(QString::fromStdString(robot_->displayName)));
   const bool isFile = nameOrPath.contains(QLatin1Char('/')) || nameOrPath.endsWith(QLatin1String(".json"));
@@ -133,6 +286,8 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
   refreshRobotSelector();
   publishJoints(jointPanel_->jointValues());
   armSource_->poll();  // show the new robot at once, not at the next tick
+  if (reconnectSim_) connectEngine(QStringLiteral("sim"));
+  reconnectSim_ = false;
   statusBar()->showMessage(tr("Loaded %1 (%2 joints) from %3")
                                .arg(QString::fromStdString(robot_->displayName))
                                .arg(robot_->dof())
@@ -194,8 +349,9 @@ void MainWindow::showEvent(QShowEvent* e) {
   // First start: give the 3D view most of the height and the panels room for their fields.
   QTimer::singleShot(50, this, [this] {
     auto* err = findChild<QDockWidget*>(QStringLiteral("dock_spline_errors"));
+    auto* jitter = findChild<QDockWidget*>(QStringLiteral("dock_jitter"));
     auto* joints = findChild<QDockWidget*>(QStringLiteral("dock_joints"));
-    if (err) resizeDocks({err}, {height() * 2 / 5}, Qt::Vertical);
+    if (err && jitter) resizeDocks({err, jitter}, {height() * 2 / 5, height() * 2 / 5}, Qt::Vertical);
     if (joints) resizeDocks({joints}, {470}, Qt::Horizontal);
   });
 }

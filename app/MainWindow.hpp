@@ -11,9 +11,12 @@ class QLabel;
 
 namespace wb::coreqt {
 class ArmStateSource;
+class EngineController;
 }
 namespace wb::widgets {
 class ArmView;
+class JitterPanel;
+class JogPanel;
 class JointPanel;
 class SplineErrorPanel;
 class TrajectoryPanel;
@@ -39,8 +42,17 @@ class MainWindow : public QMainWindow {
   widgets::JointPanel* jointPanel() const { return jointPanel_; }
   widgets::TrajectoryPanel* trajectoryPanel() const { return trajectoryPanel_; }
   widgets::SplineErrorPanel* splineErrorPanel() const { return splineErrorPanel_; }
+  widgets::JogPanel* jogPanel() const { return jogPanel_; }
+  widgets::JitterPanel* jitterPanel() const { return jitterPanel_; }
+  coreqt::EngineController* engine() const { return engine_; }
+  /// Start the engine on "sim" or "melfa://HOST[:PORT]" with the current robot. On failure
+  /// the message goes to the jog panel and the status bar, and false.
+  bool connectEngine(const QString& spec, double period = 3.5e-3);
+  void disconnectEngine();
+  /// Where the simulated arm starts at the next connect (empty: the robot's ready pose).
+  void setSimulatedStart(const QVector<double>& q) { simStart_ = q; }
   QString poseText() const;
-  /// Bring the "joints" or "trajectory" dock to the front of its tab group.
+  /// Bring a dock ("joints", "trajectory", "jog", "spline_errors", "jitter") to the front of its tab group.
   void raisePanel(const QString& name);
   /// Publish joint values to the arm-state buffer (what the engine will do).
   void publishJoints(const QVector<double>& q);
@@ -54,12 +66,23 @@ class MainWindow : public QMainWindow {
 
  private:
   void showArmState(const QVector<double>& q);
+  void showLiveState(const QVector<double>& q);
+  void runTrajectory();
+  void toggleRecording(bool on);
+  void moveTo(const QVector<double>& target);
   void refreshRobotSelector();
 
-  std::unique_ptr<model::RobotModel> robot_;
+  std::shared_ptr<const model::RobotModel> robot_;
   engine::LatestValue<engine::ArmState> armState_;
   std::uint64_t sequence_ = 0;
   coreqt::ArmStateSource* armSource_ = nullptr;
+  coreqt::ArmStateSource* liveSource_ = nullptr;  // the engine's arm state while connected
+  coreqt::EngineController* engine_ = nullptr;
+  widgets::JogPanel* jogPanel_ = nullptr;
+  widgets::JitterPanel* jitterPanel_ = nullptr;
+  qint64 previewUntilMs_ = 0;
+  bool reconnectSim_ = false;
+  QVector<double> simStart_;  // the trajectory preview owns the 3D view until then
   widgets::ArmView* armView_ = nullptr;
   widgets::JointPanel* jointPanel_ = nullptr;
   widgets::TrajectoryPanel* trajectoryPanel_ = nullptr;

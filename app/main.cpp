@@ -35,9 +35,18 @@ int main(int argc, char** argv) {
                                QStringLiteral("Initial joint values q1,...,qn [rad, m] (with --screenshot: the pose shown)."),
                                QStringLiteral("q"));
   QCommandLineOption resetOpt(QStringLiteral("reset-layout"), QStringLiteral("Forget the saved window layout."));
-  QCommandLineOption panelOpt(QStringLiteral("panel"), QStringLiteral("Bring a docked panel to the front: joints or trajectory."),
-                              QStringLiteral("name"));
-  cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt});
+  QCommandLineOption panelOpt(QStringLiteral("panel"),
+                              QStringLiteral("Bring docked panels to the front: joints, trajectory, jog, spline_errors, jitter "
+                                             "(comma-separated)."),
+                              QStringLiteral("names"));
+  QCommandLineOption linkOpt(QStringLiteral("link"),
+                             QStringLiteral("Start the engine on: sim (default, the built-in simulated arm), "
+                                            "melfa://HOST[:PORT] (a MELFA controller or melfa-sim), or none."),
+                             QStringLiteral("link"), QStringLiteral("sim"));
+  QCommandLineOption periodOpt(QStringLiteral("period-ms"),
+                               QStringLiteral("Engine cycle period in ms: 3.5 (CR800-R/D, default) or 7.11 (CR750, CR800-Q)."),
+                               QStringLiteral("ms"), QStringLiteral("3.5"));
+  cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt});
   cli.process(app);
 
   if (cli.isSet(resetOpt)) QSettings().remove(QStringLiteral("window"));
@@ -68,14 +77,29 @@ int main(int argc, char** argv) {
     }
     window.jointPanel()->setJointValues(q);
     window.publishJoints(window.jointPanel()->jointValues());  // the panel clamps to the limits
+    window.setSimulatedStart(window.jointPanel()->jointValues());
   }
   if (cli.isSet(panelOpt)) {
-    const QString name = cli.value(panelOpt);
-    if (name != QLatin1String("joints") && name != QLatin1String("trajectory")) {
-      std::fprintf(stderr, "workbench: --panel: '%s' is not joints or trajectory\n", qPrintable(name));
-      return 2;
+    const QStringList known{QStringLiteral("joints"), QStringLiteral("trajectory"), QStringLiteral("jog"),
+                            QStringLiteral("spline_errors"), QStringLiteral("jitter")};
+    for (const QString& name : cli.value(panelOpt).split(QLatin1Char(','))) {
+      if (!known.contains(name)) {
+        std::fprintf(stderr, "workbench: --panel: '%s' is not one of %s\n", qPrintable(name), qPrintable(known.join(QStringLiteral(", "))));
+        return 2;
+      }
+      window.raisePanel(name);
     }
-    window.raisePanel(name);
+  }
+  bool periodOk = false;
+  const double periodMs = cli.value(periodOpt).toDouble(&periodOk);
+  if (!periodOk || !(periodMs >= 0.2 && periodMs <= 100)) {
+    std::fprintf(stderr, "workbench: --period-ms: '%s' is not a period between 0.2 and 100 ms\n", qPrintable(cli.value(periodOpt)));
+    return 2;
+  }
+  const QString link = cli.value(linkOpt);
+  if (link != QLatin1String("none") && !window.connectEngine(link, periodMs * 1e-3)) {
+    std::fprintf(stderr, "workbench: --link %s: not connected (see the Jog panel)\n", qPrintable(link));
+    if (cli.isSet(shotOpt) && link != QLatin1String("sim")) return 2;
   }
   window.show();
 

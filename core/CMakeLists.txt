@@ -33,6 +33,7 @@ add_library(wb_core STATIC
   engine/FollowTrajectory.cpp
   engine/JogController.cpp
   engine/Engine.cpp
+  engine/MoveTo.cpp
   link/ControllerEmulator.cpp
   link/SimulatedLink.cpp
   link/MelfaPacket.cpp

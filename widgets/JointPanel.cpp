@@ -22,6 +22,12 @@ JointPanel::JointPanel(QWidget* parent) : QWidget(parent) {
   connect(home_, &QPushButton::clicked, this, &JointPanel::home);
 }
 
+bool JointPanel::isSliderDown() const {
+  for (const auto& r : rows_)
+    if (r.slider->isSliderDown()) return true;
+  return false;
+}
+
 void JointPanel::setRobot(const model::RobotModel& m) {
   while (QLayoutItem* item = grid_->takeAt(0)) {
     delete item->widget();

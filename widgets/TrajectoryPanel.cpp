@@ -236,17 +236,24 @@ void TrajectoryPanel::setPlaying(bool on) {
   else timer_.stop();
 }
 
-void TrajectoryPanel::showFrame(double t) {
-  if (!study_) return;
+std::shared_ptr<const trajectory::JointTrajectory> TrajectoryPanel::currentTrajectory() const {
+  if (!study_) return nullptr;
   trajectory::Method want;
-  trajectory::parseMethod(animMethod_->currentText().toStdString(), want);
-  for (const auto& e : study_->entries) {
-    if (e.method != want) continue;
-    const int n = e.trajectory->dof();
-    Eigen::VectorXd q(n), qd(n), qdd(n);
-    e.trajectory->evaluate(t, q, qd, qdd);
-    emit animatedJoints(QVector<double>(q.data(), q.data() + n));
-  }
+  if (!trajectory::parseMethod(animMethod_->currentText().toStdString(), want)) return nullptr;
+  for (const auto& e : study_->entries)
+    if (e.method == want) return e.trajectory;
+  return nullptr;
+}
+
+QString TrajectoryPanel::currentMethodName() const { return animMethod_->currentText(); }
+
+void TrajectoryPanel::showFrame(double t) {
+  const auto traj = currentTrajectory();
+  if (!traj) return;
+  const int n = traj->dof();
+  Eigen::VectorXd q(n), qd(n), qdd(n);
+  traj->evaluate(t, q, qd, qdd);
+  emit animatedJoints(QVector<double>(q.data(), q.data() + n));
 }
 
 }  // namespace wb::widgets

@@ -29,6 +29,9 @@ class TrajectoryPanel : public QWidget {
   void setRobot(const model::RobotModel& m);
   std::shared_ptr<const trajectory::StudyResult> study() const { return study_; }
   QString message() const;
+  /// The approximation the panel animates (the one the jog panel's Run follows), or null.
+  std::shared_ptr<const trajectory::JointTrajectory> currentTrajectory() const;
+  QString currentMethodName() const;
 
   QComboBox* pathType() const { return type_; }
   QComboBox* presetBox() const { return preset_; }

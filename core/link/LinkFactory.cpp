@@ -11,7 +11,7 @@ std::unique_ptr<RobotLink> makeLink(const std::string& spec, const model::RobotM
     error = "the period must be > 0";
     return nullptr;
   }
-  if (spec == "sim" || spec == "simulated") return std::make_unique<SimulatedLink>(m, o.period);
+  if (spec == "sim" || spec == "simulated") return std::make_unique<SimulatedLink>(m, o.period, o.simStart);
   const std::string prefix = "melfa://";
   if (spec.rfind(prefix, 0) == 0) {
     MelfaLinkConfig c;

@@ -13,6 +13,7 @@ struct LinkOptions {
   double period = 3.5e-3;  ///< s
   int lostAfter = 100;     ///< consecutive missing replies (MELFA)
   double openTimeout = 1.0;///< s (MELFA)
+  Eigen::VectorXd simStart;///< the simulated arm's start pose (empty: the robot's ready pose)
 };
 
 /// Null with `error` set ("unknown link 'x' (sim or melfa://HOST:PORT)", a bad address...).

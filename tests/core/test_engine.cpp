@@ -6,6 +6,8 @@
 
 #include "EngineTestSupport.hpp"
 #include "engine/FollowTrajectory.hpp"
+#include "engine/MoveTo.hpp"
+#include "engine/Sequence.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 #include "trajectory/JointMove.hpp"
 
@@ -230,4 +232,29 @@ TEST(Engine, RealTimeThreadRunsAtThePeriod) {
   // Structure only (no wall-clock assertion): every cycle recorded its period and timings.
   EXPECT_EQ(s.wakeLatency.count, s.cycles);
   EXPECT_GT(s.period.mean, 0);
+}
+
+TEST(Engine, MoveToAndSequenceStartFromTheCommandAndEndAtTheTarget) {
+  auto e = test::virtualEngine();
+  const auto& m = *test::rv2f();
+  Eigen::VectorXd a = test::rv2fStart(), b = a;
+  a[0] += 0.6;
+  b[0] -= 0.4;
+  b[3] += 1.0;
+  auto toA = std::make_shared<engine::MoveTo>(m, a, 0.5);
+  auto seq = std::make_shared<engine::Sequence>(toA, moveTo(a, b));
+  ASSERT_TRUE(e->post(EngineCommand::run(seq)));
+  e->runCycles(5000, true);
+  e->runCycles(200);
+  const auto s = test::drain(*e);
+  EXPECT_EQ(e->summary().stop, engine::StopReason::None);
+  EXPECT_EQ(e->summary().tasksFinished, 1u) << "the sequence finishes once, after its second part";
+  EXPECT_LT((joints(s.back().q, 6) - b).cwiseAbs().maxCoeff(), 1e-3);
+  bool passedA = false;
+  for (const auto& x : s) passedA |= (joints(x.qRef, 6) - a).cwiseAbs().maxCoeff() < 1e-9;
+  EXPECT_TRUE(passedA);
+  EXPECT_THROW(engine::MoveTo(m, Eigen::VectorXd::Zero(3)), std::invalid_argument);
+  Eigen::VectorXd out = a;
+  out[2] = 3.5;
+  EXPECT_THROW(engine::MoveTo(m, out), std::invalid_argument);
 }

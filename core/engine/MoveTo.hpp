@@ -1,0 +1,25 @@
+#pragma once
+// A rest-to-rest quintic move from wherever the command is when it starts to a fixed joint
+// target, timed from the joint limits (speedScale of velocity and acceleration). Built on
+// the GUI side with its target; start() and step() only do arithmetic on preallocated
+// vectors, so jog steps, Home and slider moves need no trajectory object.
+#include "engine/Controller.hpp"
+#include "model/RobotModel.hpp"
+
+namespace wb::engine {
+
+class MoveTo final : public Controller {
+ public:
+  /// Throws std::invalid_argument when the target has the wrong size or lies outside the limits.
+  MoveTo(const model::RobotModel& m, const Eigen::VectorXd& target, double speedScale = 0.3);
+  const char* name() const noexcept override { return "move"; }
+  void start(const ControlInput& in) noexcept override;
+  ControlStatus step(const ControlInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept override;
+  double duration() const { return T_; }
+
+ private:
+  Eigen::VectorXd target_, from_, vmax_, amax_;
+  double scale_, t0_ = 0, T_ = 0;
+};
+
+}  // namespace wb::engine

@@ -1,0 +1,106 @@
+#include "qt/EngineController.hpp"
+
+#include "link/LinkFactory.hpp"
+
+namespace wb::coreqt {
+
+EngineController::EngineController(QObject* parent) : QObject(parent) {
+  timer_.setInterval(20);
+  connect(&timer_, &QTimer::timeout, this, &EngineController::poll);
+  batch_.reserve(1024);
+}
+
+EngineController::~EngineController() { disconnectLink(); }
+
+bool EngineController::connectLink(const QString& spec, std::shared_ptr<const model::RobotModel> model, double period,
+                                   QString& error, const Eigen::VectorXd& simStart) {
+  disconnectLink();
+  if (!model) {
+    error = tr("no robot loaded");
+    return false;
+  }
+  link::LinkOptions o;
+  o.period = period;
+  o.simStart = simStart;
+  std::string err;
+  auto lnk = link::makeLink(spec.toStdString(), *model, o, err);
+  if (!lnk) {
+    error = QString::fromStdString(err);
+    return false;
+  }
+  const QString name = QString::fromStdString(lnk->describe());
+  std::unique_ptr<engine::Engine> e;
+  try {
+    e = std::make_unique<engine::Engine>(model, std::move(lnk));
+  } catch (const std::exception& ex) {
+    error = QString::fromStdString(ex.what());
+    return false;
+  }
+  if (!e->open(err)) {
+    error = QString::fromStdString(err);
+    return false;
+  }
+  model_ = std::move(model);
+  engine_ = std::move(e);
+  forward_ = std::make_unique<engine::SpscRing<engine::CycleSample>>(1 << 15);
+  drain_ = std::make_unique<record::SampleDrain>(engine_->samples(), forward_.get());
+  drain_->start();
+  engine_->start();
+  linkName_ = name;
+  status_ = {};
+  timer_.start();
+  emit connectionChanged(true);
+  return true;
+}
+
+void EngineController::disconnectLink() {
+  if (!engine_) return;
+  timer_.stop();
+  engine_->stop();
+  drain_->stop();
+  poll();
+  drain_.reset();
+  engine_.reset();
+  forward_.reset();
+  model_.reset();
+  linkName_.clear();
+  emit connectionChanged(false);
+}
+
+bool EngineController::post(engine::EngineCommand c) { return engine_ && engine_->post(std::move(c)); }
+
+bool EngineController::startRecording(const QString& path, QString& error) {
+  if (!drain_) {
+    error = tr("not connected");
+    return false;
+  }
+  record::RunInfo info{model_->name, linkName_.toStdString(), "interactive", engine_->period(), model_->dof()};
+  std::string err;
+  if (!drain_->startRecording(path.toStdString(), info, err)) {
+    error = QString::fromStdString(err);
+    return false;
+  }
+  return true;
+}
+
+void EngineController::stopRecording() {
+  if (drain_) drain_->stopRecording();
+}
+
+void EngineController::poll() {
+  if (!forward_) return;
+  batch_.clear();
+  engine::CycleSample s;
+  while (forward_->tryPop(s)) batch_.push_back(s);
+  if (!batch_.empty()) emit samplesArrived(batch_);
+  if (engine_) {
+    engine_->collectReleased();
+    engine::EngineStatus st;
+    if (engine_->status().read(st)) {
+      status_ = st;
+      emit statusChanged(status_);
+    }
+  }
+}
+
+}  // namespace wb::coreqt

@@ -1,0 +1,60 @@
+#pragma once
+// The GUI's handle on the engine: connects a link, starts the engine thread and the sample
+// drain, and on a GUI-thread timer (50 Hz) hands the new samples over as one batch and the
+// engine status when it changed. The engine thread never touches a QObject.
+#include <QObject>
+#include <QString>
+#include <QTimer>
+#include <memory>
+#include <vector>
+
+#include "engine/Engine.hpp"
+#include "model/RobotModel.hpp"
+#include "record/SampleDrain.hpp"
+
+namespace wb::coreqt {
+
+class EngineController : public QObject {
+  Q_OBJECT
+ public:
+  explicit EngineController(QObject* parent = nullptr);
+  ~EngineController() override;
+
+  /// Connect to "sim" or "melfa://HOST[:PORT]" with `model` (kept alive while connected).
+  /// False with `error` set; the previous connection is closed either way.
+  /// simStart: the simulated arm's start pose (empty: the robot's ready pose).
+  bool connectLink(const QString& spec, std::shared_ptr<const model::RobotModel> model, double period, QString& error,
+                   const Eigen::VectorXd& simStart = {});
+  void disconnectLink();
+  bool connected() const { return engine_ != nullptr; }
+  QString linkName() const { return linkName_; }
+  const model::RobotModel* model() const { return model_.get(); }
+
+  /// Queue a command; false (and a status message) when not connected or the queue is full.
+  bool post(engine::EngineCommand c);
+  engine::LatestValue<engine::ArmState>* armState() { return engine_ ? &engine_->armState() : nullptr; }
+  const engine::EngineStatus& lastStatus() const { return status_; }
+
+  bool startRecording(const QString& path, QString& error);
+  void stopRecording();
+  bool recording() const { return drain_ && drain_->recording(); }
+  /// Drain now (tests; the timer does this on its own).
+  void poll();
+
+ signals:
+  void connectionChanged(bool connected);
+  void samplesArrived(const std::vector<wb::engine::CycleSample>& batch);
+  void statusChanged(const wb::engine::EngineStatus& status);
+
+ private:
+  std::shared_ptr<const model::RobotModel> model_;
+  std::unique_ptr<engine::Engine> engine_;
+  std::unique_ptr<engine::SpscRing<engine::CycleSample>> forward_;
+  std::unique_ptr<record::SampleDrain> drain_;
+  std::vector<engine::CycleSample> batch_;
+  engine::EngineStatus status_;
+  QString linkName_;
+  QTimer timer_;
+};
+
+}  // namespace wb::coreqt
