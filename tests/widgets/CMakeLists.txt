@@ -14,6 +14,7 @@ endfunction()
 wb_widget_test(test_joint_panel offscreen)
 wb_widget_test(test_main_window xcb)
 wb_widget_test(test_trajectory_panels offscreen)
+wb_widget_test(test_jog_panel xcb)
 
 # The app's own command line, as README uses it for the screenshot.
 add_test(NAME workbench_screenshot

@@ -1,0 +1,128 @@
+// The jog and jitter panels driving the engine on the simulated RV-2F through the real
+// window: hold-to-move joint and Cartesian jog, the E-stop button and Esc key, reset,
+// live jitter numbers and their export.
+#include <QApplication>
+#include <QFileInfo>
+#include <QLabel>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "JitterPanel.hpp"
+#include "JointPanel.hpp"
+#include "JogPanel.hpp"
+#include "MainWindow.hpp"
+#include "WidgetTestMain.hpp"
+#include "kinematics/ForwardKinematics.hpp"
+#include "qt/EngineController.hpp"
+
+using wb::app::MainWindow;
+
+namespace {
+double joint(MainWindow& w, int i) { return w.jointPanel()->jointValues().at(i); }
+Eigen::Vector3d toolPosition(MainWindow& w) {
+  const QVector<double> q = w.jointPanel()->jointValues();
+  return wb::kinematics::toolPose(*w.robot(), Eigen::Map<const Eigen::VectorXd>(q.constData(), q.size())).p;
+}
+void hold(QPushButton* b, int ms) {
+  QTest::mousePress(b, Qt::LeftButton);
+  QTest::qWait(ms);
+  QTest::mouseRelease(b, Qt::LeftButton);
+}
+}  // namespace
+
+class TestJogPanel : public QObject {
+  Q_OBJECT
+ private slots:
+  void jogsEStopsAndShowsJitter() {
+    MainWindow w;
+    QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.connectEngine(QStringLiteral("sim")));
+    auto* jog = w.jogPanel();
+    QTRY_VERIFY(w.engine()->lastStatus().cycles > 20);
+    QCOMPARE(jog->connectButton()->text(), QStringLiteral("Disconnect"));
+    QVERIFY(jog->stateLabel()->text().contains(QStringLiteral("cycle")));
+
+    // Hold J1 + for 0.6 s at 10 % of 300 deg/s: about 18 deg.
+    const double j1 = joint(w, 0);
+    hold(jog->jogButton(0, true), 600);
+    QTest::qWait(300);
+    const double moved = joint(w, 0) - j1;
+    QVERIFY2(moved > 0.15 && moved < 0.5, qPrintable(QString::number(moved)));
+    QCOMPARE(jog->speedFraction(), 0.1);
+
+    // Cartesian +x in the base frame moves the tool along x.
+    const Eigen::Vector3d p0 = toolPosition(w);
+    hold(jog->cartesianButton(0, true), 500);
+    QTest::qWait(300);
+    const Eigen::Vector3d dp = toolPosition(w) - p0;
+    QVERIFY2(dp.x() > 0.005 && std::abs(dp.y()) < 0.003 && std::abs(dp.z()) < 0.003,
+             qPrintable(QStringLiteral("%1 %2 %3").arg(dp.x()).arg(dp.y()).arg(dp.z())));
+
+    // E-stop while jogging: motion stops, the reason is shown, jogging is refused.
+    QTest::mousePress(jog->jogButton(1, false), Qt::LeftButton);
+    QTest::qWait(200);
+    QTest::mouseClick(jog->eStopButton(), Qt::LeftButton);
+    QTRY_VERIFY(jog->stopText().contains(QStringLiteral("E-stop")));
+    QTest::qWait(150);
+    const double frozen = joint(w, 1);
+    QTest::qWait(400);
+    QVERIFY(std::abs(joint(w, 1) - frozen) < 1e-3);
+    QTest::mouseRelease(jog->jogButton(1, false), Qt::LeftButton);
+    QVERIFY(jog->resetButton()->isEnabled());
+    hold(jog->jogButton(0, true), 300);
+    QTest::qWait(200);
+    QVERIFY(std::abs(joint(w, 1) - frozen) < 1e-3);
+
+    // Reset, then the Esc key stops it again.
+    QTest::mouseClick(jog->resetButton(), Qt::LeftButton);
+    QTRY_VERIFY(jog->stopText().isEmpty());
+    w.activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(&w));
+    QTest::keyClick(QApplication::focusWidget() ? QApplication::focusWidget() : static_cast<QWidget*>(&w), Qt::Key_Escape);
+    QTRY_VERIFY(jog->stopText().contains(QStringLiteral("E-stop")));
+    QTest::mouseClick(jog->resetButton(), Qt::LeftButton);
+    QTRY_VERIFY(jog->stopText().isEmpty());
+
+    // Home moves to the ready pose.
+    QTest::mouseClick(jog->homeButton(), Qt::LeftButton);
+    const Eigen::VectorXd ready = w.robot()->readyPose();
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(joint(w, 0) - ready[0]) < 2e-3 && std::abs(joint(w, 1) - ready[1]) < 2e-3, 8000);
+
+    // The jitter panel shows live numbers and exports them.
+    auto* jit = w.jitterPanel();
+    QTRY_VERIFY(jit->pointCount() > 200);
+    QVERIFY(jit->plottedPoints() > 0);
+    QVERIFY(jit->wakeStats().count() > 200);
+    QVERIFY(jit->table()->item(3, 0)->text() != QStringLiteral("-"));  // p99 of the wake latency
+    QTemporaryDir dir;
+    for (const char* ext : {"png", "svg", "pdf"}) {
+      const QString f = dir.filePath(QStringLiteral("jitter.") + QLatin1String(ext));
+      QVERIFY2(jit->exportPlot(f), ext);
+      QVERIFY(QFileInfo(f).size() > 1000);
+    }
+    QVERIFY(!jit->exportPlot(dir.filePath(QStringLiteral("jitter.bmp"))));
+    QVERIFY(jit->exportCsv(dir.filePath(QStringLiteral("jitter.csv"))));
+    QFile csv(dir.filePath(QStringLiteral("jitter.csv")));
+    QVERIFY(csv.open(QIODevice::ReadOnly));
+    QVERIFY(csv.readLine().startsWith("t_s,wake_latency_us"));
+
+    w.disconnectEngine();
+    QCOMPARE(jog->connectButton()->text(), QStringLiteral("Connect"));
+    QVERIFY(!jog->jogButton(0, true)->isEnabled());
+  }
+
+  void aBadControllerAddressIsAClearMessage() {
+    MainWindow w;
+    QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+    QVERIFY(!w.connectEngine(QStringLiteral("melfa://nowhere.invalid:10000")));
+    QVERIFY(!w.engine()->connected());
+    QVERIFY(w.jogPanel()->findChild<QLabel*>(QStringLiteral("lastError"))->text().contains(QStringLiteral("unknown host")));
+  }
+};
+
+WB_WIDGET_TEST_MAIN(TestJogPanel)
+#include "test_jog_panel.moc"
