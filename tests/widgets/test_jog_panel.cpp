@@ -2,7 +2,10 @@
 // window: hold-to-move joint and Cartesian jog, the E-stop button and Esc key, reset,
 // live jitter numbers and their export.
 #include <QApplication>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QFileInfo>
+#include <QProcess>
 #include <QLabel>
 #include <QPushButton>
 #include <QTableWidget>
@@ -10,6 +13,7 @@
 #include <QTest>
 
 #include "JitterPanel.hpp"
+#include "TrajectoryPanel.hpp"
 #include "JointPanel.hpp"
 #include "JogPanel.hpp"
 #include "MainWindow.hpp"
@@ -113,6 +117,57 @@ class TestJogPanel : public QObject {
     w.disconnectEngine();
     QCOMPARE(jog->connectButton()->text(), QStringLiteral("Connect"));
     QVERIFY(!jog->jogButton(0, true)->isEnabled());
+  }
+
+  void jogsAnArmBehindMelfaSim() {
+    QProcess sim;
+    sim.start(QStringLiteral(WB_MELFA_SIM), {QStringLiteral("--port"), QStringLiteral("0")});
+    QVERIFY(sim.waitForStarted(5000));
+    QVERIFY(sim.waitForReadyRead(5000));
+    const QString line = QString::fromLocal8Bit(sim.readLine());  // "melfa-sim: listening on 127.0.0.1:PORT (...)"
+    const int at = line.indexOf(QStringLiteral("127.0.0.1:"));
+    QVERIFY2(at >= 0, qPrintable(line));
+    const QString address = line.mid(at).section(QLatin1Char(' '), 0, 0);
+    MainWindow w;
+    QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.connectEngine(QStringLiteral("melfa://") + address));
+    QCOMPARE(w.engine()->linkName(), QStringLiteral("melfa://") + address);
+    QTRY_VERIFY(w.engine()->lastStatus().cycles > 20);
+    const double j1 = joint(w, 0);
+    hold(w.jogPanel()->jogButton(0, false), 500);
+    QTest::qWait(300);
+    QVERIFY2(j1 - joint(w, 0) > 0.1, qPrintable(QString::number(j1 - joint(w, 0))));
+    // Step mode: one click, one step of 5 degrees.
+    w.jogPanel()->findChild<QCheckBox*>(QStringLiteral("stepMode"))->setChecked(true);
+    w.jogPanel()->findChild<QDoubleSpinBox*>()->setValue(5.0);
+    const double j2 = joint(w, 1);
+    QTest::mouseClick(w.jogPanel()->jogButton(1, true), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(joint(w, 1) - (j2 + 5.0 * M_PI / 180)) < 2e-3, 5000);
+    QCOMPARE(w.engine()->lastStatus().stop, wb::engine::StopReason::None);
+    QCOMPARE(w.engine()->lastStatus().rejected, 0u);
+    w.disconnectEngine();
+    sim.terminate();
+    QVERIFY(sim.waitForFinished(5000));
+  }
+
+  void runsTheTrajectoryPanelsTrajectory() {
+    MainWindow w;
+    QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.connectEngine(QStringLiteral("sim")));
+    QTRY_VERIFY(w.trajectoryPanel()->currentTrajectory() != nullptr);
+    QTRY_VERIFY(w.jogPanel()->runButton()->isEnabled());
+    const auto traj = w.trajectoryPanel()->currentTrajectory();
+    QTest::mouseClick(w.jogPanel()->runButton(), Qt::LeftButton);
+    // The move to the start plus the trajectory; then the arm rests at its end.
+    QTRY_VERIFY_WITH_TIMEOUT(w.engine()->lastStatus().tasksFinished == 1, 15000);
+    Eigen::VectorXd end(6), qd(6), qdd(6);
+    traj->evaluate(traj->endTime(), end, qd, qdd);
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(joint(w, 0) - end[0]) < 2e-3 && std::abs(joint(w, 2) - end[2]) < 2e-3, 3000);
+    QCOMPARE(w.engine()->lastStatus().stop, wb::engine::StopReason::None);
   }
 
   void aBadControllerAddressIsAClearMessage() {
