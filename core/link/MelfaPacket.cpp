@@ -39,10 +39,9 @@ float bitsFloat(std::uint32_t u) { float f; std::memcpy(&f, &u, 4); return f; }
 struct Offsets {
   static constexpr std::size_t command = 0, sendType = 2, recvType = 4, reserve = 6, dat = 8, sendIoType = 48,
                                recvIoType = 50, bitTop = 52, bitMask = 54, ioData = 56, tCount = 58, cCount = 60,
-                               recvType1 = 64, reserve1 = 66, dat1 = 68, recvType2 = 108, reserve2 = 110, dat2 = 112,
-                               recvType3 = 152, reserve3 = 154, dat3 = 156;
+                               monitor = 64, monitorStride = 44;  // per slot: type, reserve, 40 bytes of data
 };
-static_assert(Offsets::dat3 + 40 == melfa::kPacketSize, "packet layout adds up to 196 bytes");
+static_assert(Offsets::monitor + 3 * Offsets::monitorStride == melfa::kPacketSize, "packet layout adds up to 196 bytes");
 
 bool validType(std::uint16_t t) { return t <= melfa::kFbCurrent; }
 bool validIo(std::uint16_t t) { return t <= melfa::kIoInput; }
@@ -87,15 +86,12 @@ void encode(const MelfaPacket& p, std::uint8_t* o) noexcept {
   put16(o + O::ioData, p.ioData);
   put16(o + O::tCount, p.tCount);
   put32(o + O::cCount, p.cCount);
-  put16(o + O::recvType1, p.recvType1);
-  put16(o + O::reserve1, p.reserve1);
-  std::memcpy(o + O::dat1, p.dat1.raw.data(), 40);
-  put16(o + O::recvType2, p.recvType2);
-  put16(o + O::reserve2, p.reserve2);
-  std::memcpy(o + O::dat2, p.dat2.raw.data(), 40);
-  put16(o + O::recvType3, p.recvType3);
-  put16(o + O::reserve3, p.reserve3);
-  std::memcpy(o + O::dat3, p.dat3.raw.data(), 40);
+  for (std::size_t k = 0; k < 3; ++k) {
+    std::uint8_t* slot = o + O::monitor + k * O::monitorStride;
+    put16(slot, p.monitor[k].type);
+    put16(slot + 2, p.monitor[k].reserve);
+    std::memcpy(slot + 4, p.monitor[k].dat.raw.data(), 40);
+  }
 }
 
 DecodeStatus decode(const std::uint8_t* d, std::size_t len, MelfaPacket& out) noexcept {
@@ -115,22 +111,18 @@ DecodeStatus decode(const std::uint8_t* d, std::size_t len, MelfaPacket& out) no
   p.ioData = get16(d + O::ioData);
   p.tCount = get16(d + O::tCount);
   p.cCount = get32(d + O::cCount);
-  p.recvType1 = get16(d + O::recvType1);
-  p.reserve1 = get16(d + O::reserve1);
-  std::memcpy(p.dat1.raw.data(), d + O::dat1, 40);
-  p.recvType2 = get16(d + O::recvType2);
-  p.reserve2 = get16(d + O::reserve2);
-  std::memcpy(p.dat2.raw.data(), d + O::dat2, 40);
-  p.recvType3 = get16(d + O::recvType3);
-  p.reserve3 = get16(d + O::reserve3);
-  std::memcpy(p.dat3.raw.data(), d + O::dat3, 40);
-  if (!validType(p.sendType) || !validType(p.recvType) || !validType(p.recvType1) || !validType(p.recvType2) ||
-      !validType(p.recvType3) || !validIo(p.sendIoType) || !validIo(p.recvIoType))
+  if (!validType(p.sendType) || !validType(p.recvType) || !validIo(p.sendIoType) || !validIo(p.recvIoType))
     return DecodeStatus::BadType;
   // The main block carries SendType's data; the monitor blocks carry RecvTypeN's.
-  if (!finiteBlock(p.sendType, d + O::dat) || !finiteBlock(p.recvType1, d + O::dat1) ||
-      !finiteBlock(p.recvType2, d + O::dat2) || !finiteBlock(p.recvType3, d + O::dat3))
-    return DecodeStatus::NonFinite;
+  if (!finiteBlock(p.sendType, d + O::dat)) return DecodeStatus::NonFinite;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::uint8_t* slot = d + O::monitor + k * O::monitorStride;
+    p.monitor[k].type = get16(slot);
+    p.monitor[k].reserve = get16(slot + 2);
+    std::memcpy(p.monitor[k].dat.raw.data(), slot + 4, 40);
+    if (!validType(p.monitor[k].type)) return DecodeStatus::BadType;
+    if (!finiteBlock(p.monitor[k].type, slot + 4)) return DecodeStatus::NonFinite;
+  }
   out = p;
   return DecodeStatus::Ok;
 }

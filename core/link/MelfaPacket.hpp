@@ -38,6 +38,13 @@ struct MelfaData {
   void setPulse(int i, std::int32_t v) noexcept;
 };
 
+/// One of the three extra monitor slots (RecvType1..3 with their data blocks).
+struct MelfaMonitorSlot {
+  std::uint16_t type = 0;     ///< RecvTypeN: the data type asked for (request) or carried (reply)
+  std::uint16_t reserve = 0;
+  MelfaData dat;
+};
+
 struct MelfaPacket {
   std::uint16_t command = melfa::kNull;
   std::uint16_t sendType = melfa::kNone;
@@ -51,12 +58,7 @@ struct MelfaPacket {
   std::uint16_t ioData = 0;
   std::uint16_t tCount = 0;
   std::uint32_t cCount = 0;
-  std::uint16_t recvType1 = 0, reserve1 = 0;
-  MelfaData dat1;
-  std::uint16_t recvType2 = 0, reserve2 = 0;
-  MelfaData dat2;
-  std::uint16_t recvType3 = 0, reserve3 = 0;
-  MelfaData dat3;
+  std::array<MelfaMonitorSlot, 3> monitor;  ///< at offsets 64, 108, 152
 };
 
 enum class DecodeStatus : std::uint8_t {

@@ -32,17 +32,17 @@ MelfaPacket samplePacket() {
   p.ioData = 0xA55A;
   p.tCount = 0xBEEF;
   p.cCount = 0x01020304u;
-  p.recvType1 = melfa::kCmdCurrent;
-  p.reserve1 = 7;
-  for (int i = 0; i < 8; ++i) p.dat1.setPulse(i, -1000 * (i + 1));
-  p.recvType2 = melfa::kPose;
-  p.reserve2 = 9;
-  for (int i = 0; i < 8; ++i) p.dat2.setPoseValue(i, 10.5f + static_cast<float>(i));
-  p.dat2.setSflg(0, 0xDEADBEEFu);
-  p.dat2.setSflg(1, 0x00000007u);
-  p.recvType3 = melfa::kFbCurrent;
-  p.reserve3 = 11;
-  for (int i = 0; i < 8; ++i) p.dat3.setPulse(i, 0x7FFFFFF0 + i);
+  p.monitor[0].type = melfa::kCmdCurrent;
+  p.monitor[0].reserve = 7;
+  for (int i = 0; i < 8; ++i) p.monitor[0].dat.setPulse(i, -1000 * (i + 1));
+  p.monitor[1].type = melfa::kPose;
+  p.monitor[1].reserve = 9;
+  for (int i = 0; i < 8; ++i) p.monitor[1].dat.setPoseValue(i, 10.5f + static_cast<float>(i));
+  p.monitor[1].dat.setSflg(0, 0xDEADBEEFu);
+  p.monitor[1].dat.setSflg(1, 0x00000007u);
+  p.monitor[2].type = melfa::kFbCurrent;
+  p.monitor[2].reserve = 11;
+  for (int i = 0; i < 8; ++i) p.monitor[2].dat.setPulse(i, 0x7FFFFFF0 + i);
   return p;
 }
 
@@ -79,13 +79,13 @@ TEST(MelfaPacket, DecodesEveryField) {
   for (int i = 0; i < 8; ++i) EXPECT_EQ(p.dat.joint(i), 0.125f * static_cast<float>(i + 1));
   EXPECT_EQ(p.sendIoType, 1); EXPECT_EQ(p.recvIoType, 2); EXPECT_EQ(p.bitTop, 0x1234); EXPECT_EQ(p.bitMask, 0xFF00);
   EXPECT_EQ(p.ioData, 0xA55A); EXPECT_EQ(p.tCount, 0xBEEF); EXPECT_EQ(p.cCount, 0x01020304u);
-  EXPECT_EQ(p.recvType1, 10); EXPECT_EQ(p.reserve1, 7);
-  for (int i = 0; i < 8; ++i) EXPECT_EQ(p.dat1.pulse(i), -1000 * (i + 1));
-  EXPECT_EQ(p.recvType2, 1); EXPECT_EQ(p.reserve2, 9);
-  for (int i = 0; i < 8; ++i) EXPECT_EQ(p.dat2.poseValue(i), 10.5f + static_cast<float>(i));
-  EXPECT_EQ(p.dat2.sflg(0), 0xDEADBEEFu); EXPECT_EQ(p.dat2.sflg(1), 7u);
-  EXPECT_EQ(p.recvType3, 11); EXPECT_EQ(p.reserve3, 11);
-  for (int i = 0; i < 8; ++i) EXPECT_EQ(p.dat3.pulse(i), 0x7FFFFFF0 + i);
+  EXPECT_EQ(p.monitor[0].type, 10); EXPECT_EQ(p.monitor[0].reserve, 7);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(p.monitor[0].dat.pulse(i), -1000 * (i + 1));
+  EXPECT_EQ(p.monitor[1].type, 1); EXPECT_EQ(p.monitor[1].reserve, 9);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(p.monitor[1].dat.poseValue(i), 10.5f + static_cast<float>(i));
+  EXPECT_EQ(p.monitor[1].dat.sflg(0), 0xDEADBEEFu); EXPECT_EQ(p.monitor[1].dat.sflg(1), 7u);
+  EXPECT_EQ(p.monitor[2].type, 11); EXPECT_EQ(p.monitor[2].reserve, 11);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(p.monitor[2].dat.pulse(i), 0x7FFFFFF0 + i);
 }
 
 TEST(MelfaPacket, RejectsMalformedAndLeavesTheOutputAlone) {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <map>
 #include <sstream>
+#include <vector>
 
 #include "kinematics/ForwardKinematics.hpp"
 #include "math/Rotation.hpp"
@@ -43,6 +44,18 @@ CliRun cli(const std::string& args) {
   r.err = ss.str();
   std::remove(errFile.c_str());
   return r;
+}
+
+/// Start `argv[0]` with arguments in the background (stdout to `out` when given).
+pid_t spawn(const std::vector<std::string>& argv, const std::string& out = "") {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  if (!out.empty() && !freopen(out.c_str(), "w", stdout)) _exit(126);
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  execv(args[0], args.data());
+  _exit(127);
 }
 
 json parse(const CliRun& r) {
@@ -403,12 +416,8 @@ TEST(CliRun, VirtualTimeRunsRecordIdenticalFiles) {
 
 TEST(CliRun, RecordingSurvivesKillNine) {
   const std::string csv = testing::TempDir() + "wb_kill_" + std::to_string(getpid()) + ".csv";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    execl(WB_CLI, WB_CLI, "run", "--hold", "30", "--record", csv.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t pid = spawn({WB_CLI, "run", "--hold", "30", "--record", csv});
+  ASSERT_GT(pid, 0);
   // Wait until the recording has rows (bounded), then let it run a little more.
   for (int k = 0; k < 200; ++k) {
     std::ifstream f(csv);
@@ -438,13 +447,8 @@ TEST(CliRun, RecordingSurvivesKillNine) {
 TEST(CliRun, RunsAgainstMelfaSimEndToEnd) {
   // Start melfa-sim on a free port, read the port, run a preset over UDP, stop it.
   const std::string portFile = testing::TempDir() + "wb_msim_" + std::to_string(getpid()) + ".txt";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    if (!freopen(portFile.c_str(), "w", stdout)) _exit(126);
-    execl(WB_MELFA_SIM, WB_MELFA_SIM, "--port", "0", static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t pid = spawn({WB_MELFA_SIM, "--port", "0"}, portFile);
+  ASSERT_GT(pid, 0);
   int port = 0;
   for (int k = 0; k < 200 && port == 0; ++k) {
     std::ifstream f(portFile);
@@ -481,4 +485,26 @@ TEST(CliJitter, ReportsBareLoopAndEnginePercentiles) {
   EXPECT_EQ(j["load_threads"], 1);
   EXPECT_TRUE(j["ratio_engine_to_bare"].contains("p99"));
   EXPECT_EQ(cli("jitter --seconds -1").code, 2);
+}
+
+TEST(MelfaSimCli, HelpDocumentsEveryFaultAndBadArgumentsFail) {
+  FILE* p = popen((std::string(WB_MELFA_SIM) + " --help 2>&1").c_str(), "r");
+  std::string help;
+  std::array<char, 4096> buf{};
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) help.append(buf.data(), n);
+  EXPECT_EQ(WEXITSTATUS(pclose(p)), 0);
+  for (const char* flag : {"--loss", "--delay-ms", "--jitter-ms", "--burst-loss", "--corrupt", "--duplicate", "--reorder",
+                           "--stop-after", "--port", "--period-ms", "--seed"})
+    EXPECT_NE(help.find(flag), std::string::npos) << flag;
+  EXPECT_NE(help.find("reserve"), std::string::npos) << "documents where rejections are reported";
+  p = popen((std::string(WB_MELFA_SIM) + " --loss 2 2>&1").c_str(), "r");
+  std::string err;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) err.append(buf.data(), n);
+  EXPECT_NE(WEXITSTATUS(pclose(p)), 0);
+  EXPECT_NE(err.find("--loss"), std::string::npos) << err;
+  p = popen((std::string(WB_MELFA_SIM) + " --robot nosuchrobot 2>&1").c_str(), "r");
+  err.clear();
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) err.append(buf.data(), n);
+  EXPECT_EQ(WEXITSTATUS(pclose(p)), 2);
+  EXPECT_NE(err.find("nosuchrobot"), std::string::npos) << err;
 }
