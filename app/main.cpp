@@ -46,7 +46,9 @@ int main(int argc, char** argv) {
   QCommandLineOption periodOpt(QStringLiteral("period-ms"),
                                QStringLiteral("Engine cycle period in ms: 3.5 (CR800-R/D, default) or 7.11 (CR750, CR800-Q)."),
                                QStringLiteral("ms"), QStringLiteral("3.5"));
-  cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt});
+  QCommandLineOption sizeOpt(QStringLiteral("size"), QStringLiteral("Window size in pixels, e.g. 1600x1200."),
+                             QStringLiteral("WxH"));
+  cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt});
   cli.process(app);
 
   if (cli.isSet(resetOpt)) QSettings().remove(QStringLiteral("window"));
@@ -100,6 +102,16 @@ int main(int argc, char** argv) {
   if (link != QLatin1String("none") && !window.connectEngine(link, periodMs * 1e-3)) {
     std::fprintf(stderr, "workbench: --link %s: not connected (see the Jog panel)\n", qPrintable(link));
     if (cli.isSet(shotOpt) && link != QLatin1String("sim")) return 2;
+  }
+  if (cli.isSet(sizeOpt)) {
+    const QStringList wh = cli.value(sizeOpt).split(QLatin1Char('x'));
+    bool okW = false, okH = false;
+    const int w = wh.size() == 2 ? wh[0].toInt(&okW) : 0, h = wh.size() == 2 ? wh[1].toInt(&okH) : 0;
+    if (!okW || !okH || w < 400 || h < 300 || w > 8000 || h > 8000) {
+      std::fprintf(stderr, "workbench: --size: '%s' is not WxH in pixels (at least 400x300)\n", qPrintable(cli.value(sizeOpt)));
+      return 2;
+    }
+    window.resize(w, h);
   }
   window.show();
 
