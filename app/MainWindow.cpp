@@ -204,7 +204,7 @@ void MainWindow::disconnectEngine() {
 
 void MainWindow::showLiveState(const QVector<double>& q) {
   jogPanel_->setJointValues(q);
-  if (!jointPanel_->isSliderDown()) jointPanel_->setJointValues(q);
+  if (!jointPanel_->isEditing()) jointPanel_->setJointValues(q);
   if (QDateTime::currentMSecsSinceEpoch() < previewUntilMs_) return;
   showArmState(q);
 }

@@ -38,6 +38,8 @@ class JogPanel : public QWidget {
   QPushButton* runButton() const { return run_; }
   QLabel* stateLabel() const { return state_; }
   QString stopText() const;
+  /// The live joint values last shown (SI).
+  QVector<double> jointValues() const { return q_; }
 
   static constexpr double kCartesianLinear = 0.25;   ///< m/s at 100 %
   static constexpr double kCartesianAngular = 1.57;  ///< rad/s at 100 %

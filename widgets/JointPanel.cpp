@@ -22,9 +22,9 @@ JointPanel::JointPanel(QWidget* parent) : QWidget(parent) {
   connect(home_, &QPushButton::clicked, this, &JointPanel::home);
 }
 
-bool JointPanel::isSliderDown() const {
+bool JointPanel::isEditing() const {
   for (const auto& r : rows_)
-    if (r.slider->isSliderDown()) return true;
+    if (r.slider->isSliderDown() || r.spin->hasFocus()) return true;
   return false;
 }
 

@@ -26,8 +26,8 @@ class JointPanel : public QWidget {
   QSlider* slider(int i) const { return rows_.at(i).slider; }
   QDoubleSpinBox* spinBox(int i) const { return rows_.at(i).spin; }
   QPushButton* homeButton() const { return home_; }
-  /// True while the user drags a slider (live values must not fight the hand).
-  bool isSliderDown() const;
+  /// True while the user drags a slider or edits a value (live values must not fight the hand).
+  bool isEditing() const;
 
  public slots:
   void home();

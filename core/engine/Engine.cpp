@@ -101,6 +101,7 @@ void Engine::stop() {
 }
 
 std::uint64_t Engine::runCycles(std::uint64_t cycles, bool untilTaskDone) {
+  if (cycles == 0) return 0;  // loop() reads 0 as "until stopped"
   const std::uint64_t before = cycles_;
   loop(cycles, untilTaskDone);
   return cycles_ - before;

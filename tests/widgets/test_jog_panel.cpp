@@ -6,6 +6,7 @@
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QProcess>
+#include <QSlider>
 #include <QLabel>
 #include <QPushButton>
 #include <QTableWidget>
@@ -24,9 +25,9 @@
 using wb::app::MainWindow;
 
 namespace {
-double joint(MainWindow& w, int i) { return w.jointPanel()->jointValues().at(i); }
+double joint(MainWindow& w, int i) { return w.jogPanel()->jointValues().at(i); }
 Eigen::Vector3d toolPosition(MainWindow& w) {
-  const QVector<double> q = w.jointPanel()->jointValues();
+  const QVector<double> q = w.jogPanel()->jointValues();
   return wb::kinematics::toolPose(*w.robot(), Eigen::Map<const Eigen::VectorXd>(q.constData(), q.size())).p;
 }
 void hold(QPushButton* b, int ms) {
@@ -167,6 +168,18 @@ class TestJogPanel : public QObject {
     Eigen::VectorXd end(6), qd(6), qdd(6);
     traj->evaluate(traj->endTime(), end, qd, qdd);
     QTRY_VERIFY_WITH_TIMEOUT(std::abs(joint(w, 0) - end[0]) < 2e-3 && std::abs(joint(w, 2) - end[2]) < 2e-3, 3000);
+    QCOMPARE(w.engine()->lastStatus().stop, wb::engine::StopReason::None);
+  }
+
+  void aJointSliderMovesTheConnectedArm() {
+    MainWindow w;
+    QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.connectEngine(QStringLiteral("sim")));
+    QTRY_VERIFY(w.engine()->lastStatus().cycles > 10);
+    w.jointPanel()->slider(0)->setValue(-300);  // J1 to -30 deg: a move, not a jump
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(joint(w, 0) + 30.0 * M_PI / 180) < 2e-3, 5000);
     QCOMPARE(w.engine()->lastStatus().stop, wb::engine::StopReason::None);
   }
 
