@@ -34,6 +34,12 @@ add_library(wb_core STATIC
   engine/JogController.cpp
   engine/Engine.cpp
   engine/MoveTo.cpp
+  control/Gains.cpp
+  control/IndependentJointPid.cpp
+  control/ModelBasedControllers.cpp
+  control/Riccati.cpp
+  control/Lqr.cpp
+  control/TrackingSimulation.cpp
   link/ControllerEmulator.cpp
   link/SimulatedLink.cpp
   link/MelfaPacket.cpp

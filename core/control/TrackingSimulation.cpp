@@ -1,0 +1,51 @@
+#include "control/TrackingSimulation.hpp"
+
+#include <cmath>
+
+namespace wb::control {
+
+TrackingResult simulateTracking(const model::RobotModel& m, TorqueController& c, const trajectory::JointTrajectory& ref,
+                                double duration, const TrackingOptions& opt, const Eigen::VectorXd* q0) {
+  const int n = m.dof();
+  sim::Plant plant(m, opt.plant);
+  Eigen::VectorXd qr(n), qdr(n), qddr(n), tau = Eigen::VectorXd::Zero(n);
+  ref.evaluate(ref.startTime(), qr, qdr, qddr);
+  plant.reset(q0 ? *q0 : qr, Eigen::VectorXd::Zero(n));
+  c.reset();
+  TrackingResult r;
+  const JointReference jr{&qr, &qdr, &qddr};
+  const long steps = static_cast<long>(std::llround(duration / opt.dt));
+  double sumE2 = 0, sumT2 = 0;
+  Eigen::VectorXd q(n), qd(n);
+  for (long k = 0; k <= steps; ++k) {
+    const double t = k * opt.dt;
+    ref.evaluate(ref.startTime() + t, qr, qdr, qddr);
+    q = plant.q();
+    qd = plant.qd();
+    const double e = (qr - q).cwiseAbs().maxCoeff();
+    r.maxError = std::max(r.maxError, e);
+    sumE2 += (qr - q).squaredNorm();
+    if (k == steps) {
+      r.finalError = e;
+      break;
+    }
+    c.step(opt.dt, q, qd, jr, tau);
+    sumT2 += tau.squaredNorm();
+    if (k % std::max(1, opt.recordEvery) == 0) {
+      r.t.push_back(t);
+      r.q.push_back(q);
+      r.qRef.push_back(qr);
+      r.tau.push_back(tau);
+    }
+    plant.step(tau, opt.dt);
+    if (!plant.healthy()) {
+      r.healthy = false;
+      break;
+    }
+  }
+  r.rmsError = std::sqrt(sumE2 / (static_cast<double>(steps + 1) * n));
+  r.rmsTorque = std::sqrt(sumT2 / (static_cast<double>(std::max<long>(steps, 1)) * n));
+  return r;
+}
+
+}  // namespace wb::control
