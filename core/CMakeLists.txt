@@ -40,6 +40,7 @@ add_library(wb_core STATIC
   control/Riccati.cpp
   control/Lqr.cpp
   control/TrackingSimulation.cpp
+  control/ControllerComparison.cpp
   link/ControllerEmulator.cpp
   link/SimulatedLink.cpp
   link/MelfaPacket.cpp

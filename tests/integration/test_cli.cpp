@@ -508,3 +508,26 @@ TEST(MelfaSimCli, HelpDocumentsEveryFaultAndBadArgumentsFail) {
   EXPECT_EQ(WEXITSTATUS(pclose(p)), 2);
   EXPECT_NE(err.find("nosuchrobot"), std::string::npos) << err;
 }
+
+TEST(CliExperiment, ControllersComparisonMakesPhysicalSense) {
+  const CliRun r = cli("experiment controllers --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  EXPECT_EQ(j["robot"], "puma560");
+  EXPECT_EQ(j["plant"], "motors+friction");
+  std::map<std::string, json> byName;
+  for (const auto& c : j["controllers"]) {
+    EXPECT_TRUE(c["healthy"].get<bool>()) << c["name"];
+    byName[c["name"].get<std::string>()] = c;
+  }
+  ASSERT_EQ(byName.size(), 7u);
+  auto v = [&](const char* name, const char* key) { return byName.at(name)[key].get<double>(); };
+  EXPECT_LT(v("computed-torque-pd", "max_error_rad"), 0.1 * v("pd", "max_error_rad"));
+  EXPECT_LT(v("pd+gravity", "final_error_rad"), 0.01 * v("pd", "final_error_rad")) << "gravity compensation removes the sag";
+  EXPECT_LT(v("pid", "final_error_rad"), v("pd", "final_error_rad"));
+  EXPECT_LT(v("lqr", "final_error_rad"), 1e-3);
+  const CliRun bad = cli("experiment nonsense");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("unknown experiment 'nonsense'"), std::string::npos) << bad.err;
+  EXPECT_EQ(cli("experiment controllers --bandwidth -3").code, 2);
+}

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "CliSupport.hpp"
+#include "ControlCommands.hpp"
 #include "DynamicsCommands.hpp"
 #include "EngineCommands.hpp"
 #include "KinematicsCommands.hpp"
@@ -31,10 +32,11 @@ int main(int argc, char** argv) {
   wb::cli::addDynamicsCommands(app, out, action);
   wb::cli::addTrajectoryCommands(app, out, action);
   wb::cli::addEngineCommands(app, out, action);
+  wb::cli::addControlCommands(app, out, action);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     for (const auto* sub : app.get_subcommands({})) known |= sub->get_name() == argv[1];
-    if (!known) return fail(std::string("unknown command '") + argv[1] + "' (robots, fk, jacobian, ik, dynamics, fd, integrators, trajectory, run, jitter; see --help)");
+    if (!known) return fail(std::string("unknown command '") + argv[1] + "' (robots, fk, jacobian, ik, dynamics, fd, integrators, trajectory, run, jitter, experiment; see --help)");
   }
   try {
     app.parse(argc, argv);

@@ -1,0 +1,95 @@
+#include "ControlCommands.hpp"
+
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "control/ControllerComparison.hpp"
+#include "control/Gains.hpp"
+
+namespace wb::cli {
+namespace {
+
+using nlohmann::json;
+
+struct ExperimentArgs {
+  std::string name, robot, csv;
+  double bandwidth = 25, dt = 1e-3;
+};
+
+void writeCsv(const std::string& path, const control::Comparison& c) {
+  std::ofstream f(path);
+  if (!f) throw UsageError("--csv: cannot write " + path);
+  const int n = static_cast<int>(c.start.size());
+  f << "controller,t_s";
+  for (int i = 1; i <= n; ++i) f << ",q" << i << "_rad";
+  for (int i = 1; i <= n; ++i) f << ",q_ref" << i << "_rad";
+  for (int i = 1; i <= n; ++i) f << ",tau" << i << "_nm";
+  f << "\n" << std::setprecision(10);
+  for (const auto& e : c.entries)
+    for (std::size_t k = 0; k < e.result.t.size(); ++k) {
+      f << e.name << "," << e.result.t[k];
+      for (int i = 0; i < n; ++i) f << "," << e.result.q[k][i];
+      for (int i = 0; i < n; ++i) f << "," << e.result.qRef[k][i];
+      for (int i = 0; i < n; ++i) f << "," << e.result.tau[k][i];
+      f << "\n";
+    }
+}
+
+void runControllers(const Output& out, const ExperimentArgs& a) {
+  const model::RobotModel m = loadRobotOrThrow(a.robot.empty() ? "puma560" : a.robot);
+  control::ComparisonOptions o;
+  o.bandwidth = a.bandwidth;
+  o.dt = a.dt;
+  control::Comparison c;
+  try {
+    c = control::compareControllers(m, o);
+  } catch (const control::GainError& e) {
+    throw UsageError(e.what());
+  }
+  if (!a.csv.empty()) writeCsv(a.csv, c);
+  json rows = json::array();
+  std::ostringstream t;
+  t << "controllers on " << m.name << " (" << c.plant << " plant), joint sweep of " << std::fixed << std::setprecision(2)
+    << c.duration << " s, wn " << a.bandwidth << " rad/s, dt " << a.dt * 1e3 << " ms\n";
+  t << std::left << std::setw(22) << "controller" << std::right << std::setw(14) << "max err [rad]" << std::setw(14)
+    << "RMS err [rad]" << std::setw(17) << "final err [rad]" << std::setw(17) << "RMS torque [Nm]" << "\n";
+  for (const auto& e : c.entries) {
+    const auto& r = e.result;
+    rows.push_back({{"name", e.name}, {"max_error_rad", r.maxError}, {"rms_error_rad", r.rmsError},
+                    {"final_error_rad", r.finalError}, {"rms_torque_nm", r.rmsTorque}, {"healthy", r.healthy}});
+    t << std::left << std::setw(22) << e.name << std::right << std::scientific << std::setprecision(2) << std::setw(14)
+      << r.maxError << std::setw(14) << r.rmsError << std::setw(17) << r.finalError << std::setw(17) << r.rmsTorque
+      << (r.healthy ? "" : "  (plant failed)") << "\n";
+  }
+  json j = {{"experiment", "controllers"}, {"robot", m.name}, {"plant", c.plant}, {"duration_s", c.duration},
+            {"bandwidth_rad_s", a.bandwidth}, {"dt_s", a.dt}, {"start", vectorToJson(c.start)},
+            {"target", vectorToJson(c.target)}, {"controllers", rows}};
+  if (!a.csv.empty()) j["csv"] = a.csv;
+  emit(out, j, t.str());
+}
+
+}  // namespace
+
+void addControlCommands(CLI::App& app, const Output& out, std::function<void()>& action) {
+  auto a = std::make_shared<ExperimentArgs>();
+  CLI::App* ex = app.add_subcommand(
+      "experiment",
+      "Run a deterministic experiment in virtual time. controllers: every tracking controller (PD, PID,\n"
+      "PD+gravity, feedforward, computed torque PD and PID, LQR) on one joint sweep from the ready pose,\n"
+      "on a plant with motors and friction when the robot file has motor data (default robot puma560).");
+  ex->add_option("name", a->name, "experiment: controllers")->required();
+  ex->add_option("--robot", a->robot, "robot name or file (default puma560)");
+  ex->add_option("--bandwidth", a->bandwidth, "closed-loop natural frequency of every controller [rad/s]")
+      ->capture_default_str()->check(CLI::Range(0.5, 500.0));
+  ex->add_option("--dt", a->dt, "control period [s]")->capture_default_str()->check(CLI::Range(1e-5, 0.05));
+  ex->add_option("--csv", a->csv, "write every run's q, q_ref and tau (every 10th step)");
+  ex->callback([&out, &action, a] {
+    action = [&out, a] {
+      if (a->name != "controllers") throw UsageError("unknown experiment '" + a->name + "' (controllers)");
+      runControllers(out, *a);
+    };
+  });
+}
+
+}  // namespace wb::cli
