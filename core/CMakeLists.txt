@@ -41,6 +41,8 @@ add_library(wb_core STATIC
   control/Lqr.cpp
   control/TrackingSimulation.cpp
   control/ControllerComparison.cpp
+  control/Regressor.cpp
+  control/SlotineLi.cpp
   link/ControllerEmulator.cpp
   link/SimulatedLink.cpp
   link/MelfaPacket.cpp

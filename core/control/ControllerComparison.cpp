@@ -4,6 +4,7 @@
 
 #include "control/IndependentJointPid.hpp"
 #include "control/Lqr.hpp"
+#include "control/SlotineLi.hpp"
 #include "control/ModelBasedControllers.hpp"
 #include "dynamics/Actuation.hpp"
 #include "dynamics/MassMatrix.hpp"
@@ -50,6 +51,10 @@ std::vector<std::unique_ptr<TorqueController>> makeControllers(const model::Robo
   c.push_back(std::make_unique<ComputedTorque>(m, unit, model));
   c.push_back(std::make_unique<ComputedTorque>(m, unitPid, model));
   c.push_back(std::make_unique<Lqr>(m, q0, Q, R, model));
+  // Adaptive (filtered error), starting from the robot file's parameters.
+  const Regressor reg(m, modelMotors, model.smoothVelocity);
+  SlotineLiGains ad{Eigen::VectorXd::Constant(n, wn), inertia * (2 * wn), Eigen::VectorXd::Constant(reg.parameters(), 1e-3)};
+  c.push_back(std::make_unique<SlotineLi>(m, ad, reg.parametersOf(m, model), modelMotors));
   return c;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The `controllers` experiment: every tracking controller on the same reference (a joint
+// The `controllers` experiment: every tracking controller (adaptive included, from the file's parameters) on the same reference (a joint
 // sweep from the ready pose and back) on the same plant (motors and friction on when the
 // robot file has motor data), gains from one closed-loop bandwidth; a table of errors and
 // torque effort. Deterministic (virtual time).

@@ -1,0 +1,106 @@
+// The regressor against the independent Euler-Lagrange dynamics, and the filtered-error
+// adaptive controller learning an arm it starts knowing nothing about.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "TestRobots.hpp"
+#include "control/Gains.hpp"
+#include "control/Regressor.hpp"
+#include "control/SlotineLi.hpp"
+#include "control/TrackingSimulation.hpp"
+#include "dynamics/Actuation.hpp"
+#include "dynamics/ForwardDynamics.hpp"
+#include "dynamics/EulerLagrange.hpp"
+#include "model/RobotLoader.hpp"
+#include "trajectory/JointMove.hpp"
+
+using namespace wb;
+
+TEST(Regressor, TimesTheModelsParametersIsTheEulerLagrangeDynamics) {
+  std::mt19937 rng(17);
+  std::normal_distribution<double> g(0, 1);
+  for (const auto& name : test::shippedRobots()) {
+    const auto m = model::loadRobot(name);
+    const int n = m.dof();
+    dynamics::DynamicsOptions opt;  // rigid bodies
+    control::Regressor reg(m);
+    const Eigen::VectorXd phi = reg.parametersOf(m, opt);
+    ASSERT_EQ(phi.size(), 10 * n);
+    dynamics::DynamicsWorkspace ws(m);
+    Eigen::MatrixXd Y(n, reg.parameters()), M(n, n), C(n, n);
+    Eigen::VectorXd gr(n);
+    for (int k = 0; k < 20; ++k) {
+      const Eigen::VectorXd q = test::randomConfiguration(m, rng);
+      Eigen::VectorXd qd(n), v(n), a(n);
+      for (int i = 0; i < n; ++i) qd[i] = g(rng), v[i] = g(rng), a[i] = g(rng);
+      reg.compute(q, qd, v, a, Y);
+      dynamics::massMatrixLagrange(m, q, ws, M);
+      dynamics::coriolisMatrix(m, q, qd, ws, C);
+      dynamics::gravityLagrange(m, q, ws, gr);
+      const Eigen::VectorXd expected = M * a + C * v + gr;
+      EXPECT_LT((Y * phi - expected).cwiseAbs().maxCoeff(), 1e-9 * (1 + expected.cwiseAbs().maxCoeff())) << name;
+    }
+  }
+}
+
+TEST(Regressor, ActuationColumnsMatchMotorsAndFriction) {
+  const auto m = model::loadRobot("puma560");
+  dynamics::DynamicsOptions opt;
+  opt.motors = opt.friction = true;
+  opt.smoothVelocity = 1e-3;
+  control::Regressor reg(m, true, opt.smoothVelocity);
+  const Eigen::VectorXd phi = reg.parametersOf(m, opt);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g(0, 1);
+  dynamics::DynamicsWorkspace ws(m);
+  Eigen::MatrixXd Y(6, reg.parameters());
+  Eigen::VectorXd tau(6);
+  for (int k = 0; k < 10; ++k) {
+    const Eigen::VectorXd q = test::randomConfiguration(m, rng);
+    Eigen::VectorXd qd(6), a(6);
+    for (int i = 0; i < 6; ++i) qd[i] = g(rng), a[i] = g(rng);
+    reg.compute(q, qd, qd, a, Y);  // v = qd: plain inverse dynamics
+    dynamics::inverseDynamicsFull(m, q, qd, a, opt, ws, tau);
+    EXPECT_LT((Y * phi - tau).cwiseAbs().maxCoeff(), 1e-9 * (1 + tau.cwiseAbs().maxCoeff()));
+  }
+}
+
+TEST(SlotineLi, LearnsAnArmItStartsKnowingNothingAbout) {
+  const auto m = model::loadRobot("twolink");
+  // A periodic reference: out and back twice, so learning shows as a smaller error the second time.
+  Eigen::VectorXd a(2), b(2);
+  a << 0.2, 0.3;
+  b << 1.2, -0.6;
+  trajectory::Knots k;
+  k.t = {0, 1, 2, 3, 4};
+  k.q = {a, b, a, b, a};
+  k.qd = k.qdd = std::vector<Eigen::VectorXd>(5, Eigen::VectorXd::Zero(2));
+  const auto ref = trajectory::approximate(trajectory::Method::Spline3, k);
+  control::Regressor probe(m);
+  control::SlotineLiGains g{Eigen::VectorXd::Constant(2, 10), Eigen::VectorXd::Constant(2, 20),
+                            Eigen::VectorXd::Constant(probe.parameters(), 5)};
+  control::SlotineLi ad(m, g, Eigen::VectorXd::Zero(probe.parameters()));
+  control::TrackingOptions o;
+  o.dt = 1e-3;
+  const auto r = control::simulateTracking(m, ad, *ref, 4.0, o);
+  ASSERT_TRUE(r.healthy);
+  auto maxError = [&](double t0, double t1) {
+    double e = 0;
+    for (std::size_t i = 0; i < r.t.size(); ++i)
+      if (r.t[i] >= t0 && r.t[i] < t1) e = std::max(e, (r.qRef[i] - r.q[i]).cwiseAbs().maxCoeff());
+    return e;
+  };
+  const double first = maxError(0, 2), second = maxError(2, 4);
+  EXPECT_LT(second, 0.5 * first) << "first pass " << first << ", second " << second;
+  EXPECT_LT(second, 0.05);
+  // The estimate moved towards the arm: the predicted torque on the reference is close now.
+  const Eigen::VectorXd phiTrue = probe.parametersOf(m);
+  Eigen::MatrixXd Y(2, probe.parameters());
+  Eigen::VectorXd q(2), qd(2), qdd(2);
+  ref->evaluate(3.5, q, qd, qdd);
+  probe.compute(q, qd, qd, qdd, Y);
+  const Eigen::VectorXd tauTrue = Y * phiTrue, tauEst = Y * ad.estimate();
+  EXPECT_LT((tauEst - tauTrue).norm(), 0.3 * tauTrue.norm());
+  EXPECT_THROW(control::SlotineLi(m, {Eigen::VectorXd::Constant(2, -1), g.kd, g.gamma}, ad.estimate()), control::GainError);
+}
