@@ -43,6 +43,7 @@ add_library(wb_core STATIC
   control/ControllerComparison.cpp
   control/Regressor.cpp
   control/SlotineLi.cpp
+  control/PdNeural.cpp
   link/ControllerEmulator.cpp
   link/SimulatedLink.cpp
   link/MelfaPacket.cpp

@@ -4,6 +4,7 @@
 
 #include "control/IndependentJointPid.hpp"
 #include "control/Lqr.hpp"
+#include "control/PdNeural.hpp"
 #include "control/SlotineLi.hpp"
 #include "control/ModelBasedControllers.hpp"
 #include "dynamics/Actuation.hpp"
@@ -55,6 +56,13 @@ std::vector<std::unique_ptr<TorqueController>> makeControllers(const model::Robo
   const Regressor reg(m, modelMotors, model.smoothVelocity);
   SlotineLiGains ad{Eigen::VectorXd::Constant(n, wn), inertia * (2 * wn), Eigen::VectorXd::Constant(reg.parameters(), 1e-3)};
   c.push_back(std::make_unique<SlotineLi>(m, ad, reg.parametersOf(m, model), modelMotors));
+  // PD (kd = 2 wn m, kp = wn^2 m through r = e' + (wn / 2) e) plus a network that learns the rest.
+  PdNeuralGains nn;
+  nn.lambda = Eigen::VectorXd::Constant(n, wn / 2);
+  nn.kv = inertia * (2 * wn);
+  nn.hidden = 30;
+  nn.learningRate = inertia * 20;  // the output's scale follows each joint's inertia
+  c.push_back(std::make_unique<PdNeural>(n, nn));
   return c;
 }
 

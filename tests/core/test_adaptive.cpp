@@ -6,6 +6,8 @@
 
 #include "TestRobots.hpp"
 #include "control/Gains.hpp"
+#include "control/IndependentJointPid.hpp"
+#include "control/PdNeural.hpp"
 #include "control/Regressor.hpp"
 #include "control/SlotineLi.hpp"
 #include "control/TrackingSimulation.hpp"
@@ -103,4 +105,44 @@ TEST(SlotineLi, LearnsAnArmItStartsKnowingNothingAbout) {
   const Eigen::VectorXd tauTrue = Y * phiTrue, tauEst = Y * ad.estimate();
   EXPECT_LT((tauEst - tauTrue).norm(), 0.3 * tauTrue.norm());
   EXPECT_THROW(control::SlotineLi(m, {Eigen::VectorXd::Constant(2, -1), g.kd, g.gamma}, ad.estimate()), control::GainError);
+}
+
+TEST(PdNeural, LearnsWhatThePdAloneLeaves) {
+  const auto m = model::loadRobot("twolink");
+  Eigen::VectorXd a(2), b(2);
+  a << 0.2, 0.3;
+  b << 1.2, -0.6;
+  trajectory::Knots k;
+  k.t = {0, 1, 2, 3, 4, 5, 6};
+  k.q = {a, b, a, b, a, b, a};
+  k.qd = k.qdd = std::vector<Eigen::VectorXd>(7, Eigen::VectorXd::Zero(2));
+  const auto ref = trajectory::approximate(trajectory::Method::Spline3, k);
+  control::PdNeuralGains g;
+  g.lambda = Eigen::VectorXd::Constant(2, 5);
+  g.kv = Eigen::VectorXd::Constant(2, 10);
+  g.hidden = 30;
+  g.learningRate = Eigen::VectorXd::Constant(2, 20);
+  control::PdNeural nn(2, g);
+  // The same PD without the network: tau = kv (e' + lambda e).
+  control::JointGains pdGains;
+  pdGains.kp = g.kv.cwiseProduct(g.lambda);
+  pdGains.kd = g.kv;
+  control::IndependentJointPid pd(pdGains, Eigen::VectorXd::Ones(2));
+  control::TrackingOptions o;
+  o.dt = 1e-3;
+  const auto withNet = control::simulateTracking(m, nn, *ref, 6.0, o);
+  const auto plain = control::simulateTracking(m, pd, *ref, 6.0, o);
+  ASSERT_TRUE(withNet.healthy && plain.healthy);
+  auto maxError = [](const control::TrackingResult& r, double t0, double t1) {
+    double e = 0;
+    for (std::size_t i = 0; i < r.t.size(); ++i)
+      if (r.t[i] >= t0 && r.t[i] < t1) e = std::max(e, (r.qRef[i] - r.q[i]).cwiseAbs().maxCoeff());
+    return e;
+  };
+  const double lastNet = maxError(withNet, 4, 6), lastPd = maxError(plain, 4, 6);
+  EXPECT_LT(lastNet, 0.5 * lastPd) << "network " << lastNet << ", PD alone " << lastPd;
+  EXPECT_LT(maxError(withNet, 4, 6), maxError(withNet, 0, 2)) << "it improves with time";
+  EXPECT_TRUE(nn.outputWeights().allFinite());
+  g.kv[1] = 0;
+  EXPECT_THROW(control::PdNeural(2, g), control::GainError);
 }

@@ -13,7 +13,7 @@ TEST(ControlAllocation, StepsAllocateNothing) {
     const auto m = model::loadRobot(name);
     const bool motors = std::string(name) == "puma560";
     auto controllers = control::makeControllers(m, m.readyPose(), 25, motors);
-    ASSERT_EQ(controllers.size(), 8u);
+    ASSERT_EQ(controllers.size(), 9u);
     const Eigen::VectorXd q = m.readyPose(), qd = Eigen::VectorXd::Constant(m.dof(), 0.1);
     const Eigen::VectorXd qr = (q.array() + 0.05).matrix(), qdr = Eigen::VectorXd::Constant(m.dof(), 0.2),
                           qddr = Eigen::VectorXd::Constant(m.dof(), -0.3);

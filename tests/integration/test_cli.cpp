@@ -520,9 +520,10 @@ TEST(CliExperiment, ControllersComparisonMakesPhysicalSense) {
     EXPECT_TRUE(c["healthy"].get<bool>()) << c["name"];
     byName[c["name"].get<std::string>()] = c;
   }
-  ASSERT_EQ(byName.size(), 8u);
+  ASSERT_EQ(byName.size(), 9u);
   auto v = [&](const char* name, const char* key) { return byName.at(name)[key].get<double>(); };
   EXPECT_LT(v("adaptive-slotine-li", "max_error_rad"), 0.1 * v("pd", "max_error_rad"));
+  EXPECT_LT(v("pd+neural", "final_error_rad"), v("pd", "final_error_rad")) << "the network takes up the gravity load";
   EXPECT_LT(v("computed-torque-pd", "max_error_rad"), 0.1 * v("pd", "max_error_rad"));
   EXPECT_LT(v("pd+gravity", "final_error_rad"), 0.01 * v("pd", "final_error_rad")) << "gravity compensation removes the sag";
   EXPECT_LT(v("pid", "final_error_rad"), v("pd", "final_error_rad"));

@@ -76,7 +76,7 @@ void addControlCommands(CLI::App& app, const Output& out, std::function<void()>&
   CLI::App* ex = app.add_subcommand(
       "experiment",
       "Run a deterministic experiment in virtual time. controllers: every tracking controller (PD, PID,\n"
-      "PD+gravity, feedforward, computed torque PD and PID, LQR, adaptive) on one joint sweep from the ready pose,\n"
+      "PD+gravity, feedforward, computed torque PD and PID, LQR, adaptive, PD + neural network) on one joint sweep from the ready pose,\n"
       "on a plant with motors and friction when the robot file has motor data (default robot puma560).");
   ex->add_option("name", a->name, "experiment: controllers")->required();
   ex->add_option("--robot", a->robot, "robot name or file (default puma560)");
