@@ -20,26 +20,20 @@ void linearizeDynamics(const model::RobotModel& m, const Eigen::VectorXd& q0, co
   B = Eigen::MatrixXd::Zero(2 * n, n);
   A.topRightCorner(n, n).setIdentity();
   const double h = 1e-6;
+  // Central difference of qdd = FD(q, qd, tau) in the j-th entry of one of the three arguments.
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+  auto column = [&](int which, int j) {
+    Eigen::VectorXd args[2][3] = {{q0, zero, tau0}, {q0, zero, tau0}};
+    args[0][which][j] += h;
+    args[1][which][j] -= h;
+    dynamics::forwardDynamics(m, args[0][0], args[0][1], args[0][2], opt, ws, qdd);
+    dynamics::forwardDynamics(m, args[1][0], args[1][1], args[1][2], opt, ws, qddm);
+    return Eigen::VectorXd((qdd - qddm) / (2 * h));
+  };
   for (int j = 0; j < n; ++j) {
-    Eigen::VectorXd qp = q0, qm = q0;
-    qp[j] += h;
-    qm[j] -= h;
-    dynamics::forwardDynamics(m, qp, zero, tau0, opt, ws, qdd);
-    dynamics::forwardDynamics(m, qm, zero, tau0, opt, ws, qddm);
-    A.block(n, j, n, 1) = (qdd - qddm) / (2 * h);
-    Eigen::VectorXd vp = zero, vm = zero;
-    vp[j] = h;
-    vm[j] = -h;
-    dynamics::forwardDynamics(m, q0, vp, tau0, opt, ws, qdd);
-    dynamics::forwardDynamics(m, q0, vm, tau0, opt, ws, qddm);
-    A.block(n, n + j, n, 1) = (qdd - qddm) / (2 * h);
-    Eigen::VectorXd tp = tau0, tm = tau0;
-    tp[j] += h;
-    tm[j] -= h;
-    dynamics::forwardDynamics(m, q0, zero, tp, opt, ws, qdd);
-    dynamics::forwardDynamics(m, q0, zero, tm, opt, ws, qddm);
-    B.block(n, j, n, 1) = (qdd - qddm) / (2 * h);
+    A.block(n, j, n, 1) = column(0, j);
+    A.block(n, n + j, n, 1) = column(1, j);
+    B.block(n, j, n, 1) = column(2, j);
   }
 }
 

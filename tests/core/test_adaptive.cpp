@@ -19,6 +19,30 @@
 
 using namespace wb;
 
+namespace {
+/// Out and back between two poses of the two-link arm, one second per leg: learning shows as
+/// a smaller error on the later passes.
+std::unique_ptr<trajectory::JointTrajectory> outAndBack(int legs) {
+  Eigen::VectorXd a(2), b(2);
+  a << 0.2, 0.3;
+  b << 1.2, -0.6;
+  trajectory::Knots k;
+  for (int i = 0; i <= legs; ++i) {
+    k.t.push_back(i);
+    k.q.push_back(i % 2 ? b : a);
+  }
+  k.qd = k.qdd = std::vector<Eigen::VectorXd>(k.t.size(), Eigen::VectorXd::Zero(2));
+  return trajectory::approximate(trajectory::Method::Spline3, k);
+}
+
+double maxErrorBetween(const control::TrackingResult& r, double t0, double t1) {
+  double e = 0;
+  for (std::size_t i = 0; i < r.t.size(); ++i)
+    if (r.t[i] >= t0 && r.t[i] < t1) e = std::max(e, (r.qRef[i] - r.q[i]).cwiseAbs().maxCoeff());
+  return e;
+}
+}  // namespace
+
 TEST(Regressor, TimesTheModelsParametersIsTheEulerLagrangeDynamics) {
   std::mt19937 rng(17);
   std::normal_distribution<double> g(0, 1);
@@ -70,15 +94,7 @@ TEST(Regressor, ActuationColumnsMatchMotorsAndFriction) {
 
 TEST(SlotineLi, LearnsAnArmItStartsKnowingNothingAbout) {
   const auto m = model::loadRobot("twolink");
-  // A periodic reference: out and back twice, so learning shows as a smaller error the second time.
-  Eigen::VectorXd a(2), b(2);
-  a << 0.2, 0.3;
-  b << 1.2, -0.6;
-  trajectory::Knots k;
-  k.t = {0, 1, 2, 3, 4};
-  k.q = {a, b, a, b, a};
-  k.qd = k.qdd = std::vector<Eigen::VectorXd>(5, Eigen::VectorXd::Zero(2));
-  const auto ref = trajectory::approximate(trajectory::Method::Spline3, k);
+  const auto ref = outAndBack(4);
   control::Regressor probe(m);
   control::SlotineLiGains g{Eigen::VectorXd::Constant(2, 10), Eigen::VectorXd::Constant(2, 20),
                             Eigen::VectorXd::Constant(probe.parameters(), 5)};
@@ -87,13 +103,7 @@ TEST(SlotineLi, LearnsAnArmItStartsKnowingNothingAbout) {
   o.dt = 1e-3;
   const auto r = control::simulateTracking(m, ad, *ref, 4.0, o);
   ASSERT_TRUE(r.healthy);
-  auto maxError = [&](double t0, double t1) {
-    double e = 0;
-    for (std::size_t i = 0; i < r.t.size(); ++i)
-      if (r.t[i] >= t0 && r.t[i] < t1) e = std::max(e, (r.qRef[i] - r.q[i]).cwiseAbs().maxCoeff());
-    return e;
-  };
-  const double first = maxError(0, 2), second = maxError(2, 4);
+  const double first = maxErrorBetween(r, 0, 2), second = maxErrorBetween(r, 2, 4);
   EXPECT_LT(second, 0.5 * first) << "first pass " << first << ", second " << second;
   EXPECT_LT(second, 0.05);
   // The estimate moved towards the arm: the predicted torque on the reference is close now.
@@ -109,14 +119,7 @@ TEST(SlotineLi, LearnsAnArmItStartsKnowingNothingAbout) {
 
 TEST(PdNeural, LearnsWhatThePdAloneLeaves) {
   const auto m = model::loadRobot("twolink");
-  Eigen::VectorXd a(2), b(2);
-  a << 0.2, 0.3;
-  b << 1.2, -0.6;
-  trajectory::Knots k;
-  k.t = {0, 1, 2, 3, 4, 5, 6};
-  k.q = {a, b, a, b, a, b, a};
-  k.qd = k.qdd = std::vector<Eigen::VectorXd>(7, Eigen::VectorXd::Zero(2));
-  const auto ref = trajectory::approximate(trajectory::Method::Spline3, k);
+  const auto ref = outAndBack(6);
   control::PdNeuralGains g;
   g.lambda = Eigen::VectorXd::Constant(2, 5);
   g.kv = Eigen::VectorXd::Constant(2, 10);
@@ -133,15 +136,9 @@ TEST(PdNeural, LearnsWhatThePdAloneLeaves) {
   const auto withNet = control::simulateTracking(m, nn, *ref, 6.0, o);
   const auto plain = control::simulateTracking(m, pd, *ref, 6.0, o);
   ASSERT_TRUE(withNet.healthy && plain.healthy);
-  auto maxError = [](const control::TrackingResult& r, double t0, double t1) {
-    double e = 0;
-    for (std::size_t i = 0; i < r.t.size(); ++i)
-      if (r.t[i] >= t0 && r.t[i] < t1) e = std::max(e, (r.qRef[i] - r.q[i]).cwiseAbs().maxCoeff());
-    return e;
-  };
-  const double lastNet = maxError(withNet, 4, 6), lastPd = maxError(plain, 4, 6);
+  const double lastNet = maxErrorBetween(withNet, 4, 6), lastPd = maxErrorBetween(plain, 4, 6);
   EXPECT_LT(lastNet, 0.5 * lastPd) << "network " << lastNet << ", PD alone " << lastPd;
-  EXPECT_LT(maxError(withNet, 4, 6), maxError(withNet, 0, 2)) << "it improves with time";
+  EXPECT_LT(lastNet, maxErrorBetween(withNet, 0, 2)) << "it improves with time";
   EXPECT_TRUE(nn.outputWeights().allFinite());
   g.kv[1] = 0;
   EXPECT_THROW(control::PdNeural(2, g), control::GainError);
