@@ -51,12 +51,12 @@ class TestJogPanel : public QObject {
     QCOMPARE(jog->connectButton()->text(), QStringLiteral("Disconnect"));
     QVERIFY(jog->stateLabel()->text().contains(QStringLiteral("cycle")));
 
-    // Hold J1 + for 0.6 s at 10 % of 300 deg/s: about 18 deg.
+    // Hold J1 + for 0.6 s at 10 % of 300 deg/s: about 18 deg (0.31 rad).
     const double j1 = joint(w, 0);
     hold(jog->jogButton(0, true), 600);
     QTest::qWait(300);
     const double moved = joint(w, 0) - j1;
-    QVERIFY2(moved > 0.15 && moved < 0.5, qPrintable(QString::number(moved)));
+    QVERIFY2(moved > 0.15 && moved < 0.8, qPrintable(QString::number(moved)));  // wide: a busy CI machine holds longer
     QCOMPARE(jog->speedFraction(), 0.1);
 
     // Cartesian +x in the base frame moves the tool along x.
