@@ -44,6 +44,10 @@ add_library(wb_core STATIC
   control/Regressor.cpp
   control/SlotineLi.cpp
   control/PdNeural.cpp
+  nmpc/Powell.cpp
+  nmpc/Penalty.cpp
+  nmpc/ThesisNmpc.cpp
+  nmpc/ObstacleExperiment.cpp
   link/ControllerEmulator.cpp
   link/SimulatedLink.cpp
   link/MelfaPacket.cpp

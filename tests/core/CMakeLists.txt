@@ -26,6 +26,7 @@ wb_core_test(test_engine_allocation)
 wb_core_test(test_control)
 wb_core_test(test_control_allocation)
 wb_core_test(test_adaptive)
+wb_core_test(test_nmpc)
 target_link_libraries(test_latest_value PRIVATE Threads::Threads)
 
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)

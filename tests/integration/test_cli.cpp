@@ -533,3 +533,16 @@ TEST(CliExperiment, ControllersComparisonMakesPhysicalSense) {
   EXPECT_NE(bad.err.find("unknown experiment 'nonsense'"), std::string::npos) << bad.err;
   EXPECT_EQ(cli("experiment controllers --bandwidth -3").code, 2);
 }
+
+TEST(CliExperiment, NmpcObstaclesNeverEntersAnObstacle) {
+  const CliRun r = cli("experiment nmpc-obstacles --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  ASSERT_EQ(j["obstacles"].size(), 2u);
+  for (const auto& o : j["obstacles"]) {
+    EXPECT_FALSE(o["entered"].get<bool>());
+    EXPECT_GT(o["min_distance_rad"].get<double>(), 0);
+  }
+  EXPECT_FALSE(j["stopped"].get<bool>());
+  EXPECT_LT(j["final_error_rad"].get<double>(), 0.05);
+}

@@ -6,6 +6,7 @@
 
 #include "control/ControllerComparison.hpp"
 #include "control/Gains.hpp"
+#include "nmpc/ObstacleExperiment.hpp"
 
 namespace wb::cli {
 namespace {
@@ -69,6 +70,44 @@ void runControllers(const Output& out, const ExperimentArgs& a) {
   emit(out, j, t.str());
 }
 
+void runNmpcObstacles(const Output& out, const ExperimentArgs& a) {
+  if (!a.robot.empty() && a.robot != "rv2f") throw UsageError("nmpc-obstacles runs on the rv2f (the thesis's experiment)");
+  const nmpc::ObstacleExperimentResult r = nmpc::runObstacleExperiment();
+  if (!a.csv.empty()) {
+    std::ofstream f(a.csv);
+    if (!f) throw UsageError("--csv: cannot write " + a.csv);
+    f << "t_s";
+    for (int i = 1; i <= 6; ++i) f << ",q" << i << "_rad";
+    for (int i = 1; i <= 6; ++i) f << ",q_ref" << i << "_rad";
+    for (int i = 1; i <= 6; ++i) f << ",q_cmd" << i << "_rad";
+    f << "\n" << std::setprecision(10);
+    for (const auto& s : r.samples) {
+      f << s.t;
+      for (int i = 0; i < 6; ++i) f << "," << s.q[static_cast<std::size_t>(i)];
+      for (int i = 0; i < 6; ++i) f << "," << s.qRef[static_cast<std::size_t>(i)];
+      for (int i = 0; i < 6; ++i) f << "," << s.qCmd[static_cast<std::size_t>(i)];
+      f << "\n";
+    }
+  }
+  json obstacles = json::array();
+  for (std::size_t b = 0; b < r.obstacles.size(); ++b)
+    obstacles.push_back({{"centre_rad", vectorToJson(r.obstacles[b].centre)},
+                         {"half_size_rad", vectorToJson(r.obstacles[b].halfSize)},
+                         {"min_distance_rad", r.minDistance[b]},
+                         {"entered", r.minDistance[b] <= 0}});
+  json j = {{"experiment", "nmpc-obstacles"}, {"robot", "rv2f"}, {"solver", "powell (thesis mode)"},
+            {"cycles", r.samples.size()}, {"max_tracking_error_rad", r.maxTrackingError},
+            {"final_error_rad", r.finalError}, {"max_joint2_deviation_rad", r.maxDeviation},
+            {"max_penalty_evaluations_per_step", r.evaluationsMax}, {"stopped", r.stopped}, {"obstacles", obstacles}};
+  if (!a.csv.empty()) j["csv"] = a.csv;
+  std::ostringstream t;
+  t << "nmpc-obstacles (rv2f, Powell thesis mode, " << r.samples.size() << " cycles of 3.5 ms)\n"
+    << "  min distance to obstacle 1 " << r.minDistance[0] << " rad, obstacle 2 " << r.minDistance[1]
+    << " rad (> 0: never entered)\n  largest detour in joint 2 " << r.maxDeviation << " rad, final error "
+    << r.finalError << " rad, up to " << r.evaluationsMax << " penalty evaluations per step\n";
+  emit(out, j, t.str());
+}
+
 }  // namespace
 
 void addControlCommands(CLI::App& app, const Output& out, std::function<void()>& action) {
@@ -77,8 +116,10 @@ void addControlCommands(CLI::App& app, const Output& out, std::function<void()>&
       "experiment",
       "Run a deterministic experiment in virtual time. controllers: every tracking controller (PD, PID,\n"
       "PD+gravity, feedforward, computed torque PD and PID, LQR, adaptive, PD + neural network) on one joint sweep from the ready pose,\n"
-      "on a plant with motors and friction when the robot file has motor data (default robot puma560).");
-  ex->add_option("name", a->name, "experiment: controllers")->required();
+      "on a plant with motors and friction when the robot file has motor data (default robot puma560).\n"
+      "nmpc-obstacles: the thesis's RV-2F run, joint 1 0 -> pi/2 in 1.5 s and joint 2 0 -> pi/15 past two\n"
+      "joint-space boxes, NMPC in the thesis's Powell mode on the engine in virtual time.");
+  ex->add_option("name", a->name, "experiment: controllers or nmpc-obstacles")->required();
   ex->add_option("--robot", a->robot, "robot name or file (default puma560)");
   ex->add_option("--bandwidth", a->bandwidth, "closed-loop natural frequency of every controller [rad/s]")
       ->capture_default_str()->check(CLI::Range(0.5, 500.0));
@@ -86,8 +127,9 @@ void addControlCommands(CLI::App& app, const Output& out, std::function<void()>&
   ex->add_option("--csv", a->csv, "write every run's q, q_ref and tau (every 10th step)");
   ex->callback([&out, &action, a] {
     action = [&out, a] {
-      if (a->name != "controllers") throw UsageError("unknown experiment '" + a->name + "' (controllers)");
-      runControllers(out, *a);
+      if (a->name == "controllers") runControllers(out, *a);
+      else if (a->name == "nmpc-obstacles") runNmpcObstacles(out, *a);
+      else throw UsageError("unknown experiment '" + a->name + "' (controllers, nmpc-obstacles)");
     };
   });
 }
