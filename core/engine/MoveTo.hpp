@@ -11,6 +11,7 @@ namespace wb::engine {
 class MoveTo final : public Controller {
  public:
   /// Throws std::invalid_argument when the target has the wrong size or lies outside the limits.
+  /// The model must outlive the controller.
   MoveTo(const model::RobotModel& m, const Eigen::VectorXd& target, double speedScale = 0.3);
   const char* name() const noexcept override { return "move"; }
   void start(const ControlInput& in) noexcept override;
@@ -18,7 +19,8 @@ class MoveTo final : public Controller {
   double duration() const { return T_; }
 
  private:
-  Eigen::VectorXd target_, from_, vmax_, amax_;
+  const model::RobotModel& m_;
+  Eigen::VectorXd target_, from_;
   double scale_, t0_ = 0, T_ = 0;
 };
 

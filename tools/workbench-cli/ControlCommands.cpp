@@ -7,6 +7,7 @@
 #include "control/ControllerComparison.hpp"
 #include "control/Gains.hpp"
 #include "nmpc/ObstacleExperiment.hpp"
+#include "record/CsvRecorder.hpp"
 
 namespace wb::cli {
 namespace {
@@ -73,21 +74,12 @@ void runControllers(const Output& out, const ExperimentArgs& a) {
 void runNmpcObstacles(const Output& out, const ExperimentArgs& a) {
   if (!a.robot.empty() && a.robot != "rv2f") throw UsageError("nmpc-obstacles runs on the rv2f (the thesis's experiment)");
   const nmpc::ObstacleExperimentResult r = nmpc::runObstacleExperiment();
-  if (!a.csv.empty()) {
-    std::ofstream f(a.csv);
-    if (!f) throw UsageError("--csv: cannot write " + a.csv);
-    f << "t_s";
-    for (int i = 1; i <= 6; ++i) f << ",q" << i << "_rad";
-    for (int i = 1; i <= 6; ++i) f << ",q_ref" << i << "_rad";
-    for (int i = 1; i <= 6; ++i) f << ",q_cmd" << i << "_rad";
-    f << "\n" << std::setprecision(10);
-    for (const auto& s : r.samples) {
-      f << s.t;
-      for (int i = 0; i < 6; ++i) f << "," << s.q[static_cast<std::size_t>(i)];
-      for (int i = 0; i < 6; ++i) f << "," << s.qRef[static_cast<std::size_t>(i)];
-      for (int i = 0; i < 6; ++i) f << "," << s.qCmd[static_cast<std::size_t>(i)];
-      f << "\n";
-    }
+  if (!a.csv.empty()) {  // the recorder's format (and its JSON sidecar)
+    record::CsvRecorder rec;
+    std::string err;
+    if (!rec.open(a.csv, {"rv2f", "sim (virtual time)", "nmpc-powell", 3.5e-3, 6}, err)) throw UsageError("--csv: " + err);
+    for (const auto& s : r.samples) rec.write(s);
+    rec.close();
   }
   json obstacles = json::array();
   for (std::size_t b = 0; b < r.obstacles.size(); ++b)
