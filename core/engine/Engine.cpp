@@ -83,14 +83,12 @@ bool Engine::open(std::string& error) {
 void Engine::start() {
   if (thread_.joinable()) return;
   stopRequested_ = false;
-  finished_ = false;
   thread_ = std::thread([this] { threadMain(); });
 }
 
 void Engine::threadMain() {
   if (cfg_.realtime && !cfg_.virtualTime) realtimeNote_ = tryRealtime();
   loop(0, false);
-  finished_ = true;
 }
 
 void Engine::stop() {

@@ -57,7 +57,6 @@ class Engine {
   void start();
   /// Stop the thread (if any), close the link.
   void stop();
-  bool running() const { return thread_.joinable() && !finished_.load(); }
   /// Run up to `cycles` cycles on the calling thread (virtual-time batches, the CLI).
   /// untilTaskDone: also return after the cycle in which a controller finished.
   std::uint64_t runCycles(std::uint64_t cycles, bool untilTaskDone = false);
@@ -129,7 +128,7 @@ class Engine {
   CycleSample sample_;
 
   std::thread thread_;
-  std::atomic<bool> stopRequested_{false}, finished_{false};
+  std::atomic<bool> stopRequested_{false};
   std::string realtimeNote_;
 };
 

@@ -24,7 +24,6 @@ class JogController final : public Controller {
   /// frame or in the tool's own frame.
   void jogCartesian(const double twist[6], bool toolFrame, double now) noexcept;
   void stop() noexcept;
-  bool moving() const noexcept { return mode_ != Mode::Idle; }
 
  private:
   enum class Mode { Idle, Joint, Cartesian };

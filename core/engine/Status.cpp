@@ -6,7 +6,6 @@ const char* stopReasonName(StopReason r) noexcept {
   switch (r) {
     case StopReason::None: return "none";
     case StopReason::EStop: return "estop";
-    case StopReason::UserStop: return "user_stop";
     case StopReason::Watchdog: return "watchdog";
     case StopReason::LinkLost: return "link_lost";
     case StopReason::LinkError: return "link_error";
@@ -21,7 +20,6 @@ const char* stopReasonText(StopReason r) noexcept {
   switch (r) {
     case StopReason::None: return "running";
     case StopReason::EStop: return "E-stop pressed: motion stopped, holding position";
-    case StopReason::UserStop: return "stopped on request";
     case StopReason::Watchdog: return "watchdog: no feedback from the robot for too many cycles";
     case StopReason::LinkLost: return "link lost: too many consecutive exchanges without a reply";
     case StopReason::LinkError: return "link error: a command could not be sent";

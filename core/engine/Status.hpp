@@ -8,7 +8,6 @@ namespace wb::engine {
 enum class StopReason : std::uint8_t {
   None = 0,
   EStop,             ///< the E-stop button or key
-  UserStop,          ///< stop requested (end of a run)
   Watchdog,          ///< no feedback for the configured number of cycles
   LinkLost,          ///< the link declared the controller lost
   LinkError,         ///< the link failed to send

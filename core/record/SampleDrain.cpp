@@ -36,7 +36,6 @@ void SampleDrain::drainOnce() {
   std::lock_guard<std::mutex> lock(mutex_);
   engine::CycleSample s;
   while (source_.tryPop(s)) {
-    ++drained_;
     if (recorder_.isOpen()) recorder_.write(s);
     if (observer_) observer_(s);
     if (forward_ && !forward_->tryPush(s)) ++forwardDropped_;
@@ -61,11 +60,6 @@ void SampleDrain::stopRecording() {
 bool SampleDrain::recording() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return recorder_.isOpen();
-}
-
-std::string SampleDrain::recordingPath() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return recorder_.path();
 }
 
 }  // namespace wb::record

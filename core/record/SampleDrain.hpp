@@ -33,9 +33,7 @@ class SampleDrain {
   bool startRecording(const std::string& path, const RunInfo& info, std::string& error);
   void stopRecording();
   bool recording() const;
-  std::string recordingPath() const;
   std::uint64_t forwardDropped() const { return forwardDropped_.load(); }
-  std::uint64_t drained() const { return drained_.load(); }
 
  private:
   engine::SpscRing<engine::CycleSample>& source_;
@@ -45,7 +43,7 @@ class SampleDrain {
   CsvRecorder recorder_;
   std::thread thread_;
   std::atomic<bool> stop_{false};
-  std::atomic<std::uint64_t> forwardDropped_{0}, drained_{0};
+  std::atomic<std::uint64_t> forwardDropped_{0};
   std::int64_t lastFlushNs_ = 0;
 };
 
