@@ -46,8 +46,16 @@ add_library(wb_core STATIC
   control/PdNeural.cpp
   nmpc/Powell.cpp
   nmpc/Penalty.cpp
-  nmpc/ThesisNmpc.cpp
+  nmpc/Horizon.cpp
+  nmpc/Predictor.cpp
+  nmpc/Sphere.cpp
+  nmpc/NmpcCost.cpp
+  nmpc/LevenbergMarquardt.cpp
+  nmpc/Nmpc.cpp
+  nmpc/NmpcController.cpp
+  nmpc/NmpcTorque.cpp
   nmpc/ObstacleExperiment.cpp
+  nmpc/HorizonExperiment.cpp
   link/ControllerEmulator.cpp
   link/SimulatedLink.cpp
   link/MelfaPacket.cpp

@@ -39,8 +39,8 @@ ControllerEmulator::ControllerEmulator(const model::RobotModel& m, double period
   zeta_.resize(n);
   for (int i = 0; i < n; ++i) {
     const auto& s = m.joints[static_cast<std::size_t>(i)].servo;
-    wn_[i] = s ? s->naturalFrequency : kDefaultNaturalFrequency;
-    zeta_[i] = s ? s->damping : kDefaultDamping;
+    wn_[i] = s ? s->naturalFrequency : model::Servo::kDefaultNaturalFrequency;
+    zeta_[i] = s ? s->damping : model::Servo::kDefaultDamping;
   }
   tau_ = Eigen::VectorXd::Zero(n);
   g_ = Eigen::VectorXd::Zero(n);

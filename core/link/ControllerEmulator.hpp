@@ -29,8 +29,6 @@ const char* targetStatusText(std::uint16_t code) noexcept;
 
 class ControllerEmulator {
  public:
-  static constexpr double kDefaultNaturalFrequency = 60.0;  ///< rad/s
-  static constexpr double kDefaultDamping = 1.0;
 
   ControllerEmulator(const model::RobotModel& m, double period);
   void reset(const Eigen::VectorXd& q) noexcept;

@@ -34,6 +34,8 @@ struct Motor {
 struct Servo {
   double naturalFrequency = 0;  ///< wn [rad/s]
   double damping = 0;           ///< zeta [-]
+  /// What an axis without a `servo` entry is taken to have.
+  static constexpr double kDefaultNaturalFrequency = 60.0, kDefaultDamping = 1.0;
 };
 
 /// One joint: T_parent_child(q) = pre * Motion(axis, q + offset) * post.

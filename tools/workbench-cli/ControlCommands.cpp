@@ -6,6 +6,7 @@
 
 #include "control/ControllerComparison.hpp"
 #include "control/Gains.hpp"
+#include "nmpc/HorizonExperiment.hpp"
 #include "nmpc/ObstacleExperiment.hpp"
 #include "record/CsvRecorder.hpp"
 
@@ -16,6 +17,7 @@ using nlohmann::json;
 
 struct ExperimentArgs {
   std::string name, robot, csv;
+  std::string solver = "both", horizon = "none", obstacles = "boxes";
   double bandwidth = 25, dt = 1e-3;
 };
 
@@ -71,33 +73,121 @@ void runControllers(const Output& out, const ExperimentArgs& a) {
   emit(out, j, t.str());
 }
 
+std::vector<nmpc::Solver> solversOf(const std::string& name) {
+  if (name == "both") return {nmpc::Solver::Powell, nmpc::Solver::LevenbergMarquardt};
+  nmpc::Solver s;
+  if (!nmpc::parseSolver(name, s)) throw UsageError("--solver: '" + name + "' is not powell, lm or both");
+  return {s};
+}
+
+json stepTimesJson(const nmpc::StepTimes& s) {
+  return {{"p50", s.p50 * 1e6}, {"p99", s.p99 * 1e6}, {"p99_9", s.p999 * 1e6}, {"max", s.max * 1e6}};
+}
+
+/// FILE.csv -> FILE-powell.csv when several runs share one --csv.
+std::string csvFor(const std::string& path, const char* solver, bool several) {
+  if (!several) return path;
+  const auto dot = path.rfind('.');
+  const auto slash = path.rfind('/');
+  const bool ext = dot != std::string::npos && (slash == std::string::npos || dot > slash);
+  return ext ? path.substr(0, dot) + "-" + solver + path.substr(dot) : path + "-" + solver;
+}
+
 void runNmpcObstacles(const Output& out, const ExperimentArgs& a) {
   if (!a.robot.empty() && a.robot != "rv2f") throw UsageError("nmpc-obstacles runs on the rv2f (the thesis's experiment)");
-  const nmpc::ObstacleExperimentResult r = nmpc::runObstacleExperiment();
-  if (!a.csv.empty()) {  // the recorder's format (and its JSON sidecar)
-    record::CsvRecorder rec;
-    std::string err;
-    if (!rec.open(a.csv, {"rv2f", "sim (virtual time)", "nmpc-powell", 3.5e-3, 6}, err)) throw UsageError("--csv: " + err);
-    for (const auto& s : r.samples) rec.write(s);
-    rec.close();
-  }
-  json obstacles = json::array();
-  for (std::size_t b = 0; b < r.obstacles.size(); ++b)
-    obstacles.push_back({{"centre_rad", vectorToJson(r.obstacles[b].centre)},
-                         {"half_size_rad", vectorToJson(r.obstacles[b].halfSize)},
-                         {"min_distance_rad", r.minDistance[b]},
-                         {"entered", r.minDistance[b] <= 0}});
-  json j = {{"experiment", "nmpc-obstacles"}, {"robot", "rv2f"}, {"solver", "powell (thesis mode)"},
-            {"cycles", r.samples.size()}, {"max_tracking_error_rad", r.maxTrackingError},
-            {"final_error_rad", r.finalError}, {"max_joint2_deviation_rad", r.maxDeviation},
-            {"max_penalty_evaluations_per_step", r.evaluationsMax}, {"stopped", r.stopped}, {"obstacles", obstacles}};
-  if (!a.csv.empty()) j["csv"] = a.csv;
+  nmpc::ObstacleExperimentOptions o;
+  if (!nmpc::Horizon::parsePreset(a.horizon, o.horizon))
+    throw UsageError("--horizon: '" + a.horizon + "' is not none, 20ms or 90ms");
+  if (a.obstacles == "boxes") o.obstacles = nmpc::ObstacleKind::JointBoxes;
+  else if (a.obstacles == "spheres") o.obstacles = nmpc::ObstacleKind::Spheres;
+  else throw UsageError("--obstacles: '" + a.obstacles + "' is not boxes or spheres");
+  const auto solvers = solversOf(a.solver);
+  json runs = json::array();
   std::ostringstream t;
-  t << "nmpc-obstacles (rv2f, Powell thesis mode, " << r.samples.size() << " cycles of 3.5 ms)\n"
-    << "  min distance to obstacle 1 " << r.minDistance[0] << " rad, obstacle 2 " << r.minDistance[1]
-    << " rad (> 0: never entered)\n  largest detour in joint 2 " << r.maxDeviation << " rad, final error "
-    << r.finalError << " rad, up to " << r.evaluationsMax << " penalty evaluations per step\n";
+  t << "nmpc-obstacles (rv2f, " << a.obstacles << ", horizon " << a.horizon << ", cycles of 3.5 ms)\n" << std::left
+    << std::setw(8) << "solver" << std::right << std::setw(11) << "max err" << std::setw(11) << "RMS err" << std::setw(11)
+    << "final err" << std::setw(14) << "min dist 1" << std::setw(14) << "min dist 2" << std::setw(8) << "evals"
+    << std::setw(30) << "step p50/p99/p99.9/max [us]" << "\n";
+  const std::string unit = a.obstacles == "boxes" ? "rad" : "m";
+  for (nmpc::Solver s : solvers) {
+    o.solver = s;
+    const nmpc::ObstacleExperimentResult r = nmpc::runObstacleExperiment(o);
+    std::string csv;
+    if (!a.csv.empty()) {  // the recorder's format (and its JSON sidecar)
+      csv = csvFor(a.csv, nmpc::solverName(s), solvers.size() > 1);
+      record::CsvRecorder rec;
+      std::string err;
+      const std::string controller = std::string("nmpc-") + nmpc::solverName(s);
+      if (!rec.open(csv, {"rv2f", "sim (virtual time)", controller, o.period, 6}, err)) throw UsageError("--csv: " + err);
+      for (const auto& sample : r.samples) rec.write(sample);
+      rec.close();
+    }
+    json obstacles = json::array();
+    for (std::size_t b = 0; b < r.boxes.size(); ++b)
+      obstacles.push_back({{"centre_rad", vectorToJson(r.boxes[b].centre)},
+                           {"half_size_rad", vectorToJson(r.boxes[b].halfSize)},
+                           {"min_distance_rad", r.minDistance[b]},
+                           {"min_distance_at_s", r.minDistanceAt[b]},
+                           {"entered", r.minDistance[b] <= 0}});
+    for (std::size_t b = 0; b < r.spheres.size(); ++b)
+      obstacles.push_back({{"centre_m", {r.spheres[b].centre.x(), r.spheres[b].centre.y(), r.spheres[b].centre.z()}},
+                           {"radius_m", r.spheres[b].radius},
+                           {"min_clearance_m", r.minDistance[b]},
+                           {"min_clearance_at_s", r.minDistanceAt[b]},
+                           {"entered", r.minDistance[b] <= 0}});
+    json run = {{"solver", nmpc::solverName(s)}, {"cycles", r.samples.size()},
+                {"max_tracking_error_rad", r.maxTrackingError}, {"rms_tracking_error_rad", r.rmsTrackingError},
+                {"final_error_rad", r.finalError}, {"max_joint2_deviation_rad", r.maxDeviation},
+                {"max_evaluations_per_step", r.evaluationsMax}, {"step_time_us", stepTimesJson(r.stepTimes)},
+                {"stopped", r.stopped}, {"obstacles", obstacles}};
+    if (!csv.empty()) run["csv"] = csv;
+    runs.push_back(run);
+    t << std::left << std::setw(8) << nmpc::solverName(s) << std::right << std::fixed << std::setprecision(4)
+      << std::setw(11) << r.maxTrackingError << std::setw(11) << r.rmsTrackingError << std::setw(11) << r.finalError
+      << std::setw(10) << r.minDistance[0] << " " << unit << std::setw(10) << r.minDistance[1] << " " << unit
+      << std::setw(8) << r.evaluationsMax << std::setprecision(0) << std::setw(12) << r.stepTimes.p50 * 1e6 << "/"
+      << r.stepTimes.p99 * 1e6 << "/" << r.stepTimes.p999 * 1e6 << "/" << r.stepTimes.max * 1e6 << "\n";
+  }
+  t << "errors in rad; min dist > 0: never entered; step times are wall time on this machine\n";
+  json j = {{"experiment", "nmpc-obstacles"}, {"robot", "rv2f"}, {"horizon", a.horizon}, {"obstacle_kind", a.obstacles},
+            {"period_s", o.period}, {"runs", runs}};
   emit(out, j, t.str());
+}
+
+void runNmpcHorizons(const Output& out, const ExperimentArgs& a) {
+  nmpc::HorizonExperimentOptions o;
+  const auto solvers = solversOf(a.solver == "both" ? "powell" : a.solver);
+  o.solver = solvers.front();
+  std::vector<std::string> robots = {"twolink", "stanford"};
+  if (!a.robot.empty()) robots = {a.robot};
+  std::vector<nmpc::HorizonRun> runs;
+  try {
+    runs = nmpc::runHorizonExperiment(o, robots);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  json rows = json::array();
+  std::ostringstream t;
+  t << "nmpc-horizons (" << nmpc::solverName(o.solver) << ", rigid plant, control every " << o.dt * 1e3 << " ms)\n"
+    << std::left << std::setw(10) << "robot" << std::setw(8) << "horizon" << std::right << std::setw(15)
+    << "max err [rad]" << std::setw(15) << "RMS err [rad]" << std::setw(17) << "early max [rad]" << std::setw(15)
+    << "max tool [m]" << std::setw(15) << "RMS tool [m]" << std::setw(24) << "mean tool x/y/z [mm]" << "\n";
+  for (const auto& r : runs) {
+    rows.push_back({{"robot", r.robot}, {"horizon", r.preset}, {"horizon_s", r.horizon.length}, {"step_s", r.horizon.step},
+                    {"max_error_rad", r.result.maxError}, {"rms_error_rad", r.result.rmsError},
+                    {"final_error_rad", r.result.finalError}, {"early_max_error_rad", r.earlyMaxError},
+                    {"max_tool_error_m", r.maxToolError}, {"rms_tool_error_m", r.rmsToolError},
+                    {"mean_tool_error_m", {r.meanToolError.x(), r.meanToolError.y(), r.meanToolError.z()}},
+                    {"max_evaluations_per_step", r.evaluationsMax}, {"step_time_us", stepTimesJson(r.stepTimes)},
+                    {"healthy", r.result.healthy}});
+    t << std::left << std::setw(10) << r.robot << std::setw(8) << r.preset << std::right << std::scientific
+      << std::setprecision(2) << std::setw(15) << r.result.maxError << std::setw(15) << r.result.rmsError << std::setw(17)
+      << r.earlyMaxError << std::setw(15) << r.maxToolError << std::setw(15) << r.rmsToolError << std::fixed
+      << std::setprecision(2) << std::setw(10) << r.meanToolError.x() * 1e3 << "/" << r.meanToolError.y() * 1e3 << "/"
+      << r.meanToolError.z() * 1e3 << "\n";
+  }
+  emit(out, {{"experiment", "nmpc-horizons"}, {"solver", nmpc::solverName(o.solver)}, {"dt_s", o.dt}, {"runs", rows}},
+       t.str());
 }
 
 }  // namespace
@@ -110,8 +200,16 @@ void addControlCommands(CLI::App& app, const Output& out, std::function<void()>&
       "PD+gravity, feedforward, computed torque PD and PID, LQR, adaptive, PD + neural network) on one joint sweep from the ready pose,\n"
       "on a plant with motors and friction when the robot file has motor data (default robot puma560).\n"
       "nmpc-obstacles: the thesis's RV-2F run, joint 1 0 -> pi/2 in 1.5 s and joint 2 0 -> pi/15 past two\n"
-      "joint-space boxes, NMPC in the thesis's Powell mode on the engine in virtual time.");
-  ex->add_option("name", a->name, "experiment: controllers or nmpc-obstacles")->required();
+      "obstacles (joint-space boxes or Cartesian spheres), NMPC on the engine in virtual time, per solver.\n"
+      "nmpc-horizons: the NMPC on the two-link mechanism and the Stanford arm (or --robot), horizon 20 ms in\n"
+      "5 ms steps against 90 ms in 30 ms steps.");
+  ex->add_option("name", a->name, "experiment: controllers, nmpc-obstacles or nmpc-horizons")->required();
+  ex->add_option("--solver", a->solver, "NMPC solver: powell (thesis mode), lm (Levenberg-Marquardt) or both")
+      ->capture_default_str();
+  ex->add_option("--horizon", a->horizon, "nmpc-obstacles prediction horizon: none (appendix D), 20ms or 90ms")
+      ->capture_default_str();
+  ex->add_option("--obstacles", a->obstacles, "nmpc-obstacles obstacles: boxes (joint space) or spheres (Cartesian)")
+      ->capture_default_str();
   ex->add_option("--robot", a->robot, "robot name or file (default puma560)");
   ex->add_option("--bandwidth", a->bandwidth, "closed-loop natural frequency of every controller [rad/s]")
       ->capture_default_str()->check(CLI::Range(0.5, 500.0));
@@ -121,7 +219,8 @@ void addControlCommands(CLI::App& app, const Output& out, std::function<void()>&
     action = [&out, a] {
       if (a->name == "controllers") runControllers(out, *a);
       else if (a->name == "nmpc-obstacles") runNmpcObstacles(out, *a);
-      else throw UsageError("unknown experiment '" + a->name + "' (controllers, nmpc-obstacles)");
+      else if (a->name == "nmpc-horizons") runNmpcHorizons(out, *a);
+      else throw UsageError("unknown experiment '" + a->name + "' (controllers, nmpc-obstacles, nmpc-horizons)");
     };
   });
 }

@@ -1,0 +1,82 @@
+#include "nmpc/HorizonExperiment.hpp"
+
+#include <cmath>
+
+#include "kinematics/ForwardKinematics.hpp"
+#include "model/RobotLoader.hpp"
+#include "nmpc/NmpcTorque.hpp"
+#include "trajectory/JointMove.hpp"
+
+namespace wb::nmpc {
+
+namespace {
+/// Step times of every solve, collected while simulateTracking runs.
+class TimedNmpc final : public control::TorqueController {
+ public:
+  explicit TimedNmpc(NmpcTorque& inner, std::size_t reserve) : inner_(inner) { seconds.reserve(reserve); }
+  const char* name() const noexcept override { return inner_.name(); }
+  void reset() noexcept override { inner_.reset(); }
+  void step(double dt, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const control::JointReference& ref,
+            Eigen::VectorXd& tau) noexcept override {
+    inner_.step(dt, q, qd, ref, tau);
+    if (seconds.size() < seconds.capacity()) seconds.push_back(inner_.nmpc().last().seconds);
+    evaluationsMax = std::max(evaluationsMax, inner_.nmpc().last().evaluations);
+  }
+  std::vector<double> seconds;
+  int evaluationsMax = 0;
+
+ private:
+  NmpcTorque& inner_;
+};
+}  // namespace
+
+std::vector<HorizonRun> runHorizonExperiment(const HorizonExperimentOptions& opt, const std::vector<std::string>& robots) {
+  std::vector<HorizonRun> out;
+  for (const auto& name : robots) {
+    auto m = std::make_shared<const model::RobotModel>(model::loadRobot(name));
+    const Eigen::VectorXd start = m->readyPose();
+    Eigen::VectorXd target = start;
+    for (int i = 0; i < m->dof(); ++i) {
+      const auto& l = m->joints[static_cast<std::size_t>(i)].limits;
+      const double up = l.max - start[i], down = start[i] - l.min;
+      target[i] += up >= down ? up / 3 : -down / 3;
+    }
+    std::shared_ptr<const trajectory::JointTrajectory> ref = trajectory::jointMove(*m, start, target, opt.speed);
+    const double duration = ref->endTime() - ref->startTime() + 0.5;
+    for (const char* preset : {"20ms", "90ms"}) {
+      HorizonRun run;
+      run.robot = m->name;
+      run.preset = preset;
+      Horizon::parsePreset(preset, run.horizon);
+      NmpcOptions o;
+      o.solver = opt.solver;
+      o.horizon = run.horizon;
+      o.lookahead = run.horizon.length;  // appendix D's end point at the horizon's end
+      NmpcTorque nmpc(m, ref, {}, {}, o);
+      TimedNmpc timed(nmpc, static_cast<std::size_t>(duration / opt.dt) + 2);
+      control::TrackingOptions t;
+      t.dt = opt.dt;
+      run.result = control::simulateTracking(*m, timed, *ref, duration, t);
+      run.evaluationsMax = timed.evaluationsMax;
+      run.stepTimes = percentiles(timed.seconds);
+      const double early = 0.2 * (ref->endTime() - ref->startTime());  // r.t counts from the start
+      double sq = 0;
+      const auto& r = run.result;
+      for (std::size_t k = 0; k < r.t.size(); ++k) {
+        const Eigen::Vector3d e = kinematics::toolPose(*m, r.qRef[k]).p - kinematics::toolPose(*m, r.q[k]).p;
+        run.maxToolError = std::max(run.maxToolError, e.norm());
+        run.meanToolError += e;
+        sq += e.squaredNorm();
+        if (r.t[k] <= early) run.earlyMaxError = std::max(run.earlyMaxError, (r.qRef[k] - r.q[k]).cwiseAbs().maxCoeff());
+      }
+      if (!r.t.empty()) {
+        run.meanToolError /= static_cast<double>(r.t.size());
+        run.rmsToolError = std::sqrt(sq / static_cast<double>(r.t.size()));
+      }
+      out.push_back(std::move(run));
+    }
+  }
+  return out;
+}
+
+}  // namespace wb::nmpc

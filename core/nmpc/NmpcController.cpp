@@ -1,0 +1,31 @@
+#include "nmpc/NmpcController.hpp"
+
+namespace wb::nmpc {
+
+NmpcController::NmpcController(std::shared_ptr<const model::RobotModel> m,
+                               std::shared_ptr<const trajectory::JointTrajectory> ref, std::vector<JointBox> boxes,
+                               std::vector<Sphere> spheres, NmpcControllerOptions opt)
+    : opt_(opt), nmpc_(std::move(m), std::move(ref), std::move(boxes), std::move(spheres), opt.nmpc) {
+  qd_ = qdd_ = Eigen::VectorXd::Zero(nmpc_.reference().dof());
+}
+
+const char* NmpcController::name() const noexcept {
+  return nmpc_.options().solver == Solver::Powell ? "nmpc-powell" : "nmpc-lm";
+}
+
+void NmpcController::start(const engine::ControlInput& in) noexcept {
+  t0_ = in.t;
+  nmpc_.reset();
+  if (opt_.nmpc.budget == 0 && opt_.budgetShare > 0) nmpc_.setBudget(opt_.budgetShare * in.dt);
+}
+
+engine::ControlStatus NmpcController::step(const engine::ControlInput& in, Eigen::VectorXd& qRef,
+                                           Eigen::VectorXd& qCmd) noexcept {
+  const auto& ref = nmpc_.reference();
+  const double t = ref.startTime() + (in.t - t0_);
+  ref.evaluate(t, qRef, qd_, qdd_);
+  nmpc_.solve(t, *in.q, *in.qd, qCmd);
+  return t >= ref.endTime() + opt_.settle ? engine::ControlStatus::Finished : engine::ControlStatus::Running;
+}
+
+}  // namespace wb::nmpc

@@ -1,0 +1,104 @@
+#include "nmpc/NmpcCost.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace wb::nmpc {
+
+double ResidualObjective::operator()(const Eigen::VectorXd& x) noexcept {
+  residuals(x, sum_);
+  return sum_.squaredNorm();
+}
+
+NmpcCost::NmpcCost(const model::RobotModel& m, PlantModel plant, const Horizon& h, std::vector<JointBox> boxes,
+                   std::vector<Sphere> spheres, CostWeights w, double linkRadius, double pdBandwidth)
+    : n_(m.dof()), pred_(m, plant, h, pdBandwidth), arm_(m, linkRadius), boxes_(std::move(boxes)), spheres_(std::move(spheres)),
+      w_(w) {
+  for (const auto& b : boxes_)
+    if (b.centre.size() != n_ || b.halfSize.size() != n_ || (b.halfSize.array() < 0).any() || !b.centre.allFinite())
+      throw std::invalid_argument("NMPC: every joint-space box needs " + std::to_string(n_) + " centre values and " +
+                                  std::to_string(n_) + " half-sizes >= 0 (rad)");
+  for (const auto& s : spheres_)
+    if (!s.centre.allFinite() || !(s.radius > 0))
+      throw std::invalid_argument("NMPC: every sphere needs a finite centre (m) and a radius > 0 (m)");
+  if (w.tracking < 0 || w.sphere < 0 || w.sphereMargin <= 0)
+    throw std::invalid_argument("NMPC: the tracking and sphere weights must be >= 0 and the sphere margin > 0");
+  start_ = end_ = qd0_ = scratchV_ = scratchA_ = Eigen::VectorXd::Zero(n_);
+  // With a horizon its error replaces the end point; the obstacles keep their strength
+  // relative to the position term.
+  obstacleScale_ = pred_.steps() > 0 && w.penalty.endPoint > 0 ? w.tracking / w.penalty.endPoint : 1.0;
+  ref_.assign(static_cast<std::size_t>(pred_.steps()), Eigen::VectorXd::Zero(n_));
+  const int checkpoints = pred_.steps() + 1;
+  const int obstacleTerms = static_cast<int>(boxes_.size()) + static_cast<int>(spheres_.size()) * arm_.count();
+  r_.resize(pred_.steps() * n_ + 2 * n_ + checkpoints * obstacleTerms);
+  sizeBuffer();
+}
+
+void NmpcCost::setProblem(const trajectory::JointTrajectory& ref, double t, double lookahead, const Eigen::VectorXd& q,
+                          const Eigen::VectorXd& qd) noexcept {
+  start_ = q;
+  qd0_ = qd;
+  ref.evaluate(t + lookahead, end_, scratchV_, scratchA_);
+  for (int k = 1; k <= pred_.steps(); ++k)
+    ref.evaluate(t + k * pred_.stepLength(), ref_[static_cast<std::size_t>(k - 1)], scratchV_, scratchA_);
+}
+
+void NmpcCost::obstacleResiduals(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::Index& at) noexcept {
+  const PenaltyWeights& pw = w_.penalty;
+  for (const auto& b : boxes_) {
+    double prod = 1;
+    for (int j = 0; j < n_; ++j)
+      prod *= std::atan(pw.obstacleEdge * (x[j] - (b.centre[j] - b.halfSize[j]))) -
+              std::atan(pw.obstacleEdge * (x[j] - (b.centre[j] + b.halfSize[j])));
+    r[at++] = std::sqrt(obstacleScale_ * pw.obstacle * std::max(prod, 0.0));
+  }
+  if (spheres_.empty()) return;
+  arm_.update(x);
+  const double sw = std::sqrt(obstacleScale_ * w_.sphere);
+  for (const auto& s : spheres_)
+    for (int i = 0; i < arm_.count(); ++i) {
+      const double v = std::max(0.0, 1.0 - arm_.clearance(s, i) / w_.sphereMargin);
+      r[at++] = sw * v * std::sqrt(v);  // squared: w_s v^3
+    }
+}
+
+void NmpcCost::residuals(const Eigen::VectorXd& p, Eigen::VectorXd& r) noexcept {
+  Eigen::Index at = 0;
+  const int N = pred_.steps();
+  const PenaltyWeights& pw = w_.penalty;
+  if (N > 0) {
+    const bool ok = pred_.predict(start_, qd0_, p);
+    const double s = std::sqrt(w_.tracking / N);
+    for (int k = 1; k <= N; ++k) {
+      if (ok) r.segment(at, n_) = s * (pred_.predicted(k) - ref_[static_cast<std::size_t>(k - 1)]);
+      else r.segment(at, n_).setConstant(1e3);  // a failed prediction is never the best
+      at += n_;
+    }
+  }
+  for (int i = 0; i < n_; ++i) {
+    const double v = (start_[i] - p[i]) * pw.velocityScale;
+    r[at++] = std::sqrt(pw.velocity) * v * v;
+  }
+  const double endWeight = N > 0 ? 0.0 : std::sqrt(pw.endPoint);
+  for (int i = 0; i < n_; ++i) r[at++] = endWeight * (end_[i] - p[i]);
+  for (int k = 1; k <= N; ++k) obstacleResiduals(pred_.predicted(k), r, at);
+  obstacleResiduals(p, r, at);
+}
+
+NmpcCost::Parts NmpcCost::parts(const Eigen::VectorXd& p) noexcept {
+  residuals(p, r_);
+  Parts out;
+  const Eigen::Index track = pred_.steps() * n_;
+  out.tracking = r_.head(track).squaredNorm();
+  out.velocity = r_.segment(track, n_).squaredNorm();
+  out.endPoint = r_.segment(track + n_, n_).squaredNorm();
+  out.obstacles = r_.tail(r_.size() - track - 2 * n_).squaredNorm();
+  return out;
+}
+
+double NmpcCost::sphereClearance(const Eigen::VectorXd& q, std::size_t i) noexcept {
+  arm_.update(q);
+  return arm_.clearance(spheres_[i]);
+}
+
+}  // namespace wb::nmpc

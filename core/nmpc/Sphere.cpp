@@ -1,0 +1,41 @@
+#include "nmpc/Sphere.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "kinematics/ForwardKinematics.hpp"
+
+namespace wb::nmpc {
+
+ArmSegments::ArmSegments(const model::RobotModel& m, double linkRadius)
+    : m_(m), ws_(m), linkRadius_(linkRadius),
+      a_(static_cast<std::size_t>(m.dof() + 1)), b_(static_cast<std::size_t>(m.dof() + 1)) {
+  update(m.readyPose());
+}
+
+void ArmSegments::update(const Eigen::VectorXd& q) noexcept {
+  kinematics::forwardKinematics(m_, q, ws_, true);
+  const std::size_t n = ws_.frames.size();
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    a_[i] = ws_.frames[i].p;
+    b_[i] = ws_.frames[i + 1].p;
+  }
+  a_[n - 1] = ws_.frames[n - 1].p;  // flange to tool point
+  b_[n - 1] = ws_.tool.p;
+}
+
+double ArmSegments::clearance(const Sphere& s, int i) const noexcept {
+  const auto& a = a_[static_cast<std::size_t>(i)];
+  const Eigen::Vector3d ab = b_[static_cast<std::size_t>(i)] - a;
+  const double len2 = ab.squaredNorm();
+  const double u = len2 > 1e-18 ? std::clamp((s.centre - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (s.centre - (a + u * ab)).norm() - s.radius - linkRadius_;
+}
+
+double ArmSegments::clearance(const Sphere& s) const noexcept {
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < count(); ++i) d = std::min(d, clearance(s, i));
+  return d;
+}
+
+}  // namespace wb::nmpc
