@@ -1,9 +1,14 @@
-// Every tracking controller's step allocates nothing.
+// Every tracking controller's step, and every NMPC step (both solvers, with and without a
+// horizon, boxes and spheres), allocates nothing.
 #include <gtest/gtest.h>
 
 #include "CountingAllocator.hpp"
 #include "control/ControllerComparison.hpp"
 #include "model/RobotLoader.hpp"
+#include "nmpc/NmpcController.hpp"
+#include "nmpc/NmpcTorque.hpp"
+#include "nmpc/ObstacleExperiment.hpp"
+#include "trajectory/Knots.hpp"
 
 using namespace wb;
 
@@ -27,4 +32,52 @@ TEST(ControlAllocation, StepsAllocateNothing) {
       EXPECT_TRUE(tau.allFinite()) << c->name();
     }
   }
+}
+
+TEST(NmpcAllocation, StepsAllocateNothing) {
+  auto m = std::make_shared<const model::RobotModel>(model::loadRobot("rv2f"));
+  const Eigen::VectorXd q0 = m->readyPose();
+  trajectory::Knots k;
+  Eigen::VectorXd goal = q0;
+  goal[0] += 1.0;
+  k.t = {0.0, 1.0};
+  k.q = {q0, goal};
+  k.qd = k.qdd = {Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};
+  std::shared_ptr<const trajectory::JointTrajectory> ref = trajectory::approximate(trajectory::Method::Ptp5, k);
+  for (nmpc::Solver s : {nmpc::Solver::Powell, nmpc::Solver::LevenbergMarquardt})
+    for (const nmpc::Horizon& h : {nmpc::Horizon::none(), nmpc::Horizon::short20ms()}) {
+      nmpc::NmpcControllerOptions o;
+      o.nmpc.solver = s;
+      o.nmpc.horizon = h;
+      o.nmpc.budget = 1.0;  // the deadline path runs too
+      nmpc::NmpcController c(m, ref, nmpc::thesisObstacles(q0), nmpc::thesisSpheres(*m, q0), o);
+      Eigen::VectorXd q = q0, qd = Eigen::VectorXd::Constant(6, 0.1), last = q0, qRef(6), qCmd(6);
+      engine::ControlInput in{0.0, 3.5e-3, &q, &qd, &last};
+      c.start(in);
+      c.step(in, qRef, qCmd);  // warm
+      const long before = test::allocations();
+      for (int i = 1; i < 50; ++i) {
+        in.t = i * 3.5e-3;
+        c.step(in, qRef, qCmd);
+        q = qCmd;
+      }
+      EXPECT_EQ(test::allocations() - before, 0) << c.name() << " horizon " << h.length;
+      EXPECT_TRUE(qCmd.allFinite());
+    }
+  // And the torque-level NMPC of the horizon experiment.
+  auto st = std::make_shared<const model::RobotModel>(model::loadRobot("stanford"));
+  const Eigen::VectorXd s0 = st->readyPose();
+  k.q = {s0, s0};
+  std::shared_ptr<const trajectory::JointTrajectory> still = trajectory::approximate(trajectory::Method::Ptp5, k);
+  nmpc::NmpcOptions o;
+  o.solver = nmpc::Solver::LevenbergMarquardt;
+  o.horizon = nmpc::Horizon::long90ms();
+  nmpc::NmpcTorque c(st, still, {}, {}, o);
+  Eigen::VectorXd qd = Eigen::VectorXd::Zero(6), tau(6);
+  const control::JointReference none;
+  c.step(1e-3, s0, qd, none, tau);
+  const long before = test::allocations();
+  for (int i = 0; i < 50; ++i) c.step(1e-3, s0, qd, none, tau);
+  EXPECT_EQ(test::allocations() - before, 0) << "nmpc torque";
+  EXPECT_TRUE(tau.allFinite());
 }

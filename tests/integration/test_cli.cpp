@@ -534,15 +534,45 @@ TEST(CliExperiment, ControllersComparisonMakesPhysicalSense) {
   EXPECT_EQ(cli("experiment controllers --bandwidth -3").code, 2);
 }
 
-TEST(CliExperiment, NmpcObstaclesNeverEntersAnObstacle) {
+TEST(CliExperiment, NmpcObstaclesNeverEntersAnObstacleWithEitherSolver) {
   const CliRun r = cli("experiment nmpc-obstacles --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = parse(r);
-  ASSERT_EQ(j["obstacles"].size(), 2u);
-  for (const auto& o : j["obstacles"]) {
-    EXPECT_FALSE(o["entered"].get<bool>());
-    EXPECT_GT(o["min_distance_rad"].get<double>(), 0);
+  ASSERT_EQ(j["runs"].size(), 2u) << "powell and lm by default";
+  EXPECT_EQ(j["runs"][0]["solver"], "powell");
+  EXPECT_EQ(j["runs"][1]["solver"], "lm");
+  for (const auto& run : j["runs"]) {
+    ASSERT_EQ(run["obstacles"].size(), 2u);
+    for (const auto& o : run["obstacles"]) {
+      EXPECT_FALSE(o["entered"].get<bool>());
+      EXPECT_GT(o["min_distance_rad"].get<double>(), 0);
+    }
+    EXPECT_FALSE(run["stopped"].get<bool>());
+    EXPECT_LT(run["final_error_rad"].get<double>(), 0.05);
+    const auto& st = run["step_time_us"];
+    EXPECT_LE(st["p50"].get<double>(), st["p99"].get<double>());
+    EXPECT_LE(st["p99"].get<double>(), st["p99_9"].get<double>());
+    EXPECT_LE(st["p99_9"].get<double>(), st["max"].get<double>());
   }
-  EXPECT_FALSE(j["stopped"].get<bool>());
-  EXPECT_LT(j["final_error_rad"].get<double>(), 0.05);
+  const CliRun sph = cli("experiment nmpc-obstacles --obstacles spheres --solver lm --json");
+  ASSERT_EQ(sph.code, 0) << sph.err;
+  const json s = parse(sph);
+  ASSERT_EQ(s["runs"].size(), 1u);
+  for (const auto& o : s["runs"][0]["obstacles"]) EXPECT_GT(o["min_clearance_m"].get<double>(), 0);
+  for (const char* bad : {"--solver newton", "--horizon 50ms", "--obstacles cubes"}) {
+    const CliRun b = cli(std::string("experiment nmpc-obstacles ") + bad);
+    EXPECT_EQ(b.code, 2) << bad;
+    EXPECT_NE(b.err.find(std::string(bad).substr(2, std::string(bad).find(' ') - 2)), std::string::npos) << b.err;
+  }
+}
+
+TEST(CliExperiment, NmpcHorizonsComparesBothPresets) {
+  const CliRun r = cli("experiment nmpc-horizons --solver lm --robot twolink --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  ASSERT_EQ(j["runs"].size(), 2u);
+  EXPECT_EQ(j["runs"][0]["horizon"], "20ms");
+  EXPECT_EQ(j["runs"][1]["horizon"], "90ms");
+  EXPECT_LT(j["runs"][0]["rms_error_rad"].get<double>(), j["runs"][1]["rms_error_rad"].get<double>());
+  EXPECT_EQ(cli("experiment nmpc-horizons --robot nosuchrobot").code, 2);
 }
