@@ -1,5 +1,5 @@
 # Benchmarks against Orocos KDL, measured in the same run. Not part of ctest (timing is never
-# asserted); run build/bench/bench_vs_kdl.
+# asserted); run build/bench/bench_vs_kdl and build/bench/bench_nmpc.
 find_package(orocos_kdl QUIET)
 find_package(benchmark QUIET)
 if(NOT orocos_kdl_FOUND OR NOT benchmark_FOUND)
@@ -13,3 +13,7 @@ target_link_libraries(wb_kdl_peer INTERFACE ${orocos_kdl_LIBRARIES} wb_core)
 add_executable(bench_vs_kdl bench_vs_kdl.cpp)
 target_link_libraries(bench_vs_kdl PRIVATE wb_kdl_peer benchmark::benchmark)
 wb_warnings(bench_vs_kdl)
+
+add_executable(bench_nmpc bench_nmpc.cpp)
+target_link_libraries(bench_nmpc PRIVATE wb_kdl_peer)
+wb_warnings(bench_nmpc)
