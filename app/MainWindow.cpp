@@ -19,6 +19,7 @@
 
 #include "qt/ArmStateSource.hpp"
 #include "qt/EngineController.hpp"
+#include "ControllerExplorerPanel.hpp"
 #include "JitterPanel.hpp"
 #include "JogPanel.hpp"
 #include "engine/FollowTrajectory.hpp"
@@ -65,9 +66,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   jitterPanel_ = new widgets::JitterPanel;
   auto* jogDock = dock(jogPanel_, tr("Jog"), "dock_jog", Qt::LeftDockWidgetArea, true);
   auto* jitterDock = dock(jitterPanel_, tr("Jitter"), "dock_jitter", Qt::BottomDockWidgetArea, false);
+  explorerPanel_ = new widgets::ControllerExplorerPanel;
+  auto* explorerDock = dock(explorerPanel_, tr("Controllers"), "dock_controllers", Qt::BottomDockWidgetArea, false);
   tabifyDockWidget(jointDock, trajDock);
   tabifyDockWidget(trajDock, jogDock);
   tabifyDockWidget(errDock, jitterDock);
+  tabifyDockWidget(jitterDock, explorerDock);
   jointDock->raise();
   errDock->raise();
 
@@ -132,6 +136,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   viewMenu->addAction(errDock->toggleViewAction());
   viewMenu->addAction(jogDock->toggleViewAction());
   viewMenu->addAction(jitterDock->toggleViewAction());
+  viewMenu->addAction(explorerDock->toggleViewAction());
   viewMenu->addAction(tr("&Reset 3D view"), armView_, &widgets::ArmView::resetView);
 
   auto* tools = addToolBar(tr("Robot"));

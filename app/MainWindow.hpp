@@ -16,6 +16,7 @@ class EngineController;
 namespace wb::widgets {
 class ArmView;
 class JitterPanel;
+class ControllerExplorerPanel;
 class JogPanel;
 class JointPanel;
 class SplineErrorPanel;
@@ -44,6 +45,7 @@ class MainWindow : public QMainWindow {
   widgets::SplineErrorPanel* splineErrorPanel() const { return splineErrorPanel_; }
   widgets::JogPanel* jogPanel() const { return jogPanel_; }
   widgets::JitterPanel* jitterPanel() const { return jitterPanel_; }
+  widgets::ControllerExplorerPanel* explorerPanel() const { return explorerPanel_; }
   coreqt::EngineController* engine() const { return engine_; }
   /// Start the engine on "sim" or "melfa://HOST[:PORT]" with the current robot. On failure
   /// the message goes to the jog panel and the status bar, and false.
@@ -80,6 +82,7 @@ class MainWindow : public QMainWindow {
   coreqt::EngineController* engine_ = nullptr;
   widgets::JogPanel* jogPanel_ = nullptr;
   widgets::JitterPanel* jitterPanel_ = nullptr;
+  widgets::ControllerExplorerPanel* explorerPanel_ = nullptr;
   qint64 previewUntilMs_ = 0;
   bool reconnectSim_ = false;
   QVector<double> simStart_;  // the trajectory preview owns the 3D view until then

@@ -56,6 +56,7 @@ add_library(wb_core STATIC
   nmpc/NmpcTorque.cpp
   nmpc/ObstacleExperiment.cpp
   nmpc/HorizonExperiment.cpp
+  nmpc/ControllerRun.cpp
   link/ControllerEmulator.cpp
   link/SimulatedLink.cpp
   link/MelfaPacket.cpp

@@ -12,6 +12,8 @@ add_library(wb_widgets STATIC
   MethodStyle.hpp
   JogPanel.cpp JogPanel.hpp
   JitterPanel.cpp JitterPanel.hpp
+  PlotExport.cpp PlotExport.hpp
+  ControllerExplorerPanel.cpp ControllerExplorerPanel.hpp
 )
 set_target_properties(wb_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(wb_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,16 +1,14 @@
 #include "JitterPanel.hpp"
 
+#include "PlotExport.hpp"
+
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileDialog>
-#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QPainter>
-#include <QPdfWriter>
 #include <QPushButton>
-#include <QSvgGenerator>
 #include <QTableWidget>
 #include <QTextStream>
 #include <QVBoxLayout>
@@ -20,7 +18,6 @@
 #include <qwt_plot_curve.h>
 #include <qwt_plot_grid.h>
 #include <qwt_plot_histogram.h>
-#include <qwt_plot_renderer.h>
 #include <qwt_scale_engine.h>
 
 namespace wb::widgets {
@@ -207,47 +204,7 @@ void JitterPanel::fillTable() {
 
 int JitterPanel::plottedPoints() const { return static_cast<int>(wakeCurve_->dataSize()); }
 
-bool JitterPanel::exportPlot(const QString& file) {
-  const QString fmt = QFileInfo(file).suffix().toLower();
-  if (fmt != QLatin1String("png") && fmt != QLatin1String("svg") && fmt != QLatin1String("pdf")) return false;
-  QwtPlotRenderer r;
-  // Both plots side by side on one page.
-  const QSizeF mm(320, 120);
-  const int dpi = 110;
-  const QRectF left(0, 0, mm.width() * 0.6 / 25.4 * dpi, mm.height() / 25.4 * dpi);
-  const QRectF right(left.width(), 0, mm.width() * 0.4 / 25.4 * dpi, left.height());
-  const QSize px(static_cast<int>(left.width() + right.width()), static_cast<int>(left.height()));
-  auto paint = [&](QPainter& p) {
-    r.render(plot_, &p, left);
-    r.render(hist_, &p, right);
-  };
-  if (fmt == QLatin1String("png")) {
-    QImage img(px, QImage::Format_ARGB32);
-    img.fill(Qt::white);
-    QPainter p(&img);
-    paint(p);
-    p.end();
-    return img.save(file);
-  }
-  if (fmt == QLatin1String("svg")) {
-    QSvgGenerator g;
-    g.setFileName(file);
-    g.setSize(px);
-    g.setViewBox(QRect(QPoint(0, 0), px));
-    QPainter p(&g);
-    paint(p);
-    p.end();
-    return QFile::exists(file);
-  }
-  QPdfWriter w(file);
-  w.setResolution(dpi);
-  w.setPageSize(QPageSize(mm, QPageSize::Millimeter));
-  w.setPageMargins(QMarginsF(0, 0, 0, 0));
-  QPainter p(&w);
-  paint(p);
-  p.end();
-  return QFile::exists(file);
-}
+bool JitterPanel::exportPlot(const QString& file) { return exportPlots({plot_, hist_}, {0.6, 0.4}, file); }
 
 bool JitterPanel::exportCsv(const QString& file) const {
   QFile f(file);

@@ -29,6 +29,14 @@ TrackingResult simulateTracking(const model::RobotModel& m, TorqueController& c,
       r.finalError = e;
       break;
     }
+    if ((k & 63) == 0) {
+      if (opt.progress) opt.progress->store(static_cast<double>(k) / static_cast<double>(steps));
+      if (opt.cancel && opt.cancel->load()) {
+        r.cancelled = true;
+        r.finalError = e;
+        break;
+      }
+    }
     c.step(opt.dt, q, qd, jr, tau);
     sumT2 += tau.squaredNorm();
     if (k % std::max(1, opt.recordEvery) == 0) {
@@ -43,6 +51,7 @@ TrackingResult simulateTracking(const model::RobotModel& m, TorqueController& c,
       break;
     }
   }
+  if (opt.progress) opt.progress->store(1.0);
   r.rmsError = std::sqrt(sumE2 / (static_cast<double>(steps + 1) * n));
   r.rmsTorque = std::sqrt(sumT2 / (static_cast<double>(std::max<long>(steps, 1)) * n));
   return r;

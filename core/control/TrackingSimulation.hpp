@@ -1,6 +1,7 @@
 #pragma once
 // A torque controller against the simulated plant in virtual time: reference from a joint
 // trajectory, zero-order hold of the torque for each step, deterministic.
+#include <atomic>
 #include <vector>
 
 #include "control/TorqueController.hpp"
@@ -14,6 +15,9 @@ struct TrackingOptions {
   double dt = 1e-3;        ///< control period [s]
   sim::PlantOptions plant;  ///< the simulated robot (rigid, motors, friction...)
   int recordEvery = 1;     ///< keep every k-th sample
+  /// Optional, for a run on a worker thread: set to stop early; progress in [0, 1] written back.
+  const std::atomic<bool>* cancel = nullptr;
+  std::atomic<double>* progress = nullptr;
 };
 
 struct TrackingResult {
@@ -24,6 +28,7 @@ struct TrackingResult {
   double finalError = 0;   ///< max |q_ref - q| at the end [rad]
   double rmsTorque = 0;    ///< RMS torque over time and joints [N m]
   bool healthy = true;     ///< the plant stayed finite and well-posed
+  bool cancelled = false;  ///< stopped by TrackingOptions::cancel
 };
 
 /// Run `duration` seconds; the plant starts at q0 (default: the reference's start), at rest.

@@ -15,6 +15,7 @@ wb_widget_test(test_joint_panel offscreen)
 wb_widget_test(test_main_window xcb)
 wb_widget_test(test_trajectory_panels offscreen)
 wb_widget_test(test_jog_panel xcb)
+wb_widget_test(test_controller_explorer offscreen)
 target_compile_definitions(test_jog_panel PRIVATE WB_MELFA_SIM="$<TARGET_FILE:melfa-sim>")
 add_dependencies(test_jog_panel melfa-sim)
 

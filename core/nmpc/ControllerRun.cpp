@@ -1,0 +1,117 @@
+#include "nmpc/ControllerRun.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+#include "control/ControllerComparison.hpp"
+#include "model/RobotLoader.hpp"
+#include "nmpc/NmpcTorque.hpp"
+#include "trajectory/JointMove.hpp"
+
+namespace wb::nmpc {
+
+namespace {
+bool hasMotors(const model::RobotModel& m) {
+  for (const auto& j : m.joints)
+    if (!j.motor) return false;
+  return true;
+}
+
+/// Times every step and keeps, per recorded sample, the step time and the NMPC's cost.
+class Timed final : public control::TorqueController {
+ public:
+  Timed(control::TorqueController& inner, Nmpc* nmpc, int every, std::size_t reserve)
+      : inner_(inner), nmpc_(nmpc), every_(every) {
+    seconds.reserve(reserve);
+    cost.reserve(nmpc ? reserve : 0);
+  }
+  const char* name() const noexcept override { return inner_.name(); }
+  void reset() noexcept override {
+    inner_.reset();
+    k_ = 0;
+  }
+  void step(double dt, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const control::JointReference& ref,
+            Eigen::VectorXd& tau) noexcept override {
+    const auto t0 = std::chrono::steady_clock::now();
+    inner_.step(dt, q, qd, ref, tau);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (k_++ % every_ == 0 && seconds.size() < seconds.capacity()) {
+      seconds.push_back(s);
+      if (nmpc_ && cost.size() < cost.capacity()) cost.push_back(nmpc_->last().cost);
+    }
+  }
+  std::vector<double> seconds, cost;
+
+ private:
+  control::TorqueController& inner_;
+  Nmpc* nmpc_;
+  int every_;
+  long k_ = 0;
+};
+}  // namespace
+
+std::vector<std::string> controllerNames() {
+  return {"pd",  "pid", "pd+gravity", "feedforward", "computed-torque-pd", "computed-torque-pid", "lqr",
+          "adaptive-slotine-li", "pd+neural", "nmpc-powell", "nmpc-lm"};
+}
+
+ControllerRun runController(const ControllerRunRequest& req) {
+  if (!(req.dt > 0) || !(req.speed > 0 && req.speed <= 1) || !(req.settle >= 0) || !(req.bandwidth > 0))
+    throw std::invalid_argument("controller run: dt and bandwidth must be > 0, speed in (0, 1], settle >= 0");
+  auto m = std::make_shared<const model::RobotModel>(model::loadRobot(req.robot));
+  ControllerRun out;
+  out.robot = m->name;
+  out.controller = req.controller;
+  const bool motors = hasMotors(*m);
+  out.plant = motors ? "motors+friction" : "rigid";
+  out.start = m->readyPose();
+  out.target = out.start;
+  for (int i = 0; i < m->dof(); ++i) {
+    const auto& l = m->joints[static_cast<std::size_t>(i)].limits;
+    const double up = l.max - out.start[i], down = out.start[i] - l.min;
+    out.target[i] += up >= down ? up / 3 : -down / 3;
+  }
+  std::shared_ptr<const trajectory::JointTrajectory> ref = trajectory::jointMove(*m, out.start, out.target, req.speed);
+  const double duration = ref->endTime() - ref->startTime() + req.settle;
+
+  std::unique_ptr<control::TorqueController> c;
+  Nmpc* nmpc = nullptr;
+  if (req.controller == "nmpc-powell" || req.controller == "nmpc-lm") {
+    NmpcOptions o;
+    o.solver = req.controller == "nmpc-lm" ? Solver::LevenbergMarquardt : Solver::Powell;
+    o.horizon = req.horizon;
+    o.lookahead = req.horizon.length;
+    auto t = std::make_unique<NmpcTorque>(m, ref, std::vector<JointBox>{}, req.spheres, o);
+    nmpc = &t->nmpc();
+    c = std::move(t);
+  } else {
+    for (auto& candidate : control::makeControllers(*m, out.start, req.bandwidth, motors))
+      if (req.controller == candidate->name()) c = std::move(candidate);
+    if (!c) throw std::invalid_argument("controller run: unknown controller '" + req.controller + "'");
+  }
+  control::TrackingOptions t;
+  t.dt = req.dt;
+  t.plant.kind = motors ? sim::PlantKind::Motors : sim::PlantKind::Rigid;
+  t.plant.friction = motors;
+  t.plant.smoothVelocity = 1e-3;
+  t.recordEvery = std::max(1, static_cast<int>(std::lround(5e-3 / req.dt)));  // a sample every ~5 ms
+  t.cancel = req.cancel;
+  t.progress = req.progress;
+  Timed timed(*c, nmpc, t.recordEvery, static_cast<std::size_t>(duration / req.dt / t.recordEvery) + 2);
+  out.result = control::simulateTracking(*m, timed, *ref, duration, t);
+  out.stepSeconds = std::move(timed.seconds);
+  out.cost = std::move(timed.cost);
+  if (!req.spheres.empty()) {
+    ArmSegments arm(*m);
+    out.clearance.reserve(out.result.q.size());
+    for (const auto& q : out.result.q) {
+      arm.update(q);
+      double d = 1e9;
+      for (const auto& s : req.spheres) d = std::min(d, arm.clearance(s));
+      out.clearance.push_back(d);
+    }
+  }
+  return out;
+}
+
+}  // namespace wb::nmpc

@@ -1,0 +1,129 @@
+// The controller explorer as a user drives it: run a controller on a worker thread, overlay
+// the previous run, the stability hint, the NMPC with a sphere, bad input refused, cancel,
+// export. WB_SCREENSHOT_DIR, when set, receives a PNG of the panel after the NMPC run.
+#include <QComboBox>
+#include <QFileInfo>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+
+#include "ControllerExplorerPanel.hpp"
+#include "WidgetTestMain.hpp"
+
+using wb::widgets::ControllerExplorerPanel;
+
+namespace {
+int curves(QwtPlot* p) { return p->itemList(QwtPlotItem::Rtti_PlotCurve).size(); }
+bool runAndWait(ControllerExplorerPanel& panel, int timeoutMs = 60000) {
+  QSignalSpy done(&panel, &ControllerExplorerPanel::runFinished);
+  if (!panel.run()) return false;
+  if (!done.wait(timeoutMs)) return false;
+  return done.first().first().toBool();
+}
+}  // namespace
+
+class TestControllerExplorer : public QObject {
+  Q_OBJECT
+ private slots:
+  void runsAndOverlaysThePreviousRun() {
+    ControllerExplorerPanel panel;
+    panel.resize(1300, 600);
+    panel.show();
+    panel.setRobot(QStringLiteral("puma560"));
+    panel.setController(QStringLiteral("pd"));
+    QVERIFY(runAndWait(panel));
+    QVERIFY(panel.lastRun().has_value());
+    const double pdError = panel.lastRun()->result.maxError;
+    QVERIFY(pdError > 0);
+    QVERIFY2(panel.message().contains(QStringLiteral("max error")), qPrintable(panel.message()));
+    QCOMPARE(curves(panel.plots()[0]), 2);  // q and its reference
+    panel.setController(QStringLiteral("computed-torque-pd"));
+    QVERIFY(runAndWait(panel));
+    QVERIFY(panel.previousRun().has_value());
+    QCOMPARE(QString::fromStdString(panel.previousRun()->controller), QStringLiteral("pd"));
+    QVERIFY2(panel.lastRun()->result.maxError < 0.1 * pdError, "computed torque tracks far better than PD");
+    QCOMPARE(curves(panel.plots()[0]), 3);  // and the previous run, dashed
+    QTemporaryDir dir;
+    for (const char* ext : {"png", "svg", "pdf"}) {
+      const QString f = dir.filePath(QStringLiteral("explorer.") + QLatin1String(ext));
+      QVERIFY2(panel.exportPlot(f), ext);
+      QVERIFY(QFileInfo(f).size() > 1000);
+    }
+    QVERIFY(!panel.exportPlot(dir.filePath(QStringLiteral("explorer.bmp"))));
+    const QString csv = dir.filePath(QStringLiteral("run.csv"));
+    QVERIFY(panel.exportCsv(csv));
+    QFile f(csv);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QVERIFY(f.readLine().startsWith("t_s,q1_rad"));
+    QVERIFY(f.readAll().count('\n') > 100);
+  }
+
+  void hintWarnsOfACoarseSampledLoop() {
+    ControllerExplorerPanel panel;
+    panel.setController(QStringLiteral("pid"));
+    panel.setBandwidth(25);
+    QVERIFY2(panel.stabilityHint().contains(QStringLiteral("Routh")), qPrintable(panel.stabilityHint()));
+    QVERIFY(panel.stabilityHint().contains(QStringLiteral("well inside")));
+    panel.setBandwidth(400);  // wn dt = 0.4 at 1 ms
+    QVERIFY2(panel.stabilityHint().contains(QStringLiteral("too coarse")), qPrintable(panel.stabilityHint()));
+  }
+
+  void nmpcWithASphereReportsTheClearance() {
+    ControllerExplorerPanel panel;
+    panel.resize(1300, 640);
+    panel.show();
+    panel.setRobot(QStringLiteral("stanford"));
+    panel.setController(QStringLiteral("nmpc-lm"));
+    panel.addSphere(0.0, 0.0, 3.0, 0.1);  // far above: the clearance is plotted, nothing enters it
+    QVERIFY(runAndWait(panel));
+    const auto& run = *panel.lastRun();
+    QVERIFY(!run.clearance.empty());
+    QCOMPARE(run.clearance.size(), run.result.t.size());
+    QVERIFY(*std::min_element(run.clearance.begin(), run.clearance.end()) > 1.0);
+    QVERIFY2(run.result.maxError < 0.01, "the NMPC follows the sweep");
+    QVERIFY(panel.message().contains(QStringLiteral("least clearance")));
+    QCOMPARE(curves(panel.plots()[3]), 2);  // step time and clearance
+    const QByteArray shots = qgetenv("WB_SCREENSHOT_DIR");
+    if (!shots.isEmpty()) panel.grab().save(QString::fromLocal8Bit(shots) + QStringLiteral("/controller-explorer.png"));
+  }
+
+  void badSphereIsRefusedAndChangesNothing() {
+    ControllerExplorerPanel panel;
+    panel.setController(QStringLiteral("nmpc-lm"));
+    panel.addSphere(0.1, 0.2, 0.3, 0.05);
+    auto* table = panel.findChild<QTableWidget*>(QStringLiteral("explorerSpheres"));
+    QVERIFY(table);
+    table->item(0, 3)->setText(QStringLiteral("-0.2"));
+    QString err;
+    QVERIFY(panel.spheres(&err).empty());
+    QVERIFY2(err.contains(QStringLiteral("sphere 1: radius")), qPrintable(err));
+    QVERIFY(!panel.run());
+    QVERIFY(panel.message().startsWith(QStringLiteral("Not run: sphere 1")));
+    QVERIFY(!panel.lastRun().has_value());
+    QVERIFY(!panel.isRunning());
+  }
+
+  void cancelStopsALongRunAndKeepsTheLastOne() {
+    ControllerExplorerPanel panel;
+    panel.setRobot(QStringLiteral("puma560"));
+    panel.setController(QStringLiteral("adaptive-slotine-li"));  // the slowest step
+    QSignalSpy done(&panel, &ControllerExplorerPanel::runFinished);
+    QVERIFY(panel.run());
+    QVERIFY(panel.isRunning());
+    QVERIFY(!panel.run());  // one at a time
+    panel.cancel();
+    QVERIFY(done.wait(60000));
+    QCOMPARE(done.first().first().toBool(), false);
+    QVERIFY(panel.message().startsWith(QStringLiteral("Cancelled")));
+    QVERIFY(!panel.lastRun().has_value());
+    QVERIFY(!panel.isRunning());
+  }
+};
+
+WB_WIDGET_TEST_MAIN(TestControllerExplorer)
+#include "test_controller_explorer.moc"

@@ -1,0 +1,401 @@
+#include "ControllerExplorerPanel.hpp"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QScrollArea>
+#include <QTableWidget>
+#include <QTextStream>
+#include <QThread>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <cmath>
+#include <qwt_legend.h>
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_grid.h>
+
+#include "PlotExport.hpp"
+#include "control/Gains.hpp"
+#include "model/RobotLoader.hpp"
+
+namespace wb::widgets {
+
+namespace {
+QwtPlot* makePlot(QWidget* parent, const QString& name, const QString& y) {
+  auto* p = new QwtPlot(parent);
+  p->setObjectName(name);
+  p->setAxisTitle(QwtPlot::xBottom, QObject::tr("time [s]"));
+  p->setAxisTitle(QwtPlot::yLeft, y);
+  p->setCanvasBackground(Qt::white);
+  p->insertLegend(new QwtLegend, QwtPlot::TopLegend);
+  p->setMinimumSize(260, 150);
+  auto* grid = new QwtPlotGrid;
+  grid->setMajorPen(QColor(220, 220, 220), 0, Qt::DotLine);
+  grid->attach(p);
+  return p;
+}
+
+void addCurve(QwtPlot* plot, const QString& title, const std::vector<double>& x, const std::vector<double>& y,
+              const QColor& colour, bool dashed, QwtPlot::Axis axis = QwtPlot::yLeft) {
+  auto* c = new QwtPlotCurve(title);
+  c->setPen(colour, dashed ? 1.0 : 1.4, dashed ? Qt::DashLine : Qt::SolidLine);
+  c->setRenderHint(QwtPlotItem::RenderAntialiased);
+  c->setSamples(x.data(), y.data(), static_cast<int>(std::min(x.size(), y.size())));
+  c->setYAxis(axis);
+  c->attach(plot);
+}
+
+void clearCurves(QwtPlot* p) { p->detachItems(QwtPlotItem::Rtti_PlotCurve, true); }
+}  // namespace
+
+ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(parent) {
+  auto* outer = new QHBoxLayout(this);
+  auto* side = new QVBoxLayout;
+  auto* form = new QFormLayout;
+  robot_ = new QComboBox(this);
+  robot_->setObjectName(QStringLiteral("explorerRobot"));
+  for (const auto& r : model::listRobots()) robot_->addItem(QString::fromStdString(r));
+  robot_->setCurrentText(QStringLiteral("puma560"));
+  controller_ = new QComboBox(this);
+  controller_->setObjectName(QStringLiteral("explorerController"));
+  for (const auto& c : nmpc::controllerNames()) controller_->addItem(QString::fromStdString(c));
+  bandwidth_ = new QDoubleSpinBox(this);
+  bandwidth_->setObjectName(QStringLiteral("explorerBandwidth"));
+  bandwidth_->setRange(0.5, 500);
+  bandwidth_->setValue(25);
+  bandwidth_->setSuffix(tr(" rad/s"));
+  bandwidth_->setToolTip(tr("Closed-loop natural frequency wn: kp = wn² m, kd = 2 wn m per joint (ζ = 1)"));
+  periodMs_ = new QDoubleSpinBox(this);
+  periodMs_->setRange(0.1, 20);
+  periodMs_->setDecimals(2);
+  periodMs_->setValue(1.0);
+  periodMs_->setSuffix(tr(" ms"));
+  horizon_ = new QComboBox(this);
+  horizon_->setObjectName(QStringLiteral("explorerHorizon"));
+  horizon_->addItem(tr("20 ms in 5 ms steps"), QStringLiteral("20ms"));
+  horizon_->addItem(tr("90 ms in 30 ms steps"), QStringLiteral("90ms"));
+  joint_ = new QSpinBox(this);
+  joint_->setRange(1, 6);
+  joint_->setPrefix(tr("joint "));
+  form->addRow(tr("Robot"), robot_);
+  form->addRow(tr("Controller"), controller_);
+  form->addRow(tr("Bandwidth"), bandwidth_);
+  form->addRow(tr("Control period"), periodMs_);
+  form->addRow(tr("NMPC horizon"), horizon_);
+  form->addRow(tr("Plot"), joint_);
+  side->addLayout(form);
+  hint_ = new QLabel(this);
+  hint_->setObjectName(QStringLiteral("explorerHint"));
+  hint_->setWordWrap(true);
+  side->addWidget(hint_);
+
+  auto* obstacles = new QGroupBox(tr("NMPC spheres (base frame, m)"), this);
+  auto* ol = new QVBoxLayout(obstacles);
+  spheres_ = new QTableWidget(0, 4, obstacles);
+  spheres_->setObjectName(QStringLiteral("explorerSpheres"));
+  spheres_->setHorizontalHeaderLabels({tr("x"), tr("y"), tr("z"), tr("radius")});
+  spheres_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  spheres_->verticalHeader()->setDefaultSectionSize(22);
+  spheres_->setMinimumHeight(90);
+  obstacles->setMinimumHeight(150);
+  ol->addWidget(spheres_);
+  auto* sphereButtons = new QHBoxLayout;
+  auto* add = new QPushButton(tr("Add"), obstacles);
+  auto* remove = new QPushButton(tr("Remove"), obstacles);
+  sphereButtons->addWidget(add);
+  sphereButtons->addWidget(remove);
+  ol->addLayout(sphereButtons);
+  side->addWidget(obstacles);
+
+  run_ = new QPushButton(tr("Run (virtual time)"), this);
+  run_->setObjectName(QStringLiteral("explorerRun"));
+  cancel_ = new QPushButton(tr("Cancel"), this);
+  cancel_->setEnabled(false);
+  auto* runRow = new QHBoxLayout;
+  runRow->addWidget(run_);
+  runRow->addWidget(cancel_);
+  side->addLayout(runRow);
+  progress_ = new QProgressBar(this);
+  progress_->setRange(0, 100);
+  progress_->setValue(0);
+  side->addWidget(progress_);
+  message_ = new QLabel(tr("Choose a controller and run the joint sweep."), this);
+  message_->setObjectName(QStringLiteral("explorerMessage"));
+  message_->setWordWrap(true);
+  side->addWidget(message_);
+  auto* exportRow = new QHBoxLayout;
+  auto* png = new QPushButton(tr("Export plots..."), this);
+  auto* csv = new QPushButton(tr("Export CSV..."), this);
+  exportRow->addWidget(png);
+  exportRow->addWidget(csv);
+  side->addLayout(exportRow);
+  side->addStretch(1);
+  auto* sideWidget = new QWidget;
+  sideWidget->setLayout(side);
+  sideWidget->setMaximumWidth(350);
+  auto* scroll = new QScrollArea(this);  // the form keeps its height; a short dock scrolls it
+  scroll->setWidget(sideWidget);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setFixedWidth(370);
+  outer->addWidget(scroll);
+
+  auto* grid = new QGridLayout;
+  qPlot_ = makePlot(this, QStringLiteral("explorerJointPlot"), tr("joint [rad]"));
+  errPlot_ = makePlot(this, QStringLiteral("explorerErrorPlot"), tr("max |e| [rad]"));
+  tauPlot_ = makePlot(this, QStringLiteral("explorerTorquePlot"), tr("torque [N m]"));
+  stepPlot_ = makePlot(this, QStringLiteral("explorerStepPlot"), tr("step time [µs]"));
+  stepPlot_->enableAxis(QwtPlot::yRight);
+  stepPlot_->setAxisTitle(QwtPlot::yRight, tr("clearance [m]"));
+  grid->addWidget(qPlot_, 0, 0);
+  grid->addWidget(errPlot_, 0, 1);
+  grid->addWidget(tauPlot_, 1, 0);
+  grid->addWidget(stepPlot_, 1, 1);
+  outer->addLayout(grid, 1);
+
+  poll_ = new QTimer(this);
+  poll_->setInterval(100);
+  connect(poll_, &QTimer::timeout, this, [this] { progress_->setValue(static_cast<int>(100 * progressValue_.load())); });
+  connect(run_, &QPushButton::clicked, this, [this] { run(); });
+  connect(cancel_, &QPushButton::clicked, this, &ControllerExplorerPanel::cancel);
+  connect(add, &QPushButton::clicked, this, [this] { addSphere(0.4, 0.0, 0.4, 0.05); });
+  connect(remove, &QPushButton::clicked, this, [this] {
+    const int r = spheres_->currentRow();
+    spheres_->removeRow(r >= 0 ? r : spheres_->rowCount() - 1);
+  });
+  connect(joint_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int) { redraw(); });
+  for (auto* c : {robot_, controller_, horizon_})
+    connect(c, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) { updateHint(); });
+  connect(bandwidth_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double) { updateHint(); });
+  connect(periodMs_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double) { updateHint(); });
+  connect(png, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, tr("Export plots"), QStringLiteral("controller.png"),
+                                                   tr("Images (*.png *.svg *.pdf)"));
+    if (!f.isEmpty() && !exportPlot(f)) message_->setText(tr("Could not write %1 (png, svg or pdf)").arg(f));
+  });
+  connect(csv, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, tr("Export data"), QStringLiteral("controller.csv"), tr("CSV (*.csv)"));
+    if (!f.isEmpty() && !exportCsv(f)) message_->setText(tr("Could not write %1 (is there a run?)").arg(f));
+  });
+  updateHint();
+}
+
+ControllerExplorerPanel::~ControllerExplorerPanel() {
+  if (worker_) {
+    cancelFlag_ = true;
+    worker_->wait();
+  }
+}
+
+void ControllerExplorerPanel::setRobot(const QString& name) { robot_->setCurrentText(name); }
+void ControllerExplorerPanel::setController(const QString& name) { controller_->setCurrentText(name); }
+void ControllerExplorerPanel::setBandwidth(double wn) { bandwidth_->setValue(wn); }
+void ControllerExplorerPanel::setHorizon(const QString& preset) {
+  const int i = horizon_->findData(preset);
+  if (i >= 0) horizon_->setCurrentIndex(i);
+}
+
+void ControllerExplorerPanel::addSphere(double x, double y, double z, double radius) {
+  const int r = spheres_->rowCount();
+  spheres_->insertRow(r);
+  const double v[] = {x, y, z, radius};
+  for (int c = 0; c < 4; ++c) spheres_->setItem(r, c, new QTableWidgetItem(QString::number(v[c])));
+}
+
+std::vector<nmpc::Sphere> ControllerExplorerPanel::spheres(QString* error) const {
+  static const char* fields[] = {"x", "y", "z", "radius"};
+  std::vector<nmpc::Sphere> out;
+  for (int r = 0; r < spheres_->rowCount(); ++r) {
+    double v[4];
+    for (int c = 0; c < 4; ++c) {
+      const auto* item = spheres_->item(r, c);
+      bool ok = false;
+      v[c] = item ? item->text().toDouble(&ok) : 0.0;
+      if (!ok || !std::isfinite(v[c]) || (c == 3 && v[c] <= 0)) {
+        if (error)
+          *error = tr("sphere %1: %2 must be %3").arg(r + 1).arg(QLatin1String(fields[c]))
+                       .arg(c == 3 ? tr("a number > 0 (m)") : tr("a number (m)"));
+        return {};
+      }
+    }
+    out.push_back({Eigen::Vector3d(v[0], v[1], v[2]), v[3]});
+  }
+  return out;
+}
+
+QString ControllerExplorerPanel::message() const { return message_->text(); }
+QString ControllerExplorerPanel::stabilityHint() const { return hint_->text(); }
+
+void ControllerExplorerPanel::updateHint() {
+  const QString c = controller_->currentText();
+  const double wn = bandwidth_->value(), dt = periodMs_->value() * 1e-3;
+  QString h;
+  const bool nmpc = c.startsWith(QLatin1String("nmpc"));
+  horizon_->setEnabled(nmpc);
+  spheres_->setEnabled(nmpc);
+  bandwidth_->setEnabled(!nmpc);
+  if (nmpc) {
+    h = tr("NMPC sets a PD+ loop's target; cost: horizon error + velocity term + spheres. %1.")
+            .arg(c == QLatin1String("nmpc-lm") ? tr("Levenberg–Marquardt, warm-started") : tr("Powell, appendix D settings"));
+  } else {
+    h = tr("kp = wn² m, kd = 2 wn m per joint (critically damped).");
+    if (c.contains(QLatin1String("pid")))
+      h += tr(" ki = kp wn / 5: Routh–Hurwitz kd kp > m ki holds (2 wn³ m² > wn³ m² / 5).");
+    const double wdt = wn * dt;
+    h += tr(" wn·dt = %1").arg(wdt, 0, 'f', 3);
+    h += wdt > 0.3 ? tr(" — too coarse: the sampled loop may ring or go unstable; lower wn or the period.")
+                   : tr(" — the sampled loop is well inside its stable range.");
+  }
+  hint_->setText(h);
+  hint_->setStyleSheet(!nmpc && wn * dt > 0.3 ? QStringLiteral("color: #b71c1c") : QString());
+}
+
+bool ControllerExplorerPanel::run() {
+  if (worker_) {
+    message_->setText(tr("A run is in progress; cancel it first."));
+    return false;
+  }
+  QString err;
+  nmpc::ControllerRunRequest req;
+  req.spheres = spheres(&err);
+  if (!err.isEmpty()) {
+    message_->setText(tr("Not run: %1").arg(err));
+    return false;
+  }
+  req.robot = robot_->currentText().toStdString();
+  req.controller = controller_->currentText().toStdString();
+  req.bandwidth = bandwidth_->value();
+  req.dt = periodMs_->value() * 1e-3;
+  nmpc::Horizon::parsePreset(horizon_->currentData().toString().toStdString(), req.horizon);
+  cancelFlag_ = false;
+  progressValue_ = 0;
+  req.cancel = &cancelFlag_;
+  req.progress = &progressValue_;
+  pending_.reset();
+  pendingError_.clear();
+  worker_ = QThread::create([this, req] {
+    try {
+      pending_ = std::make_shared<nmpc::ControllerRun>(nmpc::runController(req));
+    } catch (const std::exception& e) {
+      pendingError_ = QString::fromStdString(e.what());
+    }
+  });
+  connect(worker_, &QThread::finished, this, &ControllerExplorerPanel::finish);
+  run_->setEnabled(false);
+  cancel_->setEnabled(true);
+  message_->setText(tr("Running %1 on %2...").arg(controller_->currentText(), robot_->currentText()));
+  poll_->start();
+  worker_->start();
+  return true;
+}
+
+void ControllerExplorerPanel::cancel() { cancelFlag_ = true; }
+
+void ControllerExplorerPanel::finish() {
+  poll_->stop();
+  worker_->deleteLater();
+  worker_ = nullptr;
+  run_->setEnabled(true);
+  cancel_->setEnabled(false);
+  bool ok = false;
+  if (!pendingError_.isEmpty()) {
+    message_->setText(tr("Not run: %1").arg(pendingError_));
+  } else if (pending_ && pending_->result.cancelled) {
+    message_->setText(tr("Cancelled; the plots keep the last complete run."));
+  } else if (pending_) {
+    if (last_) previous_ = std::move(last_);
+    last_ = std::move(*pending_);
+    const auto& r = last_->result;
+    QString m = tr("%1 on %2 (%3): max error %4 rad, RMS %5 rad, final %6 rad, RMS torque %7 N m")
+                    .arg(QString::fromStdString(last_->controller), QString::fromStdString(last_->robot),
+                         QString::fromStdString(last_->plant))
+                    .arg(r.maxError, 0, 'g', 3).arg(r.rmsError, 0, 'g', 3).arg(r.finalError, 0, 'g', 3)
+                    .arg(r.rmsTorque, 0, 'g', 3);
+    if (!last_->clearance.empty())
+      m += tr(", least clearance %1 m").arg(*std::min_element(last_->clearance.begin(), last_->clearance.end()), 0, 'f', 4);
+    if (!r.healthy) m += tr(" — the plant failed (unstable loop)");
+    message_->setText(m);
+    progress_->setValue(100);
+    ok = true;
+    joint_->setMaximum(static_cast<int>(last_->start.size()));
+    redraw();
+  }
+  pending_.reset();
+  emit runFinished(ok);
+}
+
+void ControllerExplorerPanel::redraw() {
+  for (auto* p : plots()) clearCurves(p);
+  const int j = joint_->value() - 1;
+  auto draw = [&](const nmpc::ControllerRun& run, bool dashed) {
+    const auto& r = run.result;
+    if (j >= run.start.size()) return;
+    const QString tag = dashed ? tr(" (previous: %1)").arg(QString::fromStdString(run.controller)) : QString();
+    std::vector<double> q, qr, e, tau, step;
+    for (std::size_t k = 0; k < r.t.size(); ++k) {
+      q.push_back(r.q[k][j]);
+      qr.push_back(r.qRef[k][j]);
+      e.push_back((r.qRef[k] - r.q[k]).cwiseAbs().maxCoeff());
+      tau.push_back(r.tau[k][j]);
+    }
+    for (double s : run.stepSeconds) step.push_back(s * 1e6);
+    const QColor main = dashed ? QColor(120, 120, 120) : QColor(21, 101, 192);
+    addCurve(qPlot_, tr("q") + tag, r.t, q, main, dashed);
+    if (!dashed) addCurve(qPlot_, tr("reference"), r.t, qr, QColor(0, 0, 0), true);
+    addCurve(errPlot_, tr("error") + tag, r.t, e, dashed ? main : QColor(198, 40, 40), dashed);
+    addCurve(tauPlot_, tr("torque") + tag, r.t, tau, dashed ? main : QColor(46, 125, 50), dashed);
+    addCurve(stepPlot_, tr("step time") + tag, r.t, step, dashed ? main : QColor(239, 108, 0), dashed);
+    if (!run.clearance.empty())
+      addCurve(stepPlot_, tr("clearance") + tag, r.t, run.clearance, dashed ? main : QColor(106, 27, 154), dashed,
+               QwtPlot::yRight);
+  };
+  if (previous_) draw(*previous_, true);
+  if (last_) draw(*last_, false);
+  qPlot_->setTitle(tr("joint %1 and its reference").arg(j + 1));
+  for (auto* p : plots()) p->replot();
+}
+
+bool ControllerExplorerPanel::exportPlot(const QString& file) {
+  return exportPlots(plots(), {1, 1, 1, 1}, file, true);
+}
+
+bool ControllerExplorerPanel::exportCsv(const QString& file) const {
+  if (!last_) return false;
+  QFile f(file);
+  if (!f.open(QIODevice::WriteOnly | QIODevice::Text)) return false;
+  QTextStream out(&f);
+  out.setRealNumberPrecision(10);
+  const auto& r = last_->result;
+  const int n = static_cast<int>(last_->start.size());
+  out << "t_s";
+  for (int i = 1; i <= n; ++i) out << ",q" << i << "_rad";
+  for (int i = 1; i <= n; ++i) out << ",q_ref" << i << "_rad";
+  for (int i = 1; i <= n; ++i) out << ",tau" << i << "_nm";
+  out << ",step_us";
+  if (!last_->clearance.empty()) out << ",clearance_m";
+  out << "\n";
+  for (std::size_t k = 0; k < r.t.size(); ++k) {
+    out << r.t[k];
+    for (int i = 0; i < n; ++i) out << "," << r.q[k][i];
+    for (int i = 0; i < n; ++i) out << "," << r.qRef[k][i];
+    for (int i = 0; i < n; ++i) out << "," << r.tau[k][i];
+    out << "," << (k < last_->stepSeconds.size() ? last_->stepSeconds[k] * 1e6 : 0.0);
+    if (!last_->clearance.empty()) out << "," << last_->clearance[k];
+    out << "\n";
+  }
+  return true;
+}
+
+}  // namespace wb::widgets

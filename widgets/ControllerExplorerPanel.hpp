@@ -1,0 +1,82 @@
+#pragma once
+// Controller explorer: pick a robot, a controller and its bandwidth (with stability hints),
+// or the NMPC with its solver, horizon and Cartesian sphere obstacles; run the robot's joint
+// sweep in virtual time on a worker thread (progress, cancel); plots of q and its reference,
+// the tracking error, the torque, and the step time with the obstacle clearance; the
+// previous run stays overlaid (dashed) for comparison; export PNG/SVG/PDF and CSV.
+#include <QWidget>
+#include <atomic>
+#include <memory>
+#include <optional>
+
+#include "nmpc/ControllerRun.hpp"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+class QTimer;
+class QThread;
+class QwtPlot;
+class QwtPlotCurve;
+
+namespace wb::widgets {
+
+class ControllerExplorerPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ControllerExplorerPanel(QWidget* parent = nullptr);
+  ~ControllerExplorerPanel() override;
+
+  void setRobot(const QString& name);
+  void setController(const QString& name);
+  void setBandwidth(double radPerSecond);
+  void setHorizon(const QString& preset);  ///< "20ms" or "90ms"
+  void addSphere(double x, double y, double z, double radius);
+  /// The spheres typed in the table; on a bad cell, empty with `error` naming row and field.
+  std::vector<nmpc::Sphere> spheres(QString* error = nullptr) const;
+
+  bool isRunning() const { return worker_ != nullptr; }
+  const std::optional<nmpc::ControllerRun>& lastRun() const { return last_; }
+  const std::optional<nmpc::ControllerRun>& previousRun() const { return previous_; }
+  QString message() const;
+  QString stabilityHint() const;
+  std::vector<QwtPlot*> plots() const { return {qPlot_, errPlot_, tauPlot_, stepPlot_}; }
+
+  bool exportPlot(const QString& file);        ///< png, svg or pdf
+  bool exportCsv(const QString& file) const;   ///< the last run
+
+ public slots:
+  /// Start a run (refused with a message while one runs or the input is bad).
+  bool run();
+  void cancel();
+
+ signals:
+  void runFinished(bool ok);
+
+ private:
+  void updateHint();
+  void finish();
+  void redraw();
+
+  QComboBox *robot_ = nullptr, *controller_ = nullptr, *horizon_ = nullptr;
+  QDoubleSpinBox *bandwidth_ = nullptr, *periodMs_ = nullptr;
+  QSpinBox* joint_ = nullptr;
+  QTableWidget* spheres_ = nullptr;
+  QLabel *hint_ = nullptr, *message_ = nullptr;
+  QProgressBar* progress_ = nullptr;
+  QPushButton *run_ = nullptr, *cancel_ = nullptr;
+  QwtPlot *qPlot_ = nullptr, *errPlot_ = nullptr, *tauPlot_ = nullptr, *stepPlot_ = nullptr;
+  QTimer* poll_ = nullptr;
+  QThread* worker_ = nullptr;
+  std::atomic<bool> cancelFlag_{false};
+  std::atomic<double> progressValue_{0.0};
+  std::shared_ptr<nmpc::ControllerRun> pending_;
+  QString pendingError_;
+  std::optional<nmpc::ControllerRun> last_, previous_;
+};
+
+}  // namespace wb::widgets
