@@ -5,6 +5,10 @@
 #include <cstdlib>
 #include <new>
 
+// GCC 12 flags free() on memory from this very operator new as mismatched (it does not see
+// the replacement); the pairing is right.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+
 namespace wb::test {
 inline std::atomic<long> g_allocations{0};
 inline long allocations() { return g_allocations.load(); }
