@@ -195,7 +195,9 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
 ControllerExplorerPanel::~ControllerExplorerPanel() {
   if (worker_) {
     cancelFlag_ = true;
+    worker_->disconnect(this);
     worker_->wait();
+    delete worker_;
   }
 }
 

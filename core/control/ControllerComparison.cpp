@@ -13,13 +13,21 @@
 
 namespace wb::control {
 
-namespace {
 bool hasMotors(const model::RobotModel& m) {
   for (const auto& j : m.joints)
     if (!j.motor) return false;
   return true;
 }
-}  // namespace
+
+Eigen::VectorXd sweepTarget(const model::RobotModel& m, const Eigen::VectorXd& start) {
+  Eigen::VectorXd target = start;
+  for (int i = 0; i < m.dof(); ++i) {
+    const auto& l = m.joints[static_cast<std::size_t>(i)].limits;
+    const double up = l.max - start[i], down = start[i] - l.min;
+    target[i] += up >= down ? up / 3 : -down / 3;
+  }
+  return target;
+}
 
 std::vector<std::unique_ptr<TorqueController>> makeControllers(const model::RobotModel& m, const Eigen::VectorXd& q0,
                                                                double wn, bool modelMotors) {
@@ -71,13 +79,7 @@ Comparison compareControllers(const model::RobotModel& m, const ComparisonOption
   const bool motors = hasMotors(m);
   out.plant = motors ? "motors+friction" : "rigid";
   out.start = m.readyPose();
-  out.target = out.start;
-  // A sweep: every joint a third of the way to the nearer end of its range.
-  for (int i = 0; i < m.dof(); ++i) {
-    const auto& l = m.joints[static_cast<std::size_t>(i)].limits;
-    const double up = l.max - out.start[i], down = out.start[i] - l.min;
-    out.target[i] += up >= down ? up / 3 : -down / 3;
-  }
+  out.target = sweepTarget(m, out.start);
   const auto move = trajectory::jointMove(m, out.start, out.target, opt.speed);
   out.duration = move->endTime() + opt.settle;
   TrackingOptions t;

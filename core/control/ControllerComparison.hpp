@@ -32,6 +32,11 @@ struct Comparison {
   std::vector<ComparisonEntry> entries;
 };
 
+/// Every joint has motor data (then the plants run with motors and friction).
+bool hasMotors(const model::RobotModel& m);
+/// The sweep's goal: from `start`, every joint a third of the way to the nearer end of its range.
+Eigen::VectorXd sweepTarget(const model::RobotModel& m, const Eigen::VectorXd& start);
+
 /// Every controller with gains for `m` at its ready pose (throws GainError if a gain check fails).
 std::vector<std::unique_ptr<TorqueController>> makeControllers(const model::RobotModel& m, const Eigen::VectorXd& q0,
                                                                double bandwidth, bool modelMotors);

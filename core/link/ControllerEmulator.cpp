@@ -38,9 +38,9 @@ ControllerEmulator::ControllerEmulator(const model::RobotModel& m, double period
   wn_.resize(n);
   zeta_.resize(n);
   for (int i = 0; i < n; ++i) {
-    const auto& s = m.joints[static_cast<std::size_t>(i)].servo;
-    wn_[i] = s ? s->naturalFrequency : model::Servo::kDefaultNaturalFrequency;
-    zeta_[i] = s ? s->damping : model::Servo::kDefaultDamping;
+    const model::Servo s = m.joints[static_cast<std::size_t>(i)].servoOrDefault();
+    wn_[i] = s.naturalFrequency;
+    zeta_[i] = s.damping;
   }
   tau_ = Eigen::VectorXd::Zero(n);
   g_ = Eigen::VectorXd::Zero(n);

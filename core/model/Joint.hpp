@@ -52,6 +52,8 @@ struct Joint {
   JointLimits limits;
   std::optional<Motor> motor;
   std::optional<Servo> servo;
+  /// The servo, or the defaults when the file gives none.
+  Servo servoOrDefault() const { return servo ? *servo : Servo{Servo::kDefaultNaturalFrequency, Servo::kDefaultDamping}; }
 
   // Derived by prepare(): with C a rotation taking z onto `axis`, preZ = pre * C and
   // postZ = C^T * post, so pre * Motion(axis, v) * post = preZ * Motion(z, v) * postZ and the

@@ -11,12 +11,6 @@
 namespace wb::nmpc {
 
 namespace {
-bool hasMotors(const model::RobotModel& m) {
-  for (const auto& j : m.joints)
-    if (!j.motor) return false;
-  return true;
-}
-
 /// Times every step and keeps, per recorded sample, the step time and the NMPC's cost.
 class Timed final : public control::TorqueController {
  public:
@@ -62,15 +56,10 @@ ControllerRun runController(const ControllerRunRequest& req) {
   ControllerRun out;
   out.robot = m->name;
   out.controller = req.controller;
-  const bool motors = hasMotors(*m);
+  const bool motors = control::hasMotors(*m);
   out.plant = motors ? "motors+friction" : "rigid";
   out.start = m->readyPose();
-  out.target = out.start;
-  for (int i = 0; i < m->dof(); ++i) {
-    const auto& l = m->joints[static_cast<std::size_t>(i)].limits;
-    const double up = l.max - out.start[i], down = out.start[i] - l.min;
-    out.target[i] += up >= down ? up / 3 : -down / 3;
-  }
+  out.target = control::sweepTarget(*m, out.start);
   std::shared_ptr<const trajectory::JointTrajectory> ref = trajectory::jointMove(*m, out.start, out.target, req.speed);
   const double duration = ref->endTime() - ref->startTime() + req.settle;
 

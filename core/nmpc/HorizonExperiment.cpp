@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "control/ControllerComparison.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 #include "model/RobotLoader.hpp"
 #include "nmpc/NmpcTorque.hpp"
@@ -35,12 +36,7 @@ std::vector<HorizonRun> runHorizonExperiment(const HorizonExperimentOptions& opt
   for (const auto& name : robots) {
     auto m = std::make_shared<const model::RobotModel>(model::loadRobot(name));
     const Eigen::VectorXd start = m->readyPose();
-    Eigen::VectorXd target = start;
-    for (int i = 0; i < m->dof(); ++i) {
-      const auto& l = m->joints[static_cast<std::size_t>(i)].limits;
-      const double up = l.max - start[i], down = start[i] - l.min;
-      target[i] += up >= down ? up / 3 : -down / 3;
-    }
+    const Eigen::VectorXd target = control::sweepTarget(*m, start);
     std::shared_ptr<const trajectory::JointTrajectory> ref = trajectory::jointMove(*m, start, target, opt.speed);
     const double duration = ref->endTime() - ref->startTime() + 0.5;
     for (const char* preset : {"20ms", "90ms"}) {

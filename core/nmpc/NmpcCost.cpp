@@ -30,6 +30,7 @@ NmpcCost::NmpcCost(const model::RobotModel& m, PlantModel plant, const Horizon& 
   ref_.assign(static_cast<std::size_t>(pred_.steps()), Eigen::VectorXd::Zero(n_));
   const int checkpoints = pred_.steps() + 1;
   const int obstacleTerms = static_cast<int>(boxes_.size()) + static_cast<int>(spheres_.size()) * arm_.count();
+  perCheckpoint_ = obstacleTerms;
   r_.resize(pred_.steps() * n_ + 2 * n_ + checkpoints * obstacleTerms);
   sizeBuffer();
 }
@@ -66,8 +67,9 @@ void NmpcCost::residuals(const Eigen::VectorXd& p, Eigen::VectorXd& r) noexcept 
   Eigen::Index at = 0;
   const int N = pred_.steps();
   const PenaltyWeights& pw = w_.penalty;
+  bool ok = true;
   if (N > 0) {
-    const bool ok = pred_.predict(start_, qd0_, p);
+    ok = pred_.predict(start_, qd0_, p);
     const double s = std::sqrt(w_.tracking / N);
     for (int k = 1; k <= N; ++k) {
       if (ok) r.segment(at, n_) = s * (pred_.predicted(k) - ref_[static_cast<std::size_t>(k - 1)]);
@@ -81,7 +83,14 @@ void NmpcCost::residuals(const Eigen::VectorXd& p, Eigen::VectorXd& r) noexcept 
   }
   const double endWeight = N > 0 ? 0.0 : std::sqrt(pw.endPoint);
   for (int i = 0; i < n_; ++i) r[at++] = endWeight * (end_[i] - p[i]);
-  for (int k = 1; k <= N; ++k) obstacleResiduals(pred_.predicted(k), r, at);
+  for (int k = 1; k <= N; ++k) {
+    if (ok) {
+      obstacleResiduals(pred_.predicted(k), r, at);
+    } else {  // no positions to test; the tracking residuals already rule this p out
+      r.segment(at, perCheckpoint_).setZero();
+      at += perCheckpoint_;
+    }
+  }
   obstacleResiduals(p, r, at);
 }
 

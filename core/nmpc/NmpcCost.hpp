@@ -81,6 +81,7 @@ class NmpcCost final : public ResidualObjective {
   std::vector<Sphere> spheres_;
   CostWeights w_;
   double obstacleScale_ = 1;
+  int perCheckpoint_ = 0;  ///< obstacle residuals per checkpoint
   Eigen::VectorXd start_, end_, qd0_, scratchV_, scratchA_, r_;
   std::vector<Eigen::VectorXd> ref_;
 };

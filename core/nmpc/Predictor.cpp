@@ -16,9 +16,9 @@ Predictor::Predictor(const model::RobotModel& m, PlantModel plant, const Horizon
   wn_.resize(n_);
   zeta_.resize(n_);
   for (int i = 0; i < n_; ++i) {
-    const auto& s = m.joints[static_cast<std::size_t>(i)].servo;
-    wn_[i] = s ? s->naturalFrequency : model::Servo::kDefaultNaturalFrequency;
-    zeta_[i] = s ? s->damping : model::Servo::kDefaultDamping;
+    const model::Servo s = m.joints[static_cast<std::size_t>(i)].servoOrDefault();
+    wn_[i] = s.naturalFrequency;
+    zeta_[i] = s.damping;
   }
   Eigen::MatrixXd M(n_, n_);
   dynamics::massMatrix(m, m.readyPose(), ws_, M);
