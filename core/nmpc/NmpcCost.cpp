@@ -21,17 +21,17 @@ NmpcCost::NmpcCost(const model::RobotModel& m, PlantModel plant, const Horizon& 
   for (const auto& s : spheres_)
     if (!s.centre.allFinite() || !(s.radius > 0))
       throw std::invalid_argument("NMPC: every sphere needs a finite centre (m) and a radius > 0 (m)");
-  if (w.tracking < 0 || w.sphere < 0 || w.sphereMargin <= 0)
-    throw std::invalid_argument("NMPC: the tracking and sphere weights must be >= 0 and the sphere margin > 0");
-  start_ = end_ = qd0_ = scratchV_ = scratchA_ = Eigen::VectorXd::Zero(n_);
+  if (w.tracking < 0 || w.terminalVelocity < 0 || w.sphere < 0 || w.sphereMargin <= 0)
+    throw std::invalid_argument("NMPC: the tracking, terminal and sphere weights must be >= 0 and the sphere margin > 0");
+  start_ = end_ = qd0_ = scratchV_ = scratchA_ = refVelocityEnd_ = Eigen::VectorXd::Zero(n_);
   // With a horizon its error replaces the end point; the obstacles keep their strength
   // relative to the position term.
-  obstacleScale_ = pred_.steps() > 0 && w.penalty.endPoint > 0 ? w.tracking / w.penalty.endPoint : 1.0;
+  obstacleScale_ = pred_.steps() > 0 && w.penalty.endPoint > 0 ? 0.25 * w.tracking / w.penalty.endPoint : 1.0;
   ref_.assign(static_cast<std::size_t>(pred_.steps()), Eigen::VectorXd::Zero(n_));
   const int checkpoints = pred_.steps() + 1;
   const int obstacleTerms = static_cast<int>(boxes_.size()) + static_cast<int>(spheres_.size()) * arm_.count();
   perCheckpoint_ = obstacleTerms;
-  r_.resize(pred_.steps() * n_ + 2 * n_ + checkpoints * obstacleTerms);
+  r_.resize(pred_.steps() * n_ + (pred_.steps() > 0 ? n_ : 0) + 2 * n_ + checkpoints * obstacleTerms);
   sizeBuffer();
 }
 
@@ -41,7 +41,7 @@ void NmpcCost::setProblem(const trajectory::JointTrajectory& ref, double t, doub
   qd0_ = qd;
   ref.evaluate(t + lookahead, end_, scratchV_, scratchA_);
   for (int k = 1; k <= pred_.steps(); ++k)
-    ref.evaluate(t + k * pred_.stepLength(), ref_[static_cast<std::size_t>(k - 1)], scratchV_, scratchA_);
+    ref.evaluate(t + k * pred_.stepLength(), ref_[static_cast<std::size_t>(k - 1)], refVelocityEnd_, scratchA_);
 }
 
 void NmpcCost::obstacleResiduals(const Eigen::VectorXd& x, Eigen::VectorXd& r, Eigen::Index& at) noexcept {
@@ -76,6 +76,10 @@ void NmpcCost::residuals(const Eigen::VectorXd& p, Eigen::VectorXd& r) noexcept 
       else r.segment(at, n_).setConstant(1e3);  // a failed prediction is never the best
       at += n_;
     }
+    const double tv = std::sqrt(w_.tracking) * w_.terminalVelocity;
+    if (ok) r.segment(at, n_) = tv * (pred_.finalVelocity() - refVelocityEnd_);
+    else r.segment(at, n_).setConstant(1e3);
+    at += n_;
   }
   for (int i = 0; i < n_; ++i) {
     const double v = (start_[i] - p[i]) * pw.velocityScale;
@@ -97,7 +101,7 @@ void NmpcCost::residuals(const Eigen::VectorXd& p, Eigen::VectorXd& r) noexcept 
 NmpcCost::Parts NmpcCost::parts(const Eigen::VectorXd& p) noexcept {
   residuals(p, r_);
   Parts out;
-  const Eigen::Index track = pred_.steps() * n_;
+  const Eigen::Index track = pred_.steps() > 0 ? (pred_.steps() + 1) * n_ : 0;  // with the terminal term
   out.tracking = r_.head(track).squaredNorm();
   out.velocity = r_.segment(track, n_).squaredNorm();
   out.endPoint = r_.segment(track + n_, n_).squaredNorm();

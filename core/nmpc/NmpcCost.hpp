@@ -7,7 +7,9 @@
 //   end point 8 (end_i - p_i)^2, end = r(t + lookahead)         appendix D, without a horizon only:
 //             with one, the horizon's error is the position term (an end point pulling p onto the
 //             reference fights the prediction, which must lead it, and the arm lags); the
-//             obstacle terms are then scaled by w_t / 8 to keep their strength against it
+//             obstacle terms are then scaled by w_t / 32 to keep their strength against it
+//   terminal  w_t (tau (q'_N - r'(t + H)))^2                       with a horizon: the velocity error
+//             at its end
 //   boxes     0.005 prod_j [atan(10 (x_j - lo_j)) - atan(10 (x_j - hi_j))]   appendix D
 //   spheres   w_s (1 - c / m)^3 while c < m, 0 beyond              c: clearance of each link segment
 //             from the sphere [m], m: the margin; no tail, so a passed sphere stops pulling
@@ -42,6 +44,9 @@ class ResidualObjective : public Objective {
 struct CostWeights {
   PenaltyWeights penalty;      ///< appendix D's constants
   double tracking = 100.0;     ///< w_t on the mean squared error [1/rad^2]
+  /// tau [s]: the terminal term w_t (tau (q'_N - r'(t + H)))^2 on the velocity the arm carries
+  /// past the horizon; without it a horizon shorter than the servo's settling overshoots.
+  double terminalVelocity = 0.05;
   double sphere = 5.0;         ///< w_s (the value at contact)
   double sphereMargin = 0.03;  ///< m [m]: clearance where the term starts
 };
@@ -82,7 +87,7 @@ class NmpcCost final : public ResidualObjective {
   CostWeights w_;
   double obstacleScale_ = 1;
   int perCheckpoint_ = 0;  ///< obstacle residuals per checkpoint
-  Eigen::VectorXd start_, end_, qd0_, scratchV_, scratchA_, r_;
+  Eigen::VectorXd start_, end_, qd0_, scratchV_, scratchA_, r_, refVelocityEnd_;
   std::vector<Eigen::VectorXd> ref_;
 };
 

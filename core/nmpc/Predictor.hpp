@@ -38,6 +38,8 @@ class Predictor {
   /// Returns false if the model failed (non-finite state, singular inertia).
   bool predict(const Eigen::VectorXd& q0, const Eigen::VectorXd& qd0, const Eigen::VectorXd& p) noexcept;
   const Eigen::VectorXd& predicted(int k) const { return q_[static_cast<std::size_t>(k - 1)]; }
+  /// Predicted joint velocity at the horizon's end.
+  auto finalVelocity() const { return x_.tail(n_); }
 
   /// The plant's input for target p at state (q, qd): the PD+ torque, or p itself for Servo.
   void input(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& p, Eigen::VectorXd& u) noexcept;

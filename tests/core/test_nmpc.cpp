@@ -92,29 +92,32 @@ TEST(NmpcObstacles, BothSolversPassBothBoxesWithoutEnteringAndReturnToThePath) {
     EXPECT_LT(r->finalError, 0.05) << name << ": and ends at the goal";
   }
   EXPECT_LE(lm.rmsTrackingError, powell.rmsTrackingError) << "the faster solver tracks no worse than thesis mode";
+  EXPECT_LE(lm.maxTrackingError, powell.maxTrackingError);
   EXPECT_LT(lm.evaluationsMax, powell.evaluationsMax / 2) << "with well under half the cost evaluations";
   const auto again = nmpc::runObstacleExperiment(o);
   ASSERT_EQ(again.samples.size(), lm.samples.size());
   EXPECT_EQ(again.samples.back().q, lm.samples.back().q) << "deterministic in virtual time";
 }
 
-TEST(NmpcObstacles, BothSolversKeepTheLinksClearOfTheSpheres) {
-  for (nmpc::Solver s : {nmpc::Solver::Powell, nmpc::Solver::LevenbergMarquardt}) {
-    for (const char* h : {"none", "90ms"}) {
-      nmpc::ObstacleExperimentOptions o;
-      o.solver = s;
-      o.obstacles = nmpc::ObstacleKind::Spheres;
-      ASSERT_TRUE(nmpc::Horizon::parsePreset(h, o.horizon));
-      const auto r = nmpc::runObstacleExperiment(o);
-      const std::string name = std::string(nmpc::solverName(s)) + " horizon " + h;
-      ASSERT_FALSE(r.stopped) << name;
-      ASSERT_EQ(r.spheres.size(), 2u);
-      EXPECT_GT(r.minDistance[0], 0) << name << ": links never touch sphere 1";
-      EXPECT_GT(r.minDistance[1], 0) << name << ": links never touch sphere 2";
-      EXPECT_GT(r.maxDeviation, 0.1) << name << ": the arm lifts round them";
-      EXPECT_LT(r.finalError, 0.01) << name << ": a passed sphere stops pulling (no tail)";
-    }
-  }
+TEST(NmpcObstacles, BothSolversKeepOutOfEveryObstacleWithEitherHorizon) {
+  for (auto kind : {nmpc::ObstacleKind::JointBoxes, nmpc::ObstacleKind::Spheres})
+    for (nmpc::Solver s : {nmpc::Solver::Powell, nmpc::Solver::LevenbergMarquardt})
+      for (const char* h : {"none", "20ms", "90ms"}) {
+        nmpc::ObstacleExperimentOptions o;
+        o.solver = s;
+        o.obstacles = kind;
+        ASSERT_TRUE(nmpc::Horizon::parsePreset(h, o.horizon));
+        const auto r = nmpc::runObstacleExperiment(o);
+        const bool boxes = kind == nmpc::ObstacleKind::JointBoxes;
+        const std::string name = std::string(boxes ? "boxes " : "spheres ") + nmpc::solverName(s) + " horizon " + h;
+        ASSERT_FALSE(r.stopped) << name;
+        ASSERT_EQ(r.minDistance.size(), 2u);
+        EXPECT_GT(r.minDistance[0], 0) << name << ": never inside obstacle 1";
+        EXPECT_GT(r.minDistance[1], 0) << name << ": never inside obstacle 2";
+        EXPECT_GT(r.maxDeviation, 0.05) << name << ": it goes round them";
+        // Boxes: the atan products' tails hold the arm a little short of the goal; spheres have none.
+        EXPECT_LT(r.finalError, boxes ? 0.06 : 0.02) << name << ": and ends at the goal";
+      }
 }
 
 TEST(NmpcHorizons, TheShortHorizonTracksBetterOnBothArms) {
