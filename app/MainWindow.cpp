@@ -20,6 +20,9 @@
 #include "qt/ArmStateSource.hpp"
 #include "qt/EngineController.hpp"
 #include "ControllerExplorerPanel.hpp"
+#include "control/ControllerComparison.hpp"
+#include "nmpc/NmpcController.hpp"
+#include "trajectory/JointMove.hpp"
 #include "JitterPanel.hpp"
 #include "JogPanel.hpp"
 #include "engine/FollowTrajectory.hpp"
@@ -101,6 +104,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(jogPanel_, &widgets::JogPanel::resetStop, this,
           [this] { engine_->post(engine::EngineCommand::simple(engine::EngineCommand::Type::ResetStop)); });
   connect(jogPanel_, &widgets::JogPanel::runTrajectoryRequested, this, &MainWindow::runTrajectory);
+  connect(explorerPanel_, &widgets::ControllerExplorerPanel::runLiveRequested, this, &MainWindow::runNmpcLive);
+  connect(explorerPanel_, &widgets::ControllerExplorerPanel::spheresChanged, armView_, &widgets::ArmView::setObstacles);
   connect(jogPanel_, &widgets::JogPanel::recordToggled, this, &MainWindow::toggleRecording);
   // Esc is the E-stop wherever the focus is.
   auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
@@ -192,6 +197,7 @@ bool MainWindow::connectEngine(const QString& spec, double period) {
   liveSource_ = new coreqt::ArmStateSource(*engine_->armState(), 60.0, this);
   connect(liveSource_, &coreqt::ArmStateSource::armStateChanged, this, &MainWindow::showLiveState);
   jogPanel_->setConnected(true, engine_->linkName());
+  explorerPanel_->setLiveAvailable(true);
   jitterPanel_->clear();
   liveSource_->poll();
   statusBar()->showMessage(tr("Engine running on %1").arg(engine_->linkName()), 5000);
@@ -204,6 +210,7 @@ void MainWindow::disconnectEngine() {
   liveSource_ = nullptr;
   engine_->disconnectLink();
   jogPanel_->setConnected(false, QString());
+  explorerPanel_->setLiveAvailable(false);
   publishJoints(jointPanel_->jointValues());
 }
 
@@ -237,6 +244,30 @@ void MainWindow::runTrajectory() {
     statusBar()->showMessage(tr("Running the %1 trajectory (%2 s) after a move to its start")
                                  .arg(trajectoryPanel_->currentMethodName())
                                  .arg(traj->endTime() - traj->startTime(), 0, 'f', 2),
+                             5000);
+  } catch (const std::exception& e) {
+    jogPanel_->setError(QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::runNmpcLive(const QString& solver, const QString& horizon, const QVector<QVector4D>& spheres) {
+  if (!robot_ || !engine_->connected()) return;
+  try {
+    const QVector<double> now = jogPanel_->jointValues();
+    const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(now.constData(), now.size());
+    std::shared_ptr<const trajectory::JointTrajectory> ref =
+        trajectory::jointMove(*robot_, q0, control::sweepTarget(*robot_, q0), 0.5);
+    nmpc::NmpcControllerOptions o;  // servo plant, budget 15 % of the period
+    nmpc::parseSolver(solver.toStdString(), o.nmpc.solver);
+    nmpc::Horizon::parsePreset(horizon.toStdString(), o.nmpc.horizon);
+    std::vector<nmpc::Sphere> obstacles;
+    for (const auto& s : spheres) obstacles.push_back({Eigen::Vector3d(s.x(), s.y(), s.z()), s.w()});
+    engine_->post(engine::EngineCommand::run(std::make_shared<nmpc::NmpcController>(robot_, ref,
+                                                                                     std::vector<nmpc::JointBox>{},
+                                                                                     obstacles, o)));
+    statusBar()->showMessage(tr("NMPC (%1, horizon %2) running a %3 s sweep on the engine")
+                                 .arg(solver, horizon)
+                                 .arg(ref->endTime() - ref->startTime(), 0, 'f', 2),
                              5000);
   } catch (const std::exception& e) {
     jogPanel_->setError(QString::fromStdString(e.what()));
@@ -285,6 +316,7 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
   jointPanel_->setRobot(*robot_);
   jogPanel_->setRobot(*robot_);
   trajectoryPanel_->setRobot(*robot_);
+  explorerPanel_->setRobot(QString::fromStdString(robot_->name));  // when it is a built-in one
   setWindowTitle(tr("Tracking Workbench - %1").arg(QString::fromStdString(robot_->displayName)));
   const bool isFile = nameOrPath.contains(QLatin1Char('/')) || nameOrPath.endsWith(QLatin1String(".json"));
   QSettings().setValue(QStringLiteral("robot/last"), isFile ? QFileInfo(nameOrPath).absoluteFilePath() : nameOrPath);

@@ -1,5 +1,6 @@
 #pragma once
 #include <QMainWindow>
+#include <QVector4D>
 #include <memory>
 
 #include "engine/ArmState.hpp"
@@ -46,6 +47,8 @@ class MainWindow : public QMainWindow {
   widgets::JogPanel* jogPanel() const { return jogPanel_; }
   widgets::JitterPanel* jitterPanel() const { return jitterPanel_; }
   widgets::ControllerExplorerPanel* explorerPanel() const { return explorerPanel_; }
+  /// The NMPC live on the engine: a sweep from the arm's position, spheres as obstacles.
+  void runNmpcLive(const QString& solver, const QString& horizon, const QVector<QVector4D>& spheres);
   coreqt::EngineController* engine() const { return engine_; }
   /// Start the engine on "sim" or "melfa://HOST[:PORT]" with the current robot. On failure
   /// the message goes to the jog panel and the status bar, and false.

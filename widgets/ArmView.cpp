@@ -92,10 +92,37 @@ void ArmView::setJointValues(const QVector<double>& q) {
   render();
 }
 
+void ArmView::setObstacles(const QVector<QVector4D>& spheres) {
+  obstacles_ = spheres;
+  for (auto& a : obstacleActors_) renderer_->RemoveActor(a);
+  obstacleActors_.clear();
+  addObstacleActors();
+  render();
+}
+
+void ArmView::addObstacleActors() {
+  for (const QVector4D& o : obstacles_) {
+    auto sphere = vtkSmartPointer<vtkSphereSource>::New();
+    sphere->SetCenter(o.x(), o.y(), o.z());
+    sphere->SetRadius(o.w());
+    sphere->SetThetaResolution(32);
+    sphere->SetPhiResolution(24);
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0.85, 0.15, 0.15);
+    actor->GetProperty()->SetOpacity(0.55);
+    renderer_->AddActor(actor);
+    obstacleActors_.push_back(actor);
+  }
+}
+
 void ArmView::rebuildScene() {
   renderer_->RemoveAllViewProps();
   jointActors_.clear();
   overlay_.clear();
+  obstacleActors_.clear();
   // Size from the arm's extent at home: every frame's distance from the base.
   kinematics::forwardKinematics(*model_, q_, *ws_);
   double reach = 0.2;
@@ -192,6 +219,7 @@ void ArmView::rebuildScene() {
   };
   baseAxes_ = makeAxes(0.25 * scale_);
   toolAxes_ = makeAxes(0.15 * scale_);
+  addObstacleActors();
 }
 
 void ArmView::updatePose() {

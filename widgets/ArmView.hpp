@@ -1,6 +1,7 @@
 #pragma once
 #include <QImage>
 #include <QVector>
+#include <QVector4D>
 #include <QWidget>
 #include <memory>
 #include <vtkSmartPointer.h>
@@ -33,6 +34,10 @@ class ArmView : public QWidget {
   /// path in the method's colour. nullptr clears it.
   void setTrajectoryOverlay(std::shared_ptr<const trajectory::StudyResult> study);
   int overlayCurveCount() const { return static_cast<int>(overlay_.size()); }
+  /// Obstacle spheres (centre x, y, z and radius w, m, base frame), drawn translucent red;
+  /// kept across robot changes. An empty list clears them.
+  void setObstacles(const QVector<QVector4D>& spheres);
+  int obstacleCount() const { return static_cast<int>(obstacleActors_.size()); }
   /// The rendered 3D image (renders first).
   QImage grabView();
   QVTKOpenGLNativeWidget* vtkWidget() const { return vtk_; }
@@ -56,6 +61,9 @@ class ArmView : public QWidget {
   vtkSmartPointer<vtkActor> chainActor_, floorActor_;
   std::vector<vtkSmartPointer<vtkActor>> jointActors_;
   std::vector<vtkSmartPointer<vtkActor>> overlay_;
+  std::vector<vtkSmartPointer<vtkActor>> obstacleActors_;
+  QVector<QVector4D> obstacles_;
+  void addObstacleActors();
   vtkSmartPointer<vtkAxesActor> baseAxes_, toolAxes_;
   double scale_ = 1.0;     // characteristic robot size [m]
   double pedestal_ = 0.0;  // height of the drawn column under frame 0 [m]

@@ -14,6 +14,7 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QScrollArea>
+#include <QSignalBlocker>
 #include <QTableWidget>
 #include <QTextStream>
 #include <QThread>
@@ -126,6 +127,11 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
   runRow->addWidget(run_);
   runRow->addWidget(cancel_);
   side->addLayout(runRow);
+  live_ = new QPushButton(tr("Run NMPC live on the engine"), this);
+  live_->setObjectName(QStringLiteral("explorerLive"));
+  live_->setToolTip(tr("The NMPC as the engine's controller on the connected arm: a sweep from where it stands, "
+                       "budget 15 % of the period"));
+  side->addWidget(live_);
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 100);
   progress_->setValue(0);
@@ -174,6 +180,23 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
   connect(remove, &QPushButton::clicked, this, [this] {
     const int r = spheres_->currentRow();
     spheres_->removeRow(r >= 0 ? r : spheres_->rowCount() - 1);
+    publishSpheres();
+  });
+  connect(spheres_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem*) { publishSpheres(); });
+  connect(live_, &QPushButton::clicked, this, [this] {
+    QString err;
+    const auto list = spheres(&err);
+    if (!err.isEmpty()) {
+      message_->setText(tr("Not run: %1").arg(err));
+      return;
+    }
+    QVector<QVector4D> v;
+    for (const auto& s : list)
+      v.push_back(QVector4D(static_cast<float>(s.centre.x()), static_cast<float>(s.centre.y()),
+                            static_cast<float>(s.centre.z()), static_cast<float>(s.radius)));
+    const QString solver = controller_->currentText() == QLatin1String("nmpc-lm") ? QStringLiteral("lm") : QStringLiteral("powell");
+    message_->setText(tr("NMPC (%1) handed to the engine; watch the arm, the Jog and the Jitter panels.").arg(solver));
+    emit runLiveRequested(solver, horizon_->currentData().toString(), v);
   });
   connect(joint_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int) { redraw(); });
   for (auto* c : {robot_, controller_, horizon_})
@@ -211,9 +234,27 @@ void ControllerExplorerPanel::setHorizon(const QString& preset) {
 
 void ControllerExplorerPanel::addSphere(double x, double y, double z, double radius) {
   const int r = spheres_->rowCount();
+  const QSignalBlocker quiet(spheres_);  // one update for the whole row
   spheres_->insertRow(r);
   const double v[] = {x, y, z, radius};
   for (int c = 0; c < 4; ++c) spheres_->setItem(r, c, new QTableWidgetItem(QString::number(v[c])));
+  publishSpheres();
+}
+
+void ControllerExplorerPanel::publishSpheres() {
+  QString err;
+  const auto list = spheres(&err);
+  if (!err.isEmpty()) return;  // keep the last valid picture until the cell is fixed
+  QVector<QVector4D> v;
+  for (const auto& s : list)
+    v.push_back(QVector4D(static_cast<float>(s.centre.x()), static_cast<float>(s.centre.y()),
+                          static_cast<float>(s.centre.z()), static_cast<float>(s.radius)));
+  emit spheresChanged(v);
+}
+
+void ControllerExplorerPanel::setLiveAvailable(bool on) {
+  liveAvailable_ = on;
+  updateHint();
 }
 
 std::vector<nmpc::Sphere> ControllerExplorerPanel::spheres(QString* error) const {
@@ -247,6 +288,7 @@ void ControllerExplorerPanel::updateHint() {
   const bool nmpc = c.startsWith(QLatin1String("nmpc"));
   horizon_->setEnabled(nmpc);
   spheres_->setEnabled(nmpc);
+  live_->setEnabled(nmpc && liveAvailable_);
   bandwidth_->setEnabled(!nmpc);
   if (nmpc) {
     h = tr("NMPC sets a PD+ loop's target; cost: horizon error + velocity term + spheres. %1.")

@@ -4,6 +4,8 @@
 // sweep in virtual time on a worker thread (progress, cancel); plots of q and its reference,
 // the tracking error, the torque, and the step time with the obstacle clearance; the
 // previous run stays overlaid (dashed) for comparison; export PNG/SVG/PDF and CSV.
+#include <QVector4D>
+#include <QVector>
 #include <QWidget>
 #include <atomic>
 #include <memory>
@@ -46,6 +48,10 @@ class ControllerExplorerPanel : public QWidget {
   QString stabilityHint() const;
   std::vector<QwtPlot*> plots() const { return {qPlot_, errPlot_, tauPlot_, stepPlot_}; }
 
+  /// Whether an engine is connected (the live NMPC button needs one).
+  void setLiveAvailable(bool on);
+  QPushButton* liveButton() const { return live_; }
+
   bool exportPlot(const QString& file);        ///< png, svg or pdf
   bool exportCsv(const QString& file) const;   ///< the last run
 
@@ -56,6 +62,10 @@ class ControllerExplorerPanel : public QWidget {
 
  signals:
   void runFinished(bool ok);
+  /// The NMPC live on the engine: solver ("powell"/"lm"), horizon preset, spheres (x, y, z, r).
+  void runLiveRequested(const QString& solver, const QString& horizon, const QVector<QVector4D>& spheres);
+  /// The valid spheres of the table, whenever it changes (for the 3D view).
+  void spheresChanged(const QVector<QVector4D>& spheres);
 
  private:
   void updateHint();
@@ -68,7 +78,9 @@ class ControllerExplorerPanel : public QWidget {
   QTableWidget* spheres_ = nullptr;
   QLabel *hint_ = nullptr, *message_ = nullptr;
   QProgressBar* progress_ = nullptr;
-  QPushButton *run_ = nullptr, *cancel_ = nullptr;
+  QPushButton *run_ = nullptr, *cancel_ = nullptr, *live_ = nullptr;
+  bool liveAvailable_ = false;
+  void publishSpheres();
   QwtPlot *qPlot_ = nullptr, *errPlot_ = nullptr, *tauPlot_ = nullptr, *stepPlot_ = nullptr;
   QTimer* poll_ = nullptr;
   QThread* worker_ = nullptr;

@@ -13,7 +13,10 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include "ArmView.hpp"
+#include "ControllerExplorerPanel.hpp"
 #include "JitterPanel.hpp"
+#include "control/ControllerComparison.hpp"
 #include "TrajectoryPanel.hpp"
 #include "JointPanel.hpp"
 #include "JogPanel.hpp"
@@ -181,6 +184,35 @@ class TestJogPanel : public QObject {
     w.jointPanel()->slider(0)->setValue(-300);  // J1 to -30 deg: a move, not a jump
     QTRY_VERIFY_WITH_TIMEOUT(std::abs(joint(w, 0) + 30.0 * M_PI / 180) < 2e-3, 5000);
     QCOMPARE(w.engine()->lastStatus().stop, wb::engine::StopReason::None);
+  }
+
+  void runsTheNmpcLiveFromTheControllerExplorer() {
+    MainWindow w;
+    QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* ex = w.explorerPanel();
+    ex->setController(QStringLiteral("nmpc-lm"));
+    QVERIFY2(!ex->liveButton()->isEnabled(), "no engine yet");
+    QVERIFY(w.connectEngine(QStringLiteral("sim")));
+    QTRY_VERIFY(w.engine()->lastStatus().cycles > 10);
+    QVERIFY(ex->liveButton()->isEnabled());
+    ex->addSphere(0.0, 0.0, 2.0, 0.1);  // well clear of the arm; drawn in the 3D view
+    QCOMPARE(w.armView()->obstacleCount(), 1);
+    const QVector<double> q0 = w.jogPanel()->jointValues();
+    const Eigen::VectorXd start = Eigen::Map<const Eigen::VectorXd>(q0.constData(), q0.size());
+    const Eigen::VectorXd goal = wb::control::sweepTarget(*w.robot(), start);
+    const auto finished = w.engine()->lastStatus().tasksFinished;
+    QTest::mouseClick(ex->liveButton(), Qt::LeftButton);
+    QTRY_VERIFY(QString::fromLatin1(w.engine()->lastStatus().controller) == QLatin1String("nmpc-lm"));
+    QTRY_VERIFY_WITH_TIMEOUT(w.engine()->lastStatus().tasksFinished == finished + 1, 20000);
+    for (int i = 0; i < 6; ++i)
+      QVERIFY2(std::abs(joint(w, i) - goal[i]) < 0.03, qPrintable(QStringLiteral("joint %1: %2 vs %3").arg(i + 1).arg(joint(w, i)).arg(goal[i])));
+    QCOMPARE(w.engine()->lastStatus().stop, wb::engine::StopReason::None);
+    ex->addSphere(0.3, 0.25, 0.3, 0.05);  // one in view, for a look
+    QCOMPARE(w.armView()->obstacleCount(), 2);
+    const QByteArray shots = qgetenv("WB_SCREENSHOT_DIR");
+    if (!shots.isEmpty()) w.armView()->grabView().save(QString::fromLocal8Bit(shots) + QStringLiteral("/obstacles-3d.png"));
   }
 
   void aBadControllerAddressIsAClearMessage() {
