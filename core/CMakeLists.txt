@@ -75,3 +75,16 @@ set_target_properties(wb_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 wb_warnings(wb_core)
 # sin and cos of one angle fuse into one sincos call only when they need not set errno.
 target_compile_options(wb_core PRIVATE -fno-math-errno $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
+
+# wb_vision: the only part of core that links OpenCV (camera models and files, triangulation,
+# the image pipeline).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+add_library(wb_vision STATIC
+  vision/Camera.cpp
+  vision/CameraFile.cpp
+  vision/Triangulation.cpp
+)
+target_include_directories(wb_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(wb_vision PUBLIC wb_core PRIVATE ${OpenCV_LIBS})
+target_compile_definitions(wb_vision PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
+wb_warnings(wb_vision)

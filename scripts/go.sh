@@ -17,6 +17,7 @@ packages=(
   g++ cmake ninja-build ccache pkg-config
   libeigen3-dev nlohmann-json3-dev libcli11-dev
   qtbase5-dev libqt5svg5-dev libqt5opengl5-dev libqwt-qt5-dev libvtk9-qt-dev
+  libopencv-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
   xvfb xauth
 )

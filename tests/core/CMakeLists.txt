@@ -39,3 +39,9 @@ if(TARGET wb_kdl_peer)
   wb_core_test(test_dynamics)
   target_link_libraries(test_dynamics PRIVATE wb_kdl_peer)
 endif()
+
+# Vision geometry: against OpenCV's own projection, undistortion and triangulation.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+wb_core_test(test_vision_geometry)
+target_link_libraries(test_vision_geometry PRIVATE wb_vision ${OpenCV_LIBS})
+target_include_directories(test_vision_geometry PRIVATE ${OpenCV_INCLUDE_DIRS})
