@@ -41,7 +41,10 @@ if(TARGET wb_kdl_peer)
 endif()
 
 # Vision geometry: against OpenCV's own projection, undistortion and triangulation.
-find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
 wb_core_test(test_vision_geometry)
 target_link_libraries(test_vision_geometry PRIVATE wb_vision ${OpenCV_LIBS})
 target_include_directories(test_vision_geometry PRIVATE ${OpenCV_INCLUDE_DIRS})
+wb_core_test(test_vision_pipeline)
+target_link_libraries(test_vision_pipeline PRIVATE wb_vision ${OpenCV_LIBS})
+target_include_directories(test_vision_pipeline PRIVATE ${OpenCV_INCLUDE_DIRS})

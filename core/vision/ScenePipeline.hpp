@@ -1,0 +1,72 @@
+#pragma once
+// The thesis's simplified scene pipeline for one camera (ch. 8):
+//   1. table: its colour in HSV, the Canny contour of that mask, the hull's bounding lines;
+//   2. robot: masked out using the arm's known pose (now and in the background);
+//   3. moving objects: Scharr edges (horizontal and vertical, summed with weights 0.5) of the
+//      frame against those of the background, kept over the table (inside the workspace
+//      region when one is set: the table's volume as the calibrated camera sees it, which
+//      also holds what stands on the table in a side view);
+//   4. blobs: centroid and extent of each object in the image.
+// Every stage times itself.
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <vector>
+
+namespace wb::vision {
+
+struct Blob {
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  ///< px
+  cv::Rect box;                                        ///< px
+  double area = 0;                                     ///< px^2
+  double radius = 0;                                   ///< px, sqrt(area / pi)
+  cv::Vec3d meanBgr;                                   ///< the object's mean colour
+};
+
+struct PipelineOptions {
+  // Table colour in OpenCV's HSV (H 0..180): green.
+  cv::Scalar tableLow = cv::Scalar(35, 60, 40), tableHigh = cv::Scalar(90, 255, 255);
+  double cannyLow = 50, cannyHigh = 150;
+  double edgeThreshold = 12;  ///< grey levels of edge difference that count as change
+  int closeSize = 7;          ///< px, closing that turns an object's outline into its area
+  double minArea = 25;        ///< px^2, smaller blobs are noise
+};
+
+struct StageTimes {
+  double table = 0, mask = 0, edges = 0, difference = 0, blobs = 0;  ///< s
+  double total() const { return table + mask + edges + difference + blobs; }
+};
+
+class ScenePipeline {
+ public:
+  explicit ScenePipeline(PipelineOptions opt = {});
+  /// Where objects may be (255); empty: the table's hull as found in the image.
+  void setWorkspace(const cv::Mat& region) { workspace_ = region.clone(); }
+  /// The empty scene and where the arm was in it (255 = arm, may be empty).
+  void setBackground(const cv::Mat& bgr, const cv::Mat& armMask = {});
+  bool hasBackground() const { return !bgEdges_.empty(); }
+  /// The objects in `bgr` (same size as the background); armMask: where the arm is now.
+  std::vector<Blob> process(const cv::Mat& bgr, const cv::Mat& armMask = {});
+
+  const StageTimes& times() const { return times_; }
+  const cv::Mat& tableRegion() const { return tableRegion_; }            ///< 255 inside the table's hull
+  const std::vector<cv::Vec4i>& tableLines() const { return tableLines_; }  ///< hull edges (x1 y1 x2 y2)
+  const cv::Mat& changeMask() const { return change_; }                  ///< the objects, before blobs
+
+  /// Scharr edge magnitude 0.5 |dI/dx| + 0.5 |dI/dy| of a BGR image (8 bit).
+  static cv::Mat scharrEdges(const cv::Mat& bgr);
+
+ private:
+  void findTable(const cv::Mat& bgr);
+
+  PipelineOptions opt_;
+  cv::Mat bgEdges_, bgArm_, tableRegion_, change_, workspace_;
+  std::vector<cv::Vec4i> tableLines_;
+  StageTimes times_;
+};
+
+class Camera;
+/// The image region of a box on the table: x, y within centre -+ half sizes, z from the
+/// table's surface up to `height` [m], as camera c sees it (255 inside).
+cv::Mat workspaceRegion(const Camera& c, const Eigen::Vector3d& tableCentre, double halfX, double halfY, double height);
+
+}  // namespace wb::vision

@@ -1,0 +1,111 @@
+#include "vision/SyntheticScene.hpp"
+
+#include <algorithm>
+#include <opencv2/imgproc.hpp>
+
+#include "kinematics/ForwardKinematics.hpp"
+
+namespace wb::vision {
+
+namespace {
+/// Fill the convex hull of the projected corners (every corner in front of the camera).
+void fillProjected(const Camera& c, cv::Mat& img, const std::vector<Eigen::Vector3d>& corners, const cv::Scalar& col) {
+  std::vector<cv::Point> pts;
+  for (const auto& X : corners) {
+    Eigen::Vector2d px;
+    if (!c.project(X, px)) return;
+    pts.emplace_back(cvRound(px.x() * 16), cvRound(px.y() * 16));  // 4 fractional bits
+  }
+  std::vector<cv::Point> hull;
+  cv::convexHull(pts, hull);
+  cv::fillConvexPoly(img, hull, col, cv::LINE_AA, 4);
+}
+
+/// Apparent radius [px] of a sphere of radius r at distance depth.
+double pixelRadius(const Camera& c, double r, double depth) { return c.K(0, 0) * r / std::max(depth, 1e-6); }
+}  // namespace
+
+SyntheticScene::SyntheticScene(const model::RobotModel& m, SceneOptions opt, unsigned seed)
+    : m_(m), opt_(opt), rng_(seed), ws_(m), q_(m.readyPose()) {}
+
+void SyntheticScene::setPose(const Eigen::VectorXd& q) {
+  if (q.size() == m_.dof()) q_ = q;
+}
+
+void SyntheticScene::drawArm(const Camera& c, cv::Mat& img, const cv::Scalar& colour, int extraPx) const {
+  kinematics::forwardKinematics(m_, q_, ws_, true);
+  std::vector<Eigen::Vector3d> pts;
+  for (const auto& f : ws_.frames) pts.push_back(f.p);
+  pts.push_back(ws_.tool.p);
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
+    Eigen::Vector2d a, b;
+    if (!c.project(pts[i], a) || !c.project(pts[i + 1], b)) continue;
+    const double depth = 0.5 * ((c.R * pts[i] + c.t).z() + (c.R * pts[i + 1] + c.t).z());
+    const int thick = std::max(1, static_cast<int>(std::lround(2 * pixelRadius(c, opt_.linkRadius, depth)))) + 2 * extraPx;
+    cv::line(img, cv::Point2d(a.x(), a.y()), cv::Point2d(b.x(), b.y()), colour, thick, cv::LINE_AA);
+  }
+}
+
+cv::Mat SyntheticScene::render(const Camera& c) {
+  cv::Mat img(c.height, c.width, CV_8UC3, opt_.floorColour);
+  const Eigen::Vector3d& tc = opt_.tableCentre;
+  fillProjected(c, img,
+                {tc + Eigen::Vector3d(-opt_.tableHalfX, -opt_.tableHalfY, 0), tc + Eigen::Vector3d(opt_.tableHalfX, -opt_.tableHalfY, 0),
+                 tc + Eigen::Vector3d(opt_.tableHalfX, opt_.tableHalfY, 0), tc + Eigen::Vector3d(-opt_.tableHalfX, opt_.tableHalfY, 0)},
+                opt_.tableColour);
+  // Painter's order: farthest first, the arm drawn where its depth falls among the objects
+  // (as one item at its mean depth: the cell's objects are small beside it).
+  struct Item {
+    double depth;
+    int kind, index;  // 0 sphere, 1 box, 2 arm
+  };
+  std::vector<Item> items;
+  for (std::size_t i = 0; i < spheres_.size(); ++i)
+    items.push_back({(c.R * spheres_[i].centre + c.t).z(), 0, static_cast<int>(i)});
+  for (std::size_t i = 0; i < boxes_.size(); ++i) items.push_back({(c.R * boxes_[i].centre + c.t).z(), 1, static_cast<int>(i)});
+  kinematics::forwardKinematics(m_, q_, ws_, true);
+  Eigen::Vector3d armMid = Eigen::Vector3d::Zero();
+  for (const auto& f : ws_.frames) armMid += f.p;
+  armMid /= static_cast<double>(ws_.frames.size());
+  items.push_back({(c.R * armMid + c.t).z(), 2, 0});
+  std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth > b.depth; });
+  for (const auto& it : items) {
+    if (it.kind == 2) {
+      drawArm(c, img, opt_.armColour, 0);
+    } else if (it.kind == 0) {
+      const auto& s = spheres_[static_cast<std::size_t>(it.index)];
+      Eigen::Vector2d px;
+      if (!c.project(s.centre, px)) continue;
+      const double r = pixelRadius(c, s.radius, it.depth);
+      cv::circle(img, cv::Point(cvRound(px.x() * 16), cvRound(px.y() * 16)), cvRound(r * 16), s.colour, cv::FILLED,
+                 cv::LINE_AA, 4);
+    } else {
+      const auto& b = boxes_[static_cast<std::size_t>(it.index)];
+      std::vector<Eigen::Vector3d> corners;
+      for (int k = 0; k < 8; ++k)
+        corners.push_back(b.centre + Eigen::Vector3d((k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1).cwiseProduct(b.halfSize));
+      fillProjected(c, img, corners, b.colour);
+    }
+  }
+  if (opt_.gain != 1.0) img.convertTo(img, -1, opt_.gain, 0);
+  if (opt_.noise > 0) {
+    cv::Mat n(img.size(), CV_16SC3);
+    std::normal_distribution<double> g(0.0, opt_.noise);
+    for (int y = 0; y < n.rows; ++y)
+      for (int x = 0; x < n.cols; ++x)
+        for (int ch = 0; ch < 3; ++ch) n.at<cv::Vec3s>(y, x)[ch] = static_cast<short>(std::lround(g(rng_)));
+    cv::Mat wide;
+    img.convertTo(wide, CV_16SC3);
+    wide += n;
+    wide.convertTo(img, CV_8UC3);  // saturates
+  }
+  return img;
+}
+
+cv::Mat SyntheticScene::armMask(const Camera& c, int marginPx) const {
+  cv::Mat mask(c.height, c.width, CV_8UC1, cv::Scalar(0));
+  drawArm(c, mask, cv::Scalar(255), marginPx);
+  return mask;
+}
+
+}  // namespace wb::vision

@@ -1,0 +1,66 @@
+#pragma once
+// What a calibrated camera would see of the workbench's cell: a grey floor, a green table,
+// the arm in its pose (links as thick orange bars between its joint frames, from the robot
+// model), and obstacles (spheres and axis-aligned boxes) in their colours; optional pixel
+// noise and a lighting gain. Deterministic for a given seed. The default camera source when
+// no camera is present, and the truth for the pipeline's tests.
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <random>
+#include <vector>
+
+#include "kinematics/KinematicsWorkspace.hpp"
+#include "model/RobotModel.hpp"
+#include "vision/Camera.hpp"
+
+namespace wb::vision {
+
+struct SceneSphere {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< m
+  double radius = 0.04;                              ///< m
+  cv::Scalar colour = cv::Scalar(200, 60, 40);       ///< BGR
+};
+
+struct SceneBox {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero(), halfSize = Eigen::Vector3d::Constant(0.03);  ///< m
+  cv::Scalar colour = cv::Scalar(40, 60, 200);
+};
+
+struct SceneOptions {
+  /// The table top: centre and half sizes in x and y, height of its surface [m].
+  Eigen::Vector3d tableCentre = Eigen::Vector3d(0.3, 0.0, 0.0);
+  double tableHalfX = 0.45, tableHalfY = 0.45;
+  cv::Scalar tableColour = cv::Scalar(70, 150, 60);    ///< BGR: green
+  cv::Scalar floorColour = cv::Scalar(110, 110, 110);
+  cv::Scalar armColour = cv::Scalar(30, 140, 235);     ///< orange
+  double linkRadius = 0.03;  ///< m, drawn thickness of the links
+  double noise = 0.0;        ///< std dev of Gaussian pixel noise [grey levels]
+  double gain = 1.0;         ///< lighting: every pixel times this
+};
+
+class SyntheticScene {
+ public:
+  SyntheticScene(const model::RobotModel& m, SceneOptions opt = {}, unsigned seed = 1);
+  void setPose(const Eigen::VectorXd& q);
+  std::vector<SceneSphere>& spheres() { return spheres_; }
+  std::vector<SceneBox>& boxes() { return boxes_; }
+  SceneOptions& options() { return opt_; }
+
+  /// The image camera `c` would take (c.width x c.height, BGR).
+  cv::Mat render(const Camera& c);
+  /// Where the arm covers the image (255), dilated by `marginPx`: the pipeline masks this out.
+  cv::Mat armMask(const Camera& c, int marginPx = 4) const;
+
+ private:
+  void drawArm(const Camera& c, cv::Mat& img, const cv::Scalar& colour, int extraPx) const;
+
+  const model::RobotModel& m_;
+  SceneOptions opt_;
+  std::mt19937 rng_;
+  mutable kinematics::KinematicsWorkspace ws_;
+  Eigen::VectorXd q_;
+  std::vector<SceneSphere> spheres_;
+  std::vector<SceneBox> boxes_;
+};
+
+}  // namespace wb::vision
