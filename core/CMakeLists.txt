@@ -85,6 +85,7 @@ add_library(wb_vision STATIC
   vision/Triangulation.cpp
   vision/SyntheticScene.cpp
   vision/ScenePipeline.cpp
+  vision/Fusion.cpp
 )
 target_include_directories(wb_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(wb_vision PUBLIC wb_core PRIVATE ${OpenCV_LIBS})

@@ -1,0 +1,53 @@
+#pragma once
+// Fusion of the cameras' blobs into obstacles in the world. Blobs correspond across cameras
+// when their viewing rays nearly meet (epipolar consistency: the shortest segment between
+// the rays is short) and their colours agree; a group grows camera by camera while its
+// reprojection error stays small. Each group is triangulated (pairwise midpoints and DLT).
+// An object that fewer than two cameras see now (occluded by the arm) keeps its last fused
+// position for holdTime and is marked stale; after that it is dropped.
+#include <Eigen/Core>
+#include <vector>
+
+#include "vision/Camera.hpp"
+#include "vision/ScenePipeline.hpp"
+
+namespace wb::vision {
+
+struct CameraBlobs {
+  const Camera* camera = nullptr;
+  std::vector<Blob> blobs;
+};
+
+struct FusedObject {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< m (pairwise-midpoint estimate)
+  Eigen::Vector3d dlt = Eigen::Vector3d::Zero();     ///< m (least-squares estimate)
+  double radius = 0;          ///< m, from the blobs' extents and depths
+  double stamp = 0;           ///< s, when it was last seen by two or more cameras
+  int cameras = 0;            ///< how many saw it then
+  double confidence = 0;      ///< cameras / cameras in the rig, 0 when stale
+  double gap = 0;             ///< largest ray gap of its group [m]
+  double reprojection = 0;    ///< RMS reprojection error of `centre` [px]
+  bool stale = false;
+};
+
+struct FusionOptions {
+  double maxGap = 0.02;           ///< m, rays of one object pass closer than this
+  double maxReprojection = 3.0;   ///< px, a group stays within this
+  double colourTolerance = 60;    ///< BGR distance between a group's blobs; < 0: colour not used
+  double holdTime = 0.5;          ///< s an unseen object is kept (stale)
+  double matchDistance = 0.08;    ///< m, the same object from one update to the next
+};
+
+class Fusion {
+ public:
+  explicit Fusion(FusionOptions opt = {});
+  /// One fusion round at time `now` [s]; returns the objects (fresh and stale).
+  const std::vector<FusedObject>& update(const std::vector<CameraBlobs>& views, double now);
+  const std::vector<FusedObject>& objects() const { return objects_; }
+
+ private:
+  FusionOptions opt_;
+  std::vector<FusedObject> objects_;
+};
+
+}  // namespace wb::vision
