@@ -576,3 +576,26 @@ TEST(CliExperiment, NmpcHorizonsComparesBothPresets) {
   EXPECT_LT(j["runs"][0]["rms_error_rad"].get<double>(), j["runs"][1]["rms_error_rad"].get<double>());
   EXPECT_EQ(cli("experiment nmpc-horizons --robot nosuchrobot").code, 2);
 }
+
+TEST(CliVision, DetectFusesTheSyntheticCellsSpheres) {
+  const CliRun r = cli("vision detect --sphere 0.35,-0.3,0.04,0.04 --sphere 0.6,0.3,0.05,0.05 --q 0.4,0,1.5708,0,1.5708,0 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  ASSERT_EQ(j["cameras"].size(), 3u);
+  ASSERT_EQ(j["objects"].size(), 2u);
+  for (const auto& truth : j["truth"]) {
+    double best = 1e9;
+    for (const auto& o : j["objects"]) {
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) d2 += std::pow(o["centre_m"][k].get<double>() - truth["centre_m"][k].get<double>(), 2);
+      best = std::min(best, std::sqrt(d2));
+    }
+    EXPECT_LT(best, 0.01) << truth.dump();
+  }
+  const CliRun bad = cli("vision detect --camera /nonexistent/cam.yaml --camera /nonexistent/b.yaml");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("/nonexistent/cam.yaml: does not exist"), std::string::npos) << bad.err;
+  const CliRun three = cli("vision detect --sphere 0.1,0.2,0.3");
+  EXPECT_EQ(three.code, 2);
+  EXPECT_NE(three.err.find("x,y,z,radius"), std::string::npos) << three.err;
+}

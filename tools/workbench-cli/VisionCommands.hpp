@@ -1,0 +1,12 @@
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+
+#include "CliSupport.hpp"
+
+namespace wb::cli {
+
+/// Adds vision (detect: the synthetic cell through the camera rig, pipeline and fusion).
+void addVisionCommands(CLI::App& app, const Output& out, std::function<void()>& action);
+
+}  // namespace wb::cli
