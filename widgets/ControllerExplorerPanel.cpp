@@ -58,6 +58,15 @@ void addCurve(QwtPlot* plot, const QString& title, const std::vector<double>& x,
 }
 
 void clearCurves(QwtPlot* p) { p->detachItems(QwtPlotItem::Rtti_PlotCurve, true); }
+
+/// Spheres as (x, y, z, radius) for the 3D view and the window.
+QVector<QVector4D> toVec4(const std::vector<nmpc::Sphere>& list) {
+  QVector<QVector4D> v;
+  for (const auto& s : list)
+    v.push_back(QVector4D(static_cast<float>(s.centre.x()), static_cast<float>(s.centre.y()),
+                          static_cast<float>(s.centre.z()), static_cast<float>(s.radius)));
+  return v;
+}
 }  // namespace
 
 ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(parent) {
@@ -190,10 +199,7 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
       message_->setText(tr("Not run: %1").arg(err));
       return;
     }
-    QVector<QVector4D> v;
-    for (const auto& s : list)
-      v.push_back(QVector4D(static_cast<float>(s.centre.x()), static_cast<float>(s.centre.y()),
-                            static_cast<float>(s.centre.z()), static_cast<float>(s.radius)));
+    const QVector<QVector4D> v = toVec4(list);
     const QString solver = controller_->currentText() == QLatin1String("nmpc-lm") ? QStringLiteral("lm") : QStringLiteral("powell");
     message_->setText(tr("NMPC (%1) handed to the engine; watch the arm, the Jog and the Jitter panels.").arg(solver));
     emit runLiveRequested(solver, horizon_->currentData().toString(), v);
@@ -245,11 +251,7 @@ void ControllerExplorerPanel::publishSpheres() {
   QString err;
   const auto list = spheres(&err);
   if (!err.isEmpty()) return;  // keep the last valid picture until the cell is fixed
-  QVector<QVector4D> v;
-  for (const auto& s : list)
-    v.push_back(QVector4D(static_cast<float>(s.centre.x()), static_cast<float>(s.centre.y()),
-                          static_cast<float>(s.centre.z()), static_cast<float>(s.radius)));
-  emit spheresChanged(v);
+  emit spheresChanged(toVec4(list));
 }
 
 void ControllerExplorerPanel::setLiveAvailable(bool on) {

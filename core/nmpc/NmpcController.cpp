@@ -1,11 +1,21 @@
 #include "nmpc/NmpcController.hpp"
 
+#include <algorithm>
+
 namespace wb::nmpc {
+
+namespace {
+NmpcOptions withRoom(const NmpcControllerOptions& o) {
+  NmpcOptions n = o.nmpc;
+  if (o.feed) n.sphereCapacity = std::max(n.sphereCapacity, ObstacleSet::kMax);
+  return n;
+}
+}  // namespace
 
 NmpcController::NmpcController(std::shared_ptr<const model::RobotModel> m,
                                std::shared_ptr<const trajectory::JointTrajectory> ref, std::vector<JointBox> boxes,
                                std::vector<Sphere> spheres, NmpcControllerOptions opt)
-    : opt_(opt), nmpc_(std::move(m), std::move(ref), std::move(boxes), std::move(spheres), opt.nmpc) {
+    : opt_(opt), nmpc_(std::move(m), std::move(ref), std::move(boxes), std::move(spheres), withRoom(opt)) {
   qd_ = qdd_ = Eigen::VectorXd::Zero(nmpc_.reference().dof());
 }
 
@@ -24,6 +34,14 @@ engine::ControlStatus NmpcController::step(const engine::ControlInput& in, Eigen
   const auto& ref = nmpc_.reference();
   const double t = ref.startTime() + (in.t - t0_);
   ref.evaluate(t, qRef, qd_, qdd_);
+  if (opt_.feed && opt_.feed->read(set_)) {
+    const int n = std::min(set_.count, ObstacleSet::kMax);
+    for (int i = 0; i < n; ++i) {
+      const auto& s = set_.spheres[static_cast<std::size_t>(i)];
+      fed_[static_cast<std::size_t>(i)] = {Eigen::Vector3d(s[0], s[1], s[2]), s[3]};
+    }
+    nmpc_.cost().setSpheres(fed_.data(), n);
+  }
   nmpc_.solve(t, *in.q, *in.qd, qCmd);
   return t >= ref.endTime() + opt_.settle ? engine::ControlStatus::Finished : engine::ControlStatus::Running;
 }

@@ -2,11 +2,13 @@
 // The NMPC as an engine controller on a position-commanded arm (the RV-2F's real-time link):
 // every cycle one Nmpc step from the measured joints; its decision p is the joint target
 // commanded. Live, the time budget is a share of the engine period, so the cycle never
-// overruns because of the optimiser (anytime: the best point so far is applied).
+// overruns because of the optimiser (anytime: the best point so far is applied). With a feed,
+// the cameras' latest spheres replace the cost's spheres at the start of each step.
 #include <memory>
 
 #include "engine/Controller.hpp"
 #include "nmpc/Nmpc.hpp"
+#include "nmpc/ObstacleFeed.hpp"
 
 namespace wb::nmpc {
 
@@ -16,6 +18,8 @@ struct NmpcControllerOptions {
   /// Budget = this share of the period when nmpc.budget is 0; 0 keeps the step unbounded
   /// (virtual-time experiments, deterministic).
   double budgetShare = 0.15;
+  /// Spheres from the cameras, taken each step (the cost gets room for ObstacleSet::kMax).
+  std::shared_ptr<ObstacleFeed> feed;
 };
 
 class NmpcController final : public engine::Controller {
@@ -34,6 +38,8 @@ class NmpcController final : public engine::Controller {
   Nmpc nmpc_;
   double t0_ = 0;
   Eigen::VectorXd qd_, qdd_;
+  ObstacleSet set_;
+  std::array<Sphere, ObstacleSet::kMax> fed_;
 };
 
 }  // namespace wb::nmpc

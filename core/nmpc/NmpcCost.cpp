@@ -11,7 +11,8 @@ double ResidualObjective::operator()(const Eigen::VectorXd& x) noexcept {
 }
 
 NmpcCost::NmpcCost(const model::RobotModel& m, PlantModel plant, const Horizon& h, std::vector<JointBox> boxes,
-                   std::vector<Sphere> spheres, CostWeights w, double linkRadius, double pdBandwidth)
+                   std::vector<Sphere> spheres, CostWeights w, double linkRadius, double pdBandwidth,
+                   int sphereCapacity)
     : n_(m.dof()), pred_(m, plant, h, pdBandwidth), arm_(m, linkRadius), boxes_(std::move(boxes)), spheres_(std::move(spheres)),
       w_(w) {
   for (const auto& b : boxes_)
@@ -23,6 +24,8 @@ NmpcCost::NmpcCost(const model::RobotModel& m, PlantModel plant, const Horizon& 
       throw std::invalid_argument("NMPC: every sphere needs a finite centre (m) and a radius > 0 (m)");
   if (w.tracking < 0 || w.terminalVelocity < 0 || w.sphere < 0 || w.sphereMargin <= 0)
     throw std::invalid_argument("NMPC: the tracking, terminal and sphere weights must be >= 0 and the sphere margin > 0");
+  activeSpheres_ = static_cast<int>(spheres_.size());
+  if (sphereCapacity > activeSpheres_) spheres_.resize(static_cast<std::size_t>(sphereCapacity));
   start_ = end_ = qd0_ = scratchV_ = scratchA_ = refVelocityEnd_ = Eigen::VectorXd::Zero(n_);
   // With a horizon its error replaces the end point; the obstacles keep their strength
   // relative to the position term.
@@ -54,13 +57,16 @@ void NmpcCost::obstacleResiduals(const Eigen::VectorXd& x, Eigen::VectorXd& r, E
     r[at++] = std::sqrt(obstacleScale_ * pw.obstacle * std::max(prod, 0.0));
   }
   if (spheres_.empty()) return;
-  arm_.update(x);
+  if (activeSpheres_ > 0) arm_.update(x);
   const double sw = std::sqrt(obstacleScale_ * w_.sphere);
-  for (const auto& s : spheres_)
+  for (int k = 0; k < activeSpheres_; ++k)
     for (int i = 0; i < arm_.count(); ++i) {
-      const double v = std::max(0.0, 1.0 - arm_.clearance(s, i) / w_.sphereMargin);
+      const double v = std::max(0.0, 1.0 - arm_.clearance(spheres_[static_cast<std::size_t>(k)], i) / w_.sphereMargin);
       r[at++] = sw * v * std::sqrt(v);  // squared: w_s v^3
     }
+  const Eigen::Index unused = static_cast<Eigen::Index>(sphereCapacity() - activeSpheres_) * arm_.count();
+  r.segment(at, unused).setZero();  // room for spheres to come
+  at += unused;
 }
 
 void NmpcCost::residuals(const Eigen::VectorXd& p, Eigen::VectorXd& r) noexcept {
@@ -107,6 +113,14 @@ NmpcCost::Parts NmpcCost::parts(const Eigen::VectorXd& p) noexcept {
   out.endPoint = r_.segment(track + n_, n_).squaredNorm();
   out.obstacles = r_.tail(r_.size() - track - 2 * n_).squaredNorm();
   return out;
+}
+
+int NmpcCost::setSpheres(const Sphere* spheres, int count) noexcept {
+  activeSpheres_ = 0;
+  for (int i = 0; i < count && activeSpheres_ < sphereCapacity(); ++i)
+    if (spheres[i].centre.allFinite() && spheres[i].radius > 0 && std::isfinite(spheres[i].radius))
+      spheres_[static_cast<std::size_t>(activeSpheres_++)] = spheres[i];
+  return activeSpheres_;
 }
 
 double NmpcCost::sphereClearance(const Eigen::VectorXd& q, std::size_t i) noexcept {

@@ -53,8 +53,10 @@ struct CostWeights {
 
 class NmpcCost final : public ResidualObjective {
  public:
+  /// sphereCapacity: room for spheres set later on line (at least spheres.size()).
   NmpcCost(const model::RobotModel& m, PlantModel plant, const Horizon& h, std::vector<JointBox> boxes,
-           std::vector<Sphere> spheres, CostWeights w = {}, double linkRadius = 0.03, double pdBandwidth = 10.0);
+           std::vector<Sphere> spheres, CostWeights w = {}, double linkRadius = 0.03, double pdBandwidth = 10.0,
+           int sphereCapacity = 0);
 
   /// The problem of one step: the measured state and the reference from time t.
   void setProblem(const trajectory::JointTrajectory& ref, double t, double lookahead, const Eigen::VectorXd& q,
@@ -71,7 +73,14 @@ class NmpcCost final : public ResidualObjective {
   Parts parts(const Eigen::VectorXd& p) noexcept;
 
   const std::vector<JointBox>& boxes() const { return boxes_; }
-  const std::vector<Sphere>& spheres() const { return spheres_; }
+  /// The spheres in force, and room for how many.
+  int sphereCount() const { return activeSpheres_; }
+  int sphereCapacity() const { return static_cast<int>(spheres_.size()); }
+  const Sphere& sphere(int i) const { return spheres_[static_cast<std::size_t>(i)]; }
+  /// Replace the spheres on line (from the cameras); beyond the capacity they are ignored,
+  /// and one with a non-finite centre or a radius <= 0 is skipped. No allocation. Returns
+  /// how many are in force.
+  int setSpheres(const Sphere* spheres, int count) noexcept;
   /// Clearance of configuration q from sphere i [m] (< 0: the arm touches it).
   double sphereClearance(const Eigen::VectorXd& q, std::size_t i) noexcept;
   Predictor& predictor() { return pred_; }
@@ -83,7 +92,8 @@ class NmpcCost final : public ResidualObjective {
   Predictor pred_;
   ArmSegments arm_;
   std::vector<JointBox> boxes_;
-  std::vector<Sphere> spheres_;
+  std::vector<Sphere> spheres_;  ///< capacity slots, the first activeSpheres_ in force
+  int activeSpheres_ = 0;
   CostWeights w_;
   double obstacleScale_ = 1;
   int perCheckpoint_ = 0;  ///< obstacle residuals per checkpoint

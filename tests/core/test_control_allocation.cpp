@@ -64,6 +64,30 @@ TEST(NmpcAllocation, StepsAllocateNothing) {
       EXPECT_EQ(test::allocations() - before, 0) << c.name() << " horizon " << h.length;
       EXPECT_TRUE(qCmd.allFinite());
     }
+  // With the cameras' feed: taking a new set of spheres each step allocates nothing either.
+  {
+    nmpc::NmpcControllerOptions o;
+    o.nmpc.solver = nmpc::Solver::LevenbergMarquardt;
+    o.feed = std::make_shared<nmpc::ObstacleFeed>();
+    nmpc::NmpcController c(m, ref, {}, {}, o);
+    Eigen::VectorXd q = q0, qd = Eigen::VectorXd::Zero(6), last = q0, qRef(6), qCmd(6);
+    engine::ControlInput in{0.0, 3.5e-3, &q, &qd, &last};
+    c.start(in);
+    c.step(in, qRef, qCmd);
+    nmpc::ObstacleSet set;
+    set.count = 2;
+    set.spheres[0] = {0.3, 0.1, 0.3, 0.03};
+    set.spheres[1] = {0.2, -0.1, 0.4, 0.05};
+    const long before = test::allocations();
+    for (int i = 1; i < 50; ++i) {
+      set.spheres[0][0] = 0.3 + 1e-3 * i;  // the cameras move it a little each time
+      o.feed->publish(set);
+      in.t = i * 3.5e-3;
+      c.step(in, qRef, qCmd);
+    }
+    EXPECT_EQ(test::allocations() - before, 0) << "nmpc with the obstacle feed";
+    EXPECT_EQ(c.nmpc().cost().sphereCount(), 2);
+  }
   // And the torque-level NMPC of the horizon experiment.
   auto st = std::make_shared<const model::RobotModel>(model::loadRobot("stanford"));
   const Eigen::VectorXd s0 = st->readyPose();

@@ -1,12 +1,19 @@
 // The scene pipeline on the synthetic cell seen by the default rig: the table is found, the
 // arm is masked out, each sphere on the table becomes one blob at its projected centre, and
-// the three cameras fuse the blobs into the spheres (an unseen one held, stale, then dropped).
+// the three cameras fuse the blobs into the spheres (an unseen one held, stale, then dropped);
+// spheres the cameras fuse reach the engine's NMPC on line and are avoided.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
 
+#include "engine/Engine.hpp"
+#include "link/SimulatedLink.hpp"
+#include "kinematics/ForwardKinematics.hpp"
 #include "model/RobotLoader.hpp"
+#include "nmpc/NmpcController.hpp"
+#include "nmpc/ObstacleExperiment.hpp"
+#include "trajectory/Knots.hpp"
 #include "vision/CameraFile.hpp"
 #include "vision/Frame.hpp"
 #include "vision/Fusion.hpp"
@@ -152,4 +159,74 @@ TEST(FrameMailbox, KeepsTheFreshestFrameAndCountsTheDropped) {
   EXPECT_EQ(box.published(), static_cast<std::uint64_t>(kFrames));
   EXPECT_EQ(taken + box.dropped(), box.published()) << "every frame was either taken or counted as dropped";
   EXPECT_FALSE(box.take(f)) << "nothing fresh after the last take";
+}
+
+TEST(VisionToNmpc, SpheresTheCamerasSeeAreAvoidedOnLine) {
+  auto m = std::make_shared<const model::RobotModel>(model::loadRobot("rv2f"));
+  const Eigen::VectorXd start = m->readyPose();
+  // One sphere of 3 cm on the tool's path, halfway through the move.
+  Eigen::VectorXd mid = start;
+  mid[0] += 0.8;
+  mid[1] += (M_PI / 15) * (0.8 / (M_PI / 2));
+  const std::vector<nmpc::Sphere> truth{{kinematics::toolPose(*m, mid).p, 0.03}};
+  // The cameras see the cell, then the two spheres in it, while the arm is turned away.
+  const auto rig = vision::defaultRig();
+  vision::SyntheticScene scene(*m);
+  Eigen::VectorXd away = start;
+  away[0] -= 1.2;
+  scene.setPose(away);
+  scene.options().noise = 2;
+  const auto& so = scene.options();
+  std::vector<vision::ScenePipeline> pipes(rig.size());
+  for (std::size_t c = 0; c < rig.size(); ++c) {
+    pipes[c].setBackground(scene.render(rig[c]), scene.armMask(rig[c]));
+    pipes[c].setWorkspace(vision::workspaceRegion(rig[c], so.tableCentre, so.tableHalfX, so.tableHalfY, 0.5));
+  }
+  for (const auto& s : truth) scene.spheres().push_back({s.centre, s.radius});
+  vision::Fusion fusion;
+  const nmpc::ObstacleSet seen = vision::toObstacleSet(fusion.update(look(scene, rig, pipes), 0.0), 0.0);
+  ASSERT_EQ(seen.count, 1) << "the sphere fused";
+  EXPECT_LT((Eigen::Vector3d(seen.spheres[0][0], seen.spheres[0][1], seen.spheres[0][2]) - truth[0].centre).norm(), 0.01);
+
+  // The thesis's move, joint 1 by pi/2 and joint 2 by pi/15 in 1.5 s, NMPC (LM) on the engine.
+  Eigen::VectorXd goal = start;
+  goal[0] += M_PI / 2;
+  goal[1] += M_PI / 15;
+  trajectory::Knots k;
+  k.t = {0.0, 1.5};
+  k.q = {start, goal};
+  k.qd = k.qdd = {Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};
+  std::shared_ptr<const trajectory::JointTrajectory> ref = trajectory::approximate(trajectory::Method::Ptp5, k);
+  auto leastClearance = [&](bool cameras) {
+    engine::EngineConfig cfg;
+    cfg.virtualTime = true;
+    cfg.followingError = 1.0;
+    engine::Engine e(m, std::make_unique<link::SimulatedLink>(*m, 3.5e-3, start), cfg);
+    std::string err;
+    EXPECT_TRUE(e.open(err)) << err;
+    nmpc::NmpcControllerOptions o;
+    o.nmpc.solver = nmpc::Solver::LevenbergMarquardt;
+    o.budgetShare = 0;
+    if (cameras) {
+      o.feed = std::make_shared<nmpc::ObstacleFeed>();
+      o.feed->publish(seen);  // the fusion thread's latest set
+    }
+    auto c = std::make_shared<nmpc::NmpcController>(m, ref, std::vector<nmpc::JointBox>{}, std::vector<nmpc::Sphere>{}, o);
+    e.post(engine::EngineCommand::run(c));
+    nmpc::ArmSegments arm(*m);
+    double least = 1e9;
+    for (int cycle = 0; cycle < 1000 && e.summary().tasksFinished == 0; ++cycle) {
+      e.runCycles(1);
+      engine::CycleSample s;
+      while (e.samples().tryPop(s)) {
+        arm.update(Eigen::Map<const Eigen::VectorXd>(s.q.data(), 6));
+        for (const auto& t : truth) least = std::min(least, arm.clearance(t));
+      }
+    }
+    EXPECT_EQ(e.summary().stop, engine::StopReason::None);
+    if (cameras) EXPECT_EQ(c->nmpc().cost().sphereCount(), 1) << "the cameras' sphere in the cost";
+    return least;
+  };
+  EXPECT_LT(leastClearance(false), 0) << "blind, the arm runs through the sphere";
+  EXPECT_GT(leastClearance(true), 0) << "with the cameras' sphere it goes round it";
 }

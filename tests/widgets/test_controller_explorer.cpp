@@ -110,8 +110,9 @@ class TestControllerExplorer : public QObject {
 
   void cancelStopsALongRunAndKeepsTheLastOne() {
     ControllerExplorerPanel panel;
-    panel.setRobot(QStringLiteral("puma560"));
-    panel.setController(QStringLiteral("adaptive-slotine-li"));  // the slowest step
+    panel.setRobot(QStringLiteral("stanford"));
+    panel.setController(QStringLiteral("nmpc-powell"));  // seconds of work: the cancel lands mid-run
+    panel.setHorizon(QStringLiteral("90ms"));
     QSignalSpy done(&panel, &ControllerExplorerPanel::runFinished);
     QVERIFY(panel.run());
     QVERIFY(panel.isRunning());
