@@ -1,48 +1,15 @@
 #include "nmpc/ControllerRun.hpp"
 
-#include <chrono>
 #include <stdexcept>
 
 #include "control/ControllerComparison.hpp"
 #include "model/RobotLoader.hpp"
 #include "nmpc/NmpcTorque.hpp"
+#include "nmpc/TimedTorque.hpp"
 #include "trajectory/JointMove.hpp"
 
 namespace wb::nmpc {
 
-namespace {
-/// Times every step and keeps, per recorded sample, the step time and the NMPC's cost.
-class Timed final : public control::TorqueController {
- public:
-  Timed(control::TorqueController& inner, Nmpc* nmpc, int every, std::size_t reserve)
-      : inner_(inner), nmpc_(nmpc), every_(every) {
-    seconds.reserve(reserve);
-    cost.reserve(nmpc ? reserve : 0);
-  }
-  const char* name() const noexcept override { return inner_.name(); }
-  void reset() noexcept override {
-    inner_.reset();
-    k_ = 0;
-  }
-  void step(double dt, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const control::JointReference& ref,
-            Eigen::VectorXd& tau) noexcept override {
-    const auto t0 = std::chrono::steady_clock::now();
-    inner_.step(dt, q, qd, ref, tau);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (k_++ % every_ == 0 && seconds.size() < seconds.capacity()) {
-      seconds.push_back(s);
-      if (nmpc_ && cost.size() < cost.capacity()) cost.push_back(nmpc_->last().cost);
-    }
-  }
-  std::vector<double> seconds, cost;
-
- private:
-  control::TorqueController& inner_;
-  Nmpc* nmpc_;
-  int every_;
-  long k_ = 0;
-};
-}  // namespace
 
 std::vector<std::string> controllerNames() {
   return {"pd",  "pid", "pd+gravity", "feedforward", "computed-torque-pd", "computed-torque-pid", "lqr",
@@ -86,7 +53,7 @@ ControllerRun runController(const ControllerRunRequest& req) {
   t.recordEvery = std::max(1, static_cast<int>(std::lround(5e-3 / req.dt)));  // a sample every ~5 ms
   t.cancel = req.cancel;
   t.progress = req.progress;
-  Timed timed(*c, nmpc, t.recordEvery, static_cast<std::size_t>(duration / req.dt / t.recordEvery) + 2);
+  TimedTorque timed(*c, nmpc, t.recordEvery, static_cast<std::size_t>(duration / req.dt / t.recordEvery) + 2);
   out.result = control::simulateTracking(*m, timed, *ref, duration, t);
   out.stepSeconds = std::move(timed.seconds);
   out.cost = std::move(timed.cost);

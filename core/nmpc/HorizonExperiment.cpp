@@ -6,30 +6,11 @@
 #include "kinematics/ForwardKinematics.hpp"
 #include "model/RobotLoader.hpp"
 #include "nmpc/NmpcTorque.hpp"
+#include "nmpc/TimedTorque.hpp"
 #include "trajectory/JointMove.hpp"
 
 namespace wb::nmpc {
 
-namespace {
-/// Step times of every solve, collected while simulateTracking runs.
-class TimedNmpc final : public control::TorqueController {
- public:
-  explicit TimedNmpc(NmpcTorque& inner, std::size_t reserve) : inner_(inner) { seconds.reserve(reserve); }
-  const char* name() const noexcept override { return inner_.name(); }
-  void reset() noexcept override { inner_.reset(); }
-  void step(double dt, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const control::JointReference& ref,
-            Eigen::VectorXd& tau) noexcept override {
-    inner_.step(dt, q, qd, ref, tau);
-    if (seconds.size() < seconds.capacity()) seconds.push_back(inner_.nmpc().last().seconds);
-    evaluationsMax = std::max(evaluationsMax, inner_.nmpc().last().evaluations);
-  }
-  std::vector<double> seconds;
-  int evaluationsMax = 0;
-
- private:
-  NmpcTorque& inner_;
-};
-}  // namespace
 
 std::vector<HorizonRun> runHorizonExperiment(const HorizonExperimentOptions& opt, const std::vector<std::string>& robots) {
   std::vector<HorizonRun> out;
@@ -49,7 +30,7 @@ std::vector<HorizonRun> runHorizonExperiment(const HorizonExperimentOptions& opt
       o.horizon = run.horizon;
       o.lookahead = run.horizon.length;  // appendix D's end point at the horizon's end
       NmpcTorque nmpc(m, ref, {}, {}, o);
-      TimedNmpc timed(nmpc, static_cast<std::size_t>(duration / opt.dt) + 2);
+      TimedTorque timed(nmpc, &nmpc.nmpc(), 1, static_cast<std::size_t>(duration / opt.dt) + 2);
       control::TrackingOptions t;
       t.dt = opt.dt;
       run.result = control::simulateTracking(*m, timed, *ref, duration, t);
