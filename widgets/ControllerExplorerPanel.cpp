@@ -172,6 +172,8 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
   errPlot_ = makePlot(this, QStringLiteral("explorerErrorPlot"), tr("max |e| [rad]"));
   tauPlot_ = makePlot(this, QStringLiteral("explorerTorquePlot"), tr("torque [N m]"));
   stepPlot_ = makePlot(this, QStringLiteral("explorerStepPlot"), tr("step time [µs]"));
+  errPlot_->enableAxis(QwtPlot::yRight);
+  errPlot_->setAxisTitle(QwtPlot::yRight, tr("NMPC cost (penalty) [-]"));
   stepPlot_->enableAxis(QwtPlot::yRight);
   stepPlot_->setAxisTitle(QwtPlot::yRight, tr("clearance [m]"));
   grid->addWidget(qPlot_, 0, 0);
@@ -403,6 +405,8 @@ void ControllerExplorerPanel::redraw() {
     addCurve(errPlot_, tr("error") + tag, r.t, e, dashed ? main : QColor(198, 40, 40), dashed);
     addCurve(tauPlot_, tr("torque") + tag, r.t, tau, dashed ? main : QColor(46, 125, 50), dashed);
     addCurve(stepPlot_, tr("step time") + tag, r.t, step, dashed ? main : QColor(239, 108, 0), dashed);
+    if (!run.cost.empty())
+      addCurve(errPlot_, tr("NMPC cost") + tag, r.t, run.cost, dashed ? main : QColor(0, 121, 107), dashed, QwtPlot::yRight);
     if (!run.clearance.empty())
       addCurve(stepPlot_, tr("clearance") + tag, r.t, run.clearance, dashed ? main : QColor(106, 27, 154), dashed,
                QwtPlot::yRight);

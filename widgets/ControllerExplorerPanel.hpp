@@ -2,8 +2,9 @@
 // Controller explorer: pick a robot, a controller and its bandwidth (with stability hints),
 // or the NMPC with its solver, horizon and Cartesian sphere obstacles; run the robot's joint
 // sweep in virtual time on a worker thread (progress, cancel); plots of q and its reference,
-// the tracking error, the torque, and the step time with the obstacle clearance; the
-// previous run stays overlaid (dashed) for comparison; export PNG/SVG/PDF and CSV.
+// the tracking error with the NMPC's cost, the torque, and the step time with the obstacle
+// clearance; the previous run stays overlaid (dashed) for comparison; export PNG/SVG/PDF
+// and CSV. The NMPC can also be handed to the engine live (runLiveRequested).
 #include <QVector4D>
 #include <QVector>
 #include <QWidget>

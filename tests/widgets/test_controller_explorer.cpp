@@ -88,6 +88,8 @@ class TestControllerExplorer : public QObject {
     QVERIFY2(run.result.maxError < 0.01, "the NMPC follows the sweep");
     QVERIFY(panel.message().contains(QStringLiteral("least clearance")));
     QCOMPARE(curves(panel.plots()[3]), 2);  // step time and clearance
+    QCOMPARE(curves(panel.plots()[1]), 2);  // error and the NMPC's cost
+    QCOMPARE(run.cost.size(), run.result.t.size());
     const QByteArray shots = qgetenv("WB_SCREENSHOT_DIR");
     if (!shots.isEmpty()) panel.grab().save(QString::fromLocal8Bit(shots) + QStringLiteral("/controller-explorer.png"));
   }
