@@ -19,7 +19,9 @@
 
 #include "qt/ArmStateSource.hpp"
 #include "qt/EngineController.hpp"
+#include "CameraPanel.hpp"
 #include "ControllerExplorerPanel.hpp"
+#include "VisionBridge.hpp"
 #include "control/ControllerComparison.hpp"
 #include "nmpc/NmpcController.hpp"
 #include "trajectory/JointMove.hpp"
@@ -71,13 +73,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto* jitterDock = dock(jitterPanel_, tr("Jitter"), "dock_jitter", Qt::BottomDockWidgetArea, false);
   explorerPanel_ = new widgets::ControllerExplorerPanel;
   auto* explorerDock = dock(explorerPanel_, tr("Controllers"), "dock_controllers", Qt::BottomDockWidgetArea, false);
+  cameraPanel_ = new widgets::CameraPanel;
+  auto* cameraDock = dock(cameraPanel_, tr("Cameras"), "dock_cameras", Qt::BottomDockWidgetArea, false);
   tabifyDockWidget(jointDock, trajDock);
   tabifyDockWidget(trajDock, jogDock);
   tabifyDockWidget(errDock, jitterDock);
   tabifyDockWidget(jitterDock, explorerDock);
+  tabifyDockWidget(explorerDock, cameraDock);
   jointDock->raise();
   errDock->raise();
 
+  vision_ = new VisionBridge(cameraPanel_, armView_, this);
   engine_ = new coreqt::EngineController(this);
   connect(engine_, &coreqt::EngineController::samplesArrived, jitterPanel_, &widgets::JitterPanel::addSamples);
   connect(engine_, &coreqt::EngineController::statusChanged, jogPanel_, &widgets::JogPanel::setStatus);
@@ -142,6 +148,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   viewMenu->addAction(jogDock->toggleViewAction());
   viewMenu->addAction(jitterDock->toggleViewAction());
   viewMenu->addAction(explorerDock->toggleViewAction());
+  viewMenu->addAction(cameraDock->toggleViewAction());
   viewMenu->addAction(tr("&Reset 3D view"), armView_, &widgets::ArmView::resetView);
 
   auto* tools = addToolBar(tr("Robot"));
@@ -182,7 +189,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   firstLayout_ = !settings.contains(QStringLiteral("window/state"));
 }
 
-MainWindow::~MainWindow() { disconnectEngine(); }
+MainWindow::~MainWindow() {
+  disconnectEngine();
+  vision_->stop();
+}
+
+bool MainWindow::startVision() {
+  QString error;
+  const bool ok = vision_->start({}, error);
+  if (!ok) statusBar()->showMessage(tr("Cameras not running: %1").arg(error), 10000);
+  return ok;
+}
 
 bool MainWindow::connectEngine(const QString& spec, double period) {
   disconnectEngine();
@@ -258,6 +275,7 @@ void MainWindow::runNmpcLive(const QString& solver, const QString& horizon, cons
     std::shared_ptr<const trajectory::JointTrajectory> ref =
         trajectory::jointMove(*robot_, q0, control::sweepTarget(*robot_, q0), 0.5);
     nmpc::NmpcControllerOptions o;  // servo plant, budget 15 % of the period
+    o.feed = vision_->feed();       // the cameras' obstacles, when they run
     nmpc::parseSolver(solver.toStdString(), o.nmpc.solver);
     nmpc::Horizon::parsePreset(horizon.toStdString(), o.nmpc.horizon);
     std::vector<nmpc::Sphere> obstacles;
@@ -265,9 +283,10 @@ void MainWindow::runNmpcLive(const QString& solver, const QString& horizon, cons
     engine_->post(engine::EngineCommand::run(std::make_shared<nmpc::NmpcController>(robot_, ref,
                                                                                      std::vector<nmpc::JointBox>{},
                                                                                      obstacles, o)));
-    statusBar()->showMessage(tr("NMPC (%1, horizon %2) running a %3 s sweep on the engine")
+    statusBar()->showMessage(tr("NMPC (%1, horizon %2) running a %3 s sweep on the engine%4")
                                  .arg(solver, horizon)
-                                 .arg(ref->endTime() - ref->startTime(), 0, 'f', 2),
+                                 .arg(ref->endTime() - ref->startTime(), 0, 'f', 2)
+                                 .arg(o.feed ? tr(", avoiding what the cameras see") : QString()),
                              5000);
   } catch (const std::exception& e) {
     jogPanel_->setError(QString::fromStdString(e.what()));
@@ -313,6 +332,7 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
     return false;
   }
   armView_->setRobot(*robot_);
+  vision_->setRobot(*robot_);
   jointPanel_->setRobot(*robot_);
   jogPanel_->setRobot(*robot_);
   trajectoryPanel_->setRobot(*robot_);
@@ -366,6 +386,7 @@ void MainWindow::publishJoints(const QVector<double>& q) {
 void MainWindow::showArmState(const QVector<double>& q) {
   if (!robot_ || q.size() != robot_->dof()) return;
   armView_->setJointValues(q);
+  vision_->setPose(q);
   const Eigen::VectorXd qe = Eigen::Map<const Eigen::VectorXd>(q.constData(), q.size());
   poseLabel_->setText(widgets::poseText(kinematics::toolPose(*robot_, qe)));
 }

@@ -16,6 +16,7 @@ class EngineController;
 }
 namespace wb::widgets {
 class ArmView;
+class CameraPanel;
 class JitterPanel;
 class ControllerExplorerPanel;
 class JogPanel;
@@ -25,6 +26,8 @@ class TrajectoryPanel;
 }  // namespace wb::widgets
 
 namespace wb::app {
+
+class VisionBridge;
 
 /// The workbench window: the 3D arm view in the centre, panels in docks, a robot selector,
 /// File -> Open robot file, and the tool pose in the status bar. Dock layout, geometry and
@@ -47,7 +50,12 @@ class MainWindow : public QMainWindow {
   widgets::JogPanel* jogPanel() const { return jogPanel_; }
   widgets::JitterPanel* jitterPanel() const { return jitterPanel_; }
   widgets::ControllerExplorerPanel* explorerPanel() const { return explorerPanel_; }
-  /// The NMPC live on the engine: a sweep from the arm's position, spheres as obstacles.
+  widgets::CameraPanel* cameraPanel() const { return cameraPanel_; }
+  VisionBridge* vision() const { return vision_; }
+  /// Start the cameras: three synthetic views of the cell (what runs with no camera attached).
+  bool startVision();
+  /// The NMPC live on the engine: a sweep from the arm's position, spheres as obstacles, and
+  /// the cameras' fused obstacles when the cameras run.
   void runNmpcLive(const QString& solver, const QString& horizon, const QVector<QVector4D>& spheres);
   coreqt::EngineController* engine() const { return engine_; }
   /// Start the engine on "sim" or "melfa://HOST[:PORT]" with the current robot. On failure
@@ -57,7 +65,8 @@ class MainWindow : public QMainWindow {
   /// Where the simulated arm starts at the next connect (empty: the robot's ready pose).
   void setSimulatedStart(const QVector<double>& q) { simStart_ = q; }
   QString poseText() const;
-  /// Bring a dock ("joints", "trajectory", "jog", "spline_errors", "jitter") to the front of its tab group.
+  /// Bring a dock ("joints", "trajectory", "jog", "spline_errors", "jitter", "controllers",
+  /// "cameras") to the front of its tab group.
   void raisePanel(const QString& name);
   /// Publish joint values to the arm-state buffer (what the engine will do).
   void publishJoints(const QVector<double>& q);
@@ -86,6 +95,8 @@ class MainWindow : public QMainWindow {
   widgets::JogPanel* jogPanel_ = nullptr;
   widgets::JitterPanel* jitterPanel_ = nullptr;
   widgets::ControllerExplorerPanel* explorerPanel_ = nullptr;
+  widgets::CameraPanel* cameraPanel_ = nullptr;
+  VisionBridge* vision_ = nullptr;
   qint64 previewUntilMs_ = 0;
   bool reconnectSim_ = false;
   QVector<double> simStart_;  // the trajectory preview owns the 3D view until then

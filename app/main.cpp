@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
                                QStringLiteral("q"));
   QCommandLineOption resetOpt(QStringLiteral("reset-layout"), QStringLiteral("Forget the saved window layout."));
   QCommandLineOption panelOpt(QStringLiteral("panel"),
-                              QStringLiteral("Bring docked panels to the front: joints, trajectory, jog, spline_errors, jitter, controllers "
+                              QStringLiteral("Bring docked panels to the front: joints, trajectory, jog, spline_errors, jitter, controllers, cameras "
                                              "(comma-separated)."),
                               QStringLiteral("names"));
   QCommandLineOption linkOpt(QStringLiteral("link"),
@@ -48,7 +48,11 @@ int main(int argc, char** argv) {
                                QStringLiteral("ms"), QStringLiteral("3.5"));
   QCommandLineOption sizeOpt(QStringLiteral("size"), QStringLiteral("Window size in pixels, e.g. 1600x1200."),
                              QStringLiteral("WxH"));
-  cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt});
+  QCommandLineOption camerasOpt(QStringLiteral("cameras"),
+                                QStringLiteral("Start the cameras: synthetic (default, three rendered views of the cell) or none; "
+                                               "other sources are chosen in the Cameras panel."),
+                                QStringLiteral("synthetic|none"), QStringLiteral("synthetic"));
+  cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt});
   cli.process(app);
 
   if (cli.isSet(resetOpt)) QSettings().remove(QStringLiteral("window"));
@@ -84,7 +88,7 @@ int main(int argc, char** argv) {
   if (cli.isSet(panelOpt)) {
     const QStringList known{QStringLiteral("joints"), QStringLiteral("trajectory"), QStringLiteral("jog"),
                             QStringLiteral("spline_errors"), QStringLiteral("jitter"),
-                            QStringLiteral("controllers")};
+                            QStringLiteral("controllers"), QStringLiteral("cameras")};
     for (const QString& name : cli.value(panelOpt).split(QLatin1Char(','))) {
       if (!known.contains(name)) {
         std::fprintf(stderr, "workbench: --panel: '%s' is not one of %s\n", qPrintable(name), qPrintable(known.join(QStringLiteral(", "))));
@@ -104,6 +108,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "workbench: --link %s: not connected (see the Jog panel)\n", qPrintable(link));
     if (cli.isSet(shotOpt) && link != QLatin1String("sim")) return 2;
   }
+  const QString cameras = cli.value(camerasOpt);
+  if (cameras != QLatin1String("synthetic") && cameras != QLatin1String("none")) {
+    std::fprintf(stderr, "workbench: --cameras: '%s' is not synthetic or none\n", qPrintable(cameras));
+    return 2;
+  }
+  if (cameras == QLatin1String("synthetic") && !window.startVision())
+    std::fprintf(stderr, "workbench: cameras not started (see the Cameras panel)\n");
   if (cli.isSet(sizeOpt)) {
     const QStringList wh = cli.value(sizeOpt).split(QLatin1Char('x'));
     bool okW = false, okH = false;

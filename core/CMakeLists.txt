@@ -78,7 +78,7 @@ target_compile_options(wb_core PRIVATE -fno-math-errno $<$<CONFIG:Release,RelWit
 
 # wb_vision: the only part of core that links OpenCV (camera models and files, triangulation,
 # the image pipeline).
-find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d video)
 add_library(wb_vision STATIC
   vision/Camera.cpp
   vision/CameraFile.cpp
@@ -86,8 +86,13 @@ add_library(wb_vision STATIC
   vision/SyntheticScene.cpp
   vision/ScenePipeline.cpp
   vision/Fusion.cpp
+  vision/Background.cpp
+  vision/Calibration.cpp
+  vision/CameraSource.cpp
+  vision/CameraWorker.cpp
+  vision/VisionRig.cpp
 )
-target_include_directories(wb_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(wb_vision PUBLIC wb_core PRIVATE ${OpenCV_LIBS})
+target_include_directories(wb_vision PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(wb_vision PUBLIC wb_core ${OpenCV_LIBS})
 target_compile_definitions(wb_vision PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
 wb_warnings(wb_vision)

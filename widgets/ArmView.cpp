@@ -95,13 +95,63 @@ void ArmView::setJointValues(const QVector<double>& q) {
 void ArmView::setObstacles(const QVector<QVector4D>& spheres) {
   obstacles_ = spheres;
   for (auto& a : obstacleActors_) renderer_->RemoveActor(a);
+  for (auto& a : fusedActors_) renderer_->RemoveActor(a);
   obstacleActors_.clear();
+  fusedActors_.clear();
   addObstacleActors();
   render();
 }
 
+void ArmView::setFusedObstacles(const QVector<QVector4D>& spheres) {
+  if (spheres == fused_) return;
+  fused_ = spheres;
+  for (auto& a : obstacleActors_) renderer_->RemoveActor(a);
+  for (auto& a : fusedActors_) renderer_->RemoveActor(a);
+  obstacleActors_.clear();
+  fusedActors_.clear();
+  addObstacleActors();
+  render();
+}
+
+void ArmView::setCameraFrusta(const QVector<QVector<QVector3D>>& frusta) {
+  if (frusta == frusta_) return;
+  frusta_ = frusta;
+  for (auto& a : frustumActors_) renderer_->RemoveActor(a);
+  frustumActors_.clear();
+  addFrustumActors();
+  render();
+}
+
+void ArmView::addFrustumActors() {
+  for (const auto& f : frusta_) {
+    if (f.size() != 5) continue;
+    auto pts = vtkSmartPointer<vtkPoints>::New();
+    for (const QVector3D& p : f) pts->InsertNextPoint(p.x(), p.y(), p.z());
+    auto lines = vtkSmartPointer<vtkCellArray>::New();
+    for (vtkIdType k = 1; k <= 4; ++k) {
+      const vtkIdType ray[2] = {0, k};
+      lines->InsertNextCell(2, ray);
+      const vtkIdType edge[2] = {k, k % 4 + 1};
+      lines->InsertNextCell(2, edge);
+    }
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(pts);
+    poly->SetLines(lines);
+    auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+    mapper->SetInputData(poly);
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0.75, 0.75, 0.8);
+    actor->GetProperty()->SetLineWidth(1.5);
+    renderer_->AddActor(actor);
+    frustumActors_.push_back(actor);
+  }
+}
+
 void ArmView::addObstacleActors() {
-  for (const QVector4D& o : obstacles_) {
+  for (int k = 0; k < obstacles_.size() + fused_.size(); ++k) {
+    const bool fused = k >= obstacles_.size();
+    const QVector4D& o = fused ? fused_[k - obstacles_.size()] : obstacles_[k];
     auto sphere = vtkSmartPointer<vtkSphereSource>::New();
     sphere->SetCenter(o.x(), o.y(), o.z());
     sphere->SetRadius(o.w());
@@ -111,10 +161,11 @@ void ArmView::addObstacleActors() {
     mapper->SetInputConnection(sphere->GetOutputPort());
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
-    actor->GetProperty()->SetColor(0.85, 0.15, 0.15);
+    if (fused) actor->GetProperty()->SetColor(1.0, 0.7, 0.1);
+    else actor->GetProperty()->SetColor(0.85, 0.15, 0.15);
     actor->GetProperty()->SetOpacity(0.55);
     renderer_->AddActor(actor);
-    obstacleActors_.push_back(actor);
+    (fused ? fusedActors_ : obstacleActors_).push_back(actor);
   }
 }
 
@@ -123,6 +174,8 @@ void ArmView::rebuildScene() {
   jointActors_.clear();
   overlay_.clear();
   obstacleActors_.clear();
+  fusedActors_.clear();
+  frustumActors_.clear();
   // Size from the arm's extent at home: every frame's distance from the base.
   kinematics::forwardKinematics(*model_, q_, *ws_);
   double reach = 0.2;
@@ -220,6 +273,7 @@ void ArmView::rebuildScene() {
   baseAxes_ = makeAxes(0.25 * scale_);
   toolAxes_ = makeAxes(0.15 * scale_);
   addObstacleActors();
+  addFrustumActors();
 }
 
 void ArmView::updatePose() {

@@ -1,6 +1,7 @@
 #pragma once
 #include <QImage>
 #include <QVector>
+#include <QVector3D>
 #include <QVector4D>
 #include <QWidget>
 #include <memory>
@@ -38,6 +39,13 @@ class ArmView : public QWidget {
   /// kept across robot changes. An empty list clears them.
   void setObstacles(const QVector<QVector4D>& spheres);
   int obstacleCount() const { return static_cast<int>(obstacleActors_.size()); }
+  /// The cameras' fused obstacles (same layout), drawn translucent amber beside the typed ones.
+  void setFusedObstacles(const QVector<QVector4D>& spheres);
+  int fusedObstacleCount() const { return static_cast<int>(fusedActors_.size()); }
+  /// Camera frusta: per camera its centre then the four corners of its image at 0.25 m depth
+  /// (m, base frame), drawn as thin grey pyramids.
+  void setCameraFrusta(const QVector<QVector<QVector3D>>& frusta);
+  int frustumCount() const { return static_cast<int>(frusta_.size()); }
   /// The rendered 3D image (renders first).
   QImage grabView();
   QVTKOpenGLNativeWidget* vtkWidget() const { return vtk_; }
@@ -62,8 +70,11 @@ class ArmView : public QWidget {
   std::vector<vtkSmartPointer<vtkActor>> jointActors_;
   std::vector<vtkSmartPointer<vtkActor>> overlay_;
   std::vector<vtkSmartPointer<vtkActor>> obstacleActors_;
-  QVector<QVector4D> obstacles_;
+  QVector<QVector4D> obstacles_, fused_;
+  QVector<QVector<QVector3D>> frusta_;
+  std::vector<vtkSmartPointer<vtkActor>> frustumActors_, fusedActors_;
   void addObstacleActors();
+  void addFrustumActors();
   vtkSmartPointer<vtkAxesActor> baseAxes_, toolAxes_;
   double scale_ = 1.0;     // characteristic robot size [m]
   double pedestal_ = 0.0;  // height of the drawn column under frame 0 [m]

@@ -14,6 +14,7 @@ add_library(wb_widgets STATIC
   JitterPanel.cpp JitterPanel.hpp
   PlotExport.cpp PlotExport.hpp
   ControllerExplorerPanel.cpp ControllerExplorerPanel.hpp
+  CameraPanel.cpp CameraPanel.hpp CameraViewData.hpp
 )
 set_target_properties(wb_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(wb_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -20,6 +20,9 @@ FusedObject fuse(const std::vector<CameraBlobs>& views, const std::vector<Member
   o.dlt = t.dlt;
   o.gap = t.largestGap;
   o.reprojection = t.midpointReprojection;
+  o.dltReprojection = t.dltReprojection;
+  for (const auto& m : group) o.views.push_back(views[m.view].index >= 0 ? views[m.view].index : static_cast<int>(m.view));
+  std::sort(o.views.begin(), o.views.end());
   o.cameras = static_cast<int>(group.size());
   o.confidence = static_cast<double>(group.size()) / static_cast<double>(views.size());
   o.stamp = now;

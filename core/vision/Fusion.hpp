@@ -17,6 +17,7 @@ namespace wb::vision {
 struct CameraBlobs {
   const Camera* camera = nullptr;
   std::vector<Blob> blobs;
+  int index = -1;  ///< the camera's number in the rig (reported in FusedObject::views); -1: its place here
 };
 
 struct FusedObject {
@@ -28,6 +29,8 @@ struct FusedObject {
   double confidence = 0;      ///< cameras / cameras in the rig, 0 when stale
   double gap = 0;             ///< largest ray gap of its group [m]
   double reprojection = 0;    ///< RMS reprojection error of `centre` [px]
+  double dltReprojection = 0; ///< the same for `dlt` [px]
+  std::vector<int> views;     ///< the cameras that saw it (CameraBlobs::index), ascending
   bool stale = false;
 };
 

@@ -13,27 +13,19 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
 
-ScenePipeline::ScenePipeline(PipelineOptions opt) : opt_(opt) {}
-
-cv::Mat ScenePipeline::scharrEdges(const cv::Mat& bgr) {
-  cv::Mat grey, dx, dy, ax, ay, out;
-  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-  cv::Scharr(grey, dx, CV_16S, 1, 0);
-  cv::Scharr(grey, dy, CV_16S, 0, 1);
-  cv::convertScaleAbs(dx, ax, 1.0 / 16);  // Scharr's kernel sums to 16 per side
-  cv::convertScaleAbs(dy, ay, 1.0 / 16);
-  cv::addWeighted(ax, 0.5, ay, 0.5, 0, out);
-  return out;
-}
+ScenePipeline::ScenePipeline(PipelineOptions opt) : opt_(opt), background_(opt.background) {}
 
 void ScenePipeline::findTable(const cv::Mat& bgr) {
-  cv::Mat hsv, colour, edges;
+  cv::Mat& hsv = buf_.hsv;
+  cv::Mat& colour = buf_.colour;
+  cv::Mat& edges = buf_.canny;
   cv::cvtColor(bgr, hsv, cv::COLOR_BGR2HSV);
   cv::inRange(hsv, opt_.tableLow, opt_.tableHigh, colour);
   cv::Canny(colour, edges, opt_.cannyLow, opt_.cannyHigh);
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(edges, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-  tableRegion_ = cv::Mat::zeros(bgr.size(), CV_8UC1);
+  tableRegion_.create(bgr.size(), CV_8UC1);
+  tableRegion_.setTo(0);
   tableLines_.clear();
   if (contours.empty()) return;
   // Objects on the table break its colour into pieces: the hull of every piece is the table.
@@ -50,7 +42,7 @@ void ScenePipeline::findTable(const cv::Mat& bgr) {
 }
 
 void ScenePipeline::setBackground(const cv::Mat& bgr, const cv::Mat& armMask) {
-  bgEdges_ = scharrEdges(bgr);
+  background_.learn(bgr);
   bgArm_ = armMask.empty() ? cv::Mat::zeros(bgr.size(), CV_8UC1) : armMask.clone();
   findTable(bgr);
 }
@@ -61,21 +53,19 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
   auto t0 = Clock::now();
   findTable(bgr);
   times_.table = since(t0);
-  if (bgEdges_.empty() || bgEdges_.size() != bgr.size()) return out;
+  if (!background_.ready() || background_.size() != bgr.size()) return out;  // no background of this size
 
   t0 = Clock::now();
-  cv::Mat ignore = bgArm_.clone();
+  cv::Mat& ignore = buf_.ignore;
+  bgArm_.copyTo(ignore);
   if (!armMask.empty()) cv::bitwise_or(ignore, armMask, ignore);
   times_.mask = since(t0);
 
   t0 = Clock::now();
-  const cv::Mat edges = scharrEdges(bgr);
+  change_ = background_.apply(bgr);
   times_.edges = since(t0);
 
   t0 = Clock::now();
-  cv::Mat diff;
-  cv::absdiff(edges, bgEdges_, diff);
-  cv::threshold(diff, change_, opt_.edgeThreshold, 255, cv::THRESH_BINARY);
   cv::bitwise_and(change_, workspace_.empty() ? tableRegion_ : workspace_, change_);
   change_.setTo(0, ignore);
   const cv::Mat k = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(opt_.closeSize, opt_.closeSize));
@@ -86,10 +76,12 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
   // Outlines to areas: fill each outer contour.
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(change_, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
-  cv::Mat filled = cv::Mat::zeros(change_.size(), CV_8UC1);
+  cv::Mat& filled = buf_.filled;
+  filled.create(change_.size(), CV_8UC1);
+  filled.setTo(0);
   cv::drawContours(filled, contours, -1, cv::Scalar(255), cv::FILLED);
   filled.setTo(0, ignore);
-  cv::Mat labels, stats, centroids;
+  cv::Mat &labels = buf_.labels, &stats = buf_.stats, &centroids = buf_.centroids;
   const int n = cv::connectedComponentsWithStats(filled, labels, stats, centroids, 8, CV_32S);
   for (int i = 1; i < n; ++i) {
     const double area = stats.at<int>(i, cv::CC_STAT_AREA);
@@ -100,8 +92,8 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
                      stats.at<int>(i, cv::CC_STAT_HEIGHT));
     b.area = area;
     b.radius = std::sqrt(area / M_PI);
-    const cv::Mat mine = labels == i;
-    const cv::Scalar mean = cv::mean(bgr, mine);
+    cv::compare(labels, cv::Scalar(i), buf_.mine, cv::CMP_EQ);
+    const cv::Scalar mean = cv::mean(bgr, buf_.mine);
     b.meanBgr = cv::Vec3d(mean[0], mean[1], mean[2]);
     out.push_back(b);
   }

@@ -3,7 +3,7 @@
 //   1. table: its colour in HSV, the Canny contour of that mask, the hull's bounding lines;
 //   2. robot: masked out using the arm's known pose (now and in the background);
 //   3. moving objects: Scharr edges (horizontal and vertical, summed with weights 0.5) of the
-//      frame against those of the background, kept over the table (inside the workspace
+//      frame against those of the background (or another background method), kept over the table (inside the workspace
 //      region when one is set: the table's volume as the calibrated camera sees it, which
 //      also holds what stands on the table in a side view);
 //   4. blobs: centroid and extent of each object in the image.
@@ -11,6 +11,8 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <vector>
+
+#include "vision/Background.hpp"
 
 namespace wb::vision {
 
@@ -26,13 +28,15 @@ struct PipelineOptions {
   // Table colour in OpenCV's HSV (H 0..180): green.
   cv::Scalar tableLow = cv::Scalar(35, 60, 40), tableHigh = cv::Scalar(90, 255, 255);
   double cannyLow = 50, cannyHigh = 150;
-  double edgeThreshold = 12;  ///< grey levels of edge difference that count as change
+  BackgroundOptions background;  ///< the moving-object stage's method and thresholds
   int closeSize = 7;          ///< px, closing that turns an object's outline into its area
   double minArea = 25;        ///< px^2, smaller blobs are noise
 };
 
 struct StageTimes {
-  double table = 0, mask = 0, edges = 0, difference = 0, blobs = 0;  ///< s
+  /// s: table; arm mask; the background method (edges and their difference for scharr-diff);
+  /// the change kept over the workspace and closed; blobs.
+  double table = 0, mask = 0, edges = 0, difference = 0, blobs = 0;
   double total() const { return table + mask + edges + difference + blobs; }
 };
 
@@ -43,7 +47,7 @@ class ScenePipeline {
   void setWorkspace(const cv::Mat& region) { workspace_ = region.clone(); }
   /// The empty scene and where the arm was in it (255 = arm, may be empty).
   void setBackground(const cv::Mat& bgr, const cv::Mat& armMask = {});
-  bool hasBackground() const { return !bgEdges_.empty(); }
+  bool hasBackground() const { return background_.ready(); }
   /// The objects in `bgr` (same size as the background); armMask: where the arm is now.
   std::vector<Blob> process(const cv::Mat& bgr, const cv::Mat& armMask = {});
 
@@ -52,14 +56,18 @@ class ScenePipeline {
   const std::vector<cv::Vec4i>& tableLines() const { return tableLines_; }  ///< hull edges (x1 y1 x2 y2)
   const cv::Mat& changeMask() const { return change_; }                  ///< the objects, before blobs
 
-  /// Scharr edge magnitude 0.5 |dI/dx| + 0.5 |dI/dy| of a BGR image (8 bit).
-  static cv::Mat scharrEdges(const cv::Mat& bgr);
+  /// Scharr edge magnitude 0.5 |dI/dx| + 0.5 |dI/dy| of a BGR image (8 bit, the largest channel).
+  static cv::Mat scharrEdges(const cv::Mat& bgr) { return BackgroundModel::scharrEdges(bgr); }
 
  private:
   void findTable(const cv::Mat& bgr);
 
   PipelineOptions opt_;
-  cv::Mat bgEdges_, bgArm_, tableRegion_, change_, workspace_;
+  BackgroundModel background_;
+  struct Buffers {  // kept between frames: same size and type, no allocation
+    cv::Mat hsv, colour, canny, ignore, filled, labels, stats, centroids, mine;
+  } buf_;
+  cv::Mat bgArm_, tableRegion_, change_, workspace_;
   std::vector<cv::Vec4i> tableLines_;
   StageTimes times_;
 };

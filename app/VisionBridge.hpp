@@ -1,0 +1,69 @@
+#pragma once
+// The cameras in the GUI: runs the vision rig (a thread per camera and the fusion) with the
+// sources the operator picked, converts its results to QImage and plain data for the camera
+// panel and the 3D view, and hands the fused obstacles' feed to the engine's NMPC. The only
+// place where OpenCV images meet Qt.
+#include <QObject>
+#include <QTimer>
+#include <QVector>
+#include <QVector4D>
+#include <memory>
+
+#include "CameraPanel.hpp"
+#include "CameraPlugins.hpp"
+#include "nmpc/ObstacleFeed.hpp"
+
+namespace wb::model {
+struct RobotModel;
+}
+namespace wb::vision {
+class VisionRig;
+struct Camera;
+}  // namespace wb::vision
+
+namespace wb::widgets {
+class ArmView;
+}
+
+namespace wb::app {
+
+class VisionBridge : public QObject {
+  Q_OBJECT
+ public:
+  VisionBridge(widgets::CameraPanel* panel, widgets::ArmView* view, QObject* parent = nullptr);
+  ~VisionBridge() override;
+
+  /// The arm the cameras see and mask (copied); restarts running cameras.
+  void setRobot(const model::RobotModel& m);
+  /// Start the rig: three synthetic cameras when `choices` is empty. False and the reasons
+  /// (shown in the panel too) when fewer than two cameras run.
+  bool start(const QVector<widgets::CameraChoice>& choices, QString& error);
+  void stop();
+  bool running() const;
+  void setPose(const QVector<double>& q);
+  void setSyntheticObstacles(const QVector<QVector4D>& spheres);
+  /// The fused obstacles for the engine's NMPC; null when the cameras are not running.
+  std::shared_ptr<nmpc::ObstacleFeed> feed() const;
+  /// Read the rig now (tests; the timer does this at 15 Hz).
+  void poll();
+  const CameraPlugins& plugins() const { return plugins_; }
+  QVector<QVector4D> fusedSpheres() const { return fusedSpheres_; }
+
+ signals:
+  void fusedChanged(const QVector<QVector4D>& spheres);
+
+ private:
+  widgets::CameraPanel* panel_;
+  widgets::ArmView* view_;
+  CameraPlugins plugins_;
+  std::unique_ptr<model::RobotModel> robot_;
+  std::vector<vision::Camera> rigCameras_;
+  std::unique_ptr<vision::VisionRig> rig_;
+  QVector<widgets::CameraChoice> choices_;
+  QVector<QVector4D> synthetic_, fusedSpheres_;
+  QVector<double> pose_;
+  bool wantEdges_ = false, wantCorners_ = false;
+  QTimer timer_;
+};
+
+}  // namespace wb::app
