@@ -409,7 +409,7 @@ void MainWindow::showEvent(QShowEvent* e) {
     auto* err = findChild<QDockWidget*>(QStringLiteral("dock_spline_errors"));
     auto* jitter = findChild<QDockWidget*>(QStringLiteral("dock_jitter"));
     auto* joints = findChild<QDockWidget*>(QStringLiteral("dock_joints"));
-    if (err && jitter) resizeDocks({err, jitter}, {height() * 2 / 5, height() * 2 / 5}, Qt::Vertical);
+    if (err && jitter) resizeDocks({err, jitter}, {height() * 9 / 20, height() * 9 / 20}, Qt::Vertical);
     if (joints) resizeDocks({joints}, {470}, Qt::Horizontal);
   });
 }

@@ -106,7 +106,6 @@ void VisionBridge::stop() {
 }
 
 bool VisionBridge::start(const QVector<widgets::CameraChoice>& requested, QString& error) {
-  stop();
   if (!robot_) {
     error = tr("no robot loaded");
     panel_->setStatus(error, true);
@@ -116,9 +115,10 @@ bool VisionBridge::start(const QVector<widgets::CameraChoice>& requested, QStrin
   if (choices.isEmpty())
     for (std::size_t i = 0; i < rigCameras_.size(); ++i)
       choices.push_back({QStringLiteral("synthetic"), QString(), QStringLiteral("320x240@50")});
-  choices_ = choices;
-  rig_ = std::make_unique<vision::VisionRig>(*robot_);
+  // Every choice is checked before anything stops: a typing mistake changes nothing.
+  auto rig = std::make_unique<vision::VisionRig>(*robot_);
   QStringList problems;
+  std::vector<std::pair<std::unique_ptr<vision::CameraSource>, vision::Camera>> sources;
   for (int i = 0; i < choices.size() && i < static_cast<int>(rigCameras_.size()); ++i) {
     const auto& ch = choices[i];
     const auto* f = plugins_.factory(ch.kind.toStdString());
@@ -135,35 +135,43 @@ bool VisionBridge::start(const QVector<widgets::CameraChoice>& requested, QStrin
       continue;
     }
     spec.robot = robot_.get();
-    spec.scene = rig_->scene();
+    spec.scene = rig->scene();
     spec.camera = rigCameras_[static_cast<std::size_t>(i)];
     spec.sceneOptions.noise = 2.0;  // a camera's sensor noise
     spec.seed = static_cast<unsigned>(i + 1);
     std::string e;
     auto source = f->create(spec, e);
     if (!source) {
-      problems << QString::fromStdString(e);
+      problems << cam + QStringLiteral(": ") + QString::fromStdString(e);
       continue;
     }
-    rig_->addCamera(std::move(source), spec.camera);
+    sources.emplace_back(std::move(source), spec.camera);
   }
+  if (!problems.isEmpty()) {
+    error = problems.join(QStringLiteral("\n"));
+    panel_->setStatus(tr("Cameras not changed: %1").arg(error), true);
+    return false;
+  }
+  stop();
+  choices_ = choices;
+  rig_ = std::move(rig);
+  for (auto& [source, camera] : sources) rig_->addCamera(std::move(source), camera);
   setSyntheticObstacles(synthetic_);
   if (pose_.size() == robot_->dof()) setPose(pose_);
   else rig_->scene()->setPose(robot_->readyPose());
   std::string e;
-  const bool ok = rig_->start(e);
-  if (!e.empty()) problems << QString::fromStdString(e);
+  const bool ok = rig_->start(e);  // cameras that cannot open (missing, busy) are named in e
   for (int i = 0; i < rig_->cameraCount(); ++i) rig_->camera(i).setOverlays(wantEdges_, wantCorners_);
-  error = problems.join(QStringLiteral("\n"));
+  error = QString::fromStdString(e);
   if (!ok) {
     rig_.reset();
     panel_->setStatus(tr("Cameras not running: %1").arg(error), true);
     panel_->setViews({});
     return false;
   }
-  panel_->setStatus(problems.isEmpty() ? tr("%1 cameras running").arg(rig_->cameraCount())
-                                       : tr("Running without some cameras: %1").arg(error),
-                    !problems.isEmpty());
+  panel_->setStatus(error.isEmpty() ? tr("%1 cameras running").arg(rig_->cameraCount())
+                                    : tr("Running without some cameras: %1").arg(error),
+                    !error.isEmpty());
   timer_.start();
   return true;
 }

@@ -123,6 +123,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "workbench: --size: '%s' is not WxH in pixels (at least 400x300)\n", qPrintable(cli.value(sizeOpt)));
       return 2;
     }
+    // After show: before it, the main window's layout counts tabbed docks side by side.
+    window.show();
     window.resize(w, h);
   }
   window.show();

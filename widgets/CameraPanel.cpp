@@ -20,7 +20,7 @@ namespace wb::widgets {
 class CameraImage : public QWidget {
  public:
   explicit CameraImage(QWidget* parent = nullptr) : QWidget(parent) {
-    setMinimumSize(200, 150);
+    setMinimumSize(160, 120);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
   }
   void setComposed(const QImage& img) {
@@ -86,6 +86,36 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
     statLabels_.push_back(stats);
   }
   left->addLayout(viewsRow, 1);
+  auto* ov = new QHBoxLayout;
+  ov->addWidget(new QLabel(tr("Overlays:")));
+  auto check = [&](const QString& text, const char* name, bool on) {
+    auto* b = new QCheckBox(text);
+    b->setObjectName(QString::fromLatin1(name));
+    b->setChecked(on);
+    ov->addWidget(b);
+    connect(b, &QCheckBox::toggled, this, &CameraPanel::refreshOverlays);
+    return b;
+  };
+  objects_ = check(tr("objects"), "overlayObjects", true);
+  mask_ = check(tr("robot mask"), "overlayMask", true);
+  change_ = check(tr("change"), "overlayChange", false);
+  edges_ = check(tr("edges"), "overlayEdges", false);
+  corners_ = check(tr("corners"), "overlayCorners", false);
+  fusedBox_ = check(tr("fused"), "overlayFused", true);
+  ov->addStretch(1);
+  left->addLayout(ov);
+  auto* ob = new QHBoxLayout;
+  ob->addWidget(new QLabel(tr("Synthetic obstacles (x, y, z, r [m]; ...):")));
+  obstacles_ = new QLineEdit(QStringLiteral("0.35, 0.25, 0.06, 0.05"));
+  obstacles_->setObjectName(QStringLiteral("syntheticObstacles"));
+  obstacles_->setToolTip(tr("Spheres placed in the synthetic cell, base frame; the table top is at z = 0"));
+  auto* apply = new QPushButton(tr("Place"));
+  apply->setObjectName(QStringLiteral("syntheticPlace"));
+  ob->addWidget(obstacles_, 1);
+  ob->addWidget(apply);
+  left->addLayout(ob);
+  connect(apply, &QPushButton::clicked, this, &CameraPanel::applyObstacles);
+  connect(obstacles_, &QLineEdit::returnPressed, this, &CameraPanel::applyObstacles);
   status_ = new QLabel;
   status_->setObjectName(QStringLiteral("cameraStatus"));
   status_->setWordWrap(true);
@@ -111,37 +141,6 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
   srcLayout->addLayout(buttons);
   right->addWidget(srcBox);
 
-  auto* ovBox = new QGroupBox(tr("Overlays"));
-  auto* ov = new QGridLayout(ovBox);
-  auto check = [&](const QString& text, const char* name, bool on, int r, int c) {
-    auto* b = new QCheckBox(text);
-    b->setObjectName(QString::fromLatin1(name));
-    b->setChecked(on);
-    ov->addWidget(b, r, c);
-    connect(b, &QCheckBox::toggled, this, &CameraPanel::refreshOverlays);
-    return b;
-  };
-  objects_ = check(tr("Objects"), "overlayObjects", true, 0, 0);
-  mask_ = check(tr("Robot mask"), "overlayMask", true, 0, 1);
-  change_ = check(tr("Change"), "overlayChange", false, 0, 2);
-  edges_ = check(tr("Edges"), "overlayEdges", false, 1, 0);
-  corners_ = check(tr("Corners"), "overlayCorners", false, 1, 1);
-  fusedBox_ = check(tr("Fused"), "overlayFused", true, 1, 2);
-  right->addWidget(ovBox);
-
-  auto* obBox = new QGroupBox(tr("Synthetic obstacles (x, y, z, r in m; ';' between)"));
-  auto* ob = new QHBoxLayout(obBox);
-  obstacles_ = new QLineEdit(QStringLiteral("0.35, 0.25, 0.06, 0.05"));
-  obstacles_->setObjectName(QStringLiteral("syntheticObstacles"));
-  obstacles_->setToolTip(tr("Spheres placed in the synthetic cell, base frame; the table top is at z = 0"));
-  auto* apply = new QPushButton(tr("Place"));
-  apply->setObjectName(QStringLiteral("syntheticPlace"));
-  ob->addWidget(obstacles_, 1);
-  ob->addWidget(apply);
-  right->addWidget(obBox);
-  connect(apply, &QPushButton::clicked, this, &CameraPanel::applyObstacles);
-  connect(obstacles_, &QLineEdit::returnPressed, this, &CameraPanel::applyObstacles);
-
   auto* fuBox = new QGroupBox(tr("Fused obstacles (to the NMPC)"));
   auto* fu = new QVBoxLayout(fuBox);
   fusedTable_ = new QTableWidget(0, 6);
@@ -150,7 +149,7 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
   fusedTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   fusedTable_->verticalHeader()->hide();
   fusedTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  fusedTable_->setMinimumHeight(90);
+  fusedTable_->setMinimumHeight(70);
   fu->addWidget(fusedTable_);
   fusionStats_ = new QLabel(tr("fusion: not running"));
   fusionStats_->setObjectName(QStringLiteral("fusionStats"));
@@ -265,7 +264,7 @@ void CameraPanel::setViews(const QVector<CameraViewData>& views) {
         for (const QPointF& c : v.corners) p.drawEllipse(c, 1.5, 1.5);
       }
       if (objects_->isChecked()) {
-        p.setPen(QPen(QColor(255, 235, 0), 1.5));
+        p.setPen(QPen(QColor(255, 235, 0), 2));
         for (const QRectF& b : v.boxes) p.drawRect(b);
         p.setPen(QPen(QColor(255, 40, 40), 1.5));
         for (const QPointF& c : v.centroids) {
@@ -283,13 +282,13 @@ void CameraPanel::setViews(const QVector<CameraViewData>& views) {
     images_[i]->setComposed(img);
     QString stages;
     for (const auto& s : v.stageMs) stages += QStringLiteral(" %1 %2").arg(s.first).arg(s.second, 0, 'f', 2);
-    QString text = tr("%1: %2 fps, %3 ms/frame, %4 objects, %5 dropped\nstages [ms]:%6")
-                       .arg(v.source)
+    QString text = tr("%1 fps, %2 ms/frame, %3 objects, %4 dropped\n[ms]%5")
                        .arg(v.fps, 0, 'f', 1)
                        .arg(v.processMs, 0, 'f', 2)
                        .arg(v.boxes.size())
                        .arg(v.dropped)
                        .arg(stages);
+    statLabels_[i]->setToolTip(v.source);
     if (!v.error.isEmpty()) text += QStringLiteral("\n") + v.error;
     statLabels_[i]->setText(text);
     statLabels_[i]->setStyleSheet(v.error.isEmpty() ? QStringLiteral("font-size: 9pt")

@@ -136,7 +136,7 @@ void CameraWorker::run() {
     ++stats_.frames;
     stats_.processMs = processMs;
     stats_.error.clear();
-    if (window >= 1.0) {
+    if (window >= 0.5) {
       stats_.fps = static_cast<double>(windowFrames) / window;
       windowFrames = 0;
       windowStart = Clock::now();

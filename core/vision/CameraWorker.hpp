@@ -26,7 +26,7 @@ struct CameraResult {
 
 struct CameraStats {
   std::uint64_t frames = 0, dropped = 0;
-  double fps = 0;              ///< measured over the last second or so
+  double fps = 0;              ///< measured over the last half second
   double processMs = 0;        ///< the last frame's processing time
   bool running = false;
   std::string error;           ///< why it stopped (or the last frame it refused), empty if fine

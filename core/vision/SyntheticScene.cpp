@@ -26,7 +26,7 @@ double pixelRadius(const Camera& c, double r, double depth) { return c.K(0, 0) *
 }  // namespace
 
 SyntheticScene::SyntheticScene(const model::RobotModel& m, SceneOptions opt, unsigned seed)
-    : m_(m), opt_(opt), rng_(seed), ws_(m), q_(m.readyPose()) {}
+    : m_(m), opt_(opt), rng_(seed == 0 ? 1 : seed), ws_(m), q_(m.readyPose()) {}
 
 void SyntheticScene::setPose(const Eigen::VectorXd& q) {
   if (q.size() == m_.dof()) q_ = q;
@@ -90,10 +90,7 @@ cv::Mat SyntheticScene::render(const Camera& c) {
   if (opt_.gain != 1.0) img.convertTo(img, -1, opt_.gain, 0);
   if (opt_.noise > 0) {
     cv::Mat n(img.size(), CV_16SC3);
-    std::normal_distribution<double> g(0.0, opt_.noise);
-    for (int y = 0; y < n.rows; ++y)
-      for (int x = 0; x < n.cols; ++x)
-        for (int ch = 0; ch < 3; ++ch) n.at<cv::Vec3s>(y, x)[ch] = static_cast<short>(std::lround(g(rng_)));
+    rng_.fill(n, cv::RNG::NORMAL, 0.0, opt_.noise);
     cv::Mat wide;
     img.convertTo(wide, CV_16SC3);
     wide += n;

@@ -6,7 +6,6 @@
 // no camera is present, and the truth for the pipeline's tests.
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
-#include <random>
 #include <vector>
 
 #include "kinematics/KinematicsWorkspace.hpp"
@@ -56,7 +55,7 @@ class SyntheticScene {
 
   const model::RobotModel& m_;
   SceneOptions opt_;
-  std::mt19937 rng_;
+  cv::RNG rng_;  // OpenCV's: fills a frame of Gaussian noise in a fraction of a millisecond
   mutable kinematics::KinematicsWorkspace ws_;
   Eigen::VectorXd q_;
   std::vector<SceneSphere> spheres_;

@@ -16,6 +16,11 @@ wb_widget_test(test_main_window xcb)
 wb_widget_test(test_trajectory_panels offscreen)
 wb_widget_test(test_jog_panel xcb)
 wb_widget_test(test_controller_explorer offscreen)
+wb_widget_test(test_camera_panel xcb)
+# Widget tests that open the window load the camera plugin modules.
+foreach(t test_main_window test_jog_panel test_camera_panel)
+  add_dependencies(${t} camera_synthetic camera_file camera_v4l2)
+endforeach()
 target_compile_definitions(test_jog_panel PRIVATE WB_MELFA_SIM="$<TARGET_FILE:melfa-sim>")
 add_dependencies(test_jog_panel melfa-sim)
 
