@@ -3,6 +3,7 @@ include(GoogleTest)
 add_subdirectory(core)
 if(WB_BUILD_GUI)
   add_subdirectory(widgets)
+  add_subdirectory(plugins)
 endif()
 add_subdirectory(integration)
 

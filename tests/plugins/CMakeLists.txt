@@ -1,0 +1,8 @@
+# The camera plugins' sources, tested directly through their *_impl libraries (no Qt), and
+# the vision rig running on them.
+add_executable(test_camera_sources test_camera_sources.cpp)
+target_link_libraries(test_camera_sources PRIVATE camera_synthetic_impl camera_file_impl camera_v4l2_impl
+  GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_camera_sources PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
+wb_warnings(test_camera_sources)
+gtest_discover_tests(test_camera_sources PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
