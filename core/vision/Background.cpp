@@ -63,10 +63,7 @@ void BackgroundModel::learn(const cv::Mat& bgr) {
   switch (opt_.method) {
     case BackgroundMethod::ScharrDiff: edges_ = scharrEdges(bgr); break;  // a copy: buf_ is reused
     case BackgroundMethod::Diff: grey_ = bgr.clone(); break;
-    case BackgroundMethod::RunningAverage:
-      cv::cvtColor(bgr, grey_, cv::COLOR_BGR2GRAY);
-      grey_.convertTo(average_, CV_32F);
-      break;
+    case BackgroundMethod::RunningAverage: bgr.convertTo(average_, CV_32FC3); break;
     case BackgroundMethod::Mog2: {
       mog2_ = cv::createBackgroundSubtractorMOG2(500, 16, false);
       mog2_->setVarMin(opt_.mog2VarMin);
@@ -93,14 +90,11 @@ cv::Mat BackgroundModel::apply(const cv::Mat& bgr) {
       break;
     }
     case BackgroundMethod::RunningAverage: {
-      cv::Mat grey, diff, bg8;
-      cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
-      average_.convertTo(bg8, CV_8U);
-      cv::absdiff(grey, bg8, diff);
-      cv::threshold(diff, out, opt_.greyThreshold, 255, cv::THRESH_BINARY);
-      cv::Mat still;
-      cv::bitwise_not(out, still);
-      cv::accumulateWeighted(grey, average_, opt_.averageRate, still);  // objects do not become background
+      average_.convertTo(grey_, CV_8UC3);
+      cv::absdiff(bgr, grey_, diff_);
+      cv::threshold(maxChannel(diff_), out, opt_.greyThreshold, 255, cv::THRESH_BINARY);
+      cv::bitwise_not(out, still_);
+      cv::accumulateWeighted(bgr, average_, opt_.averageRate, still_);  // objects do not become background
       break;
     }
     case BackgroundMethod::Mog2: mog2_->apply(bgr, out, opt_.mog2Rate); break;

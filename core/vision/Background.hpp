@@ -4,7 +4,7 @@
 //                   (robust to a change of lighting, which moves grey levels but not edges);
 //   diff            frame difference against the background image (largest over B, G, R);
 //   running-average a background that follows slow changes: B <- (1 - a) B + a I where no
-//                   object is, objects where |I - B| exceeds the threshold;
+//                   object is, objects where |I - B| exceeds the threshold (per channel);
 //   mog2            OpenCV's Gaussian mixture per pixel (Zivkovic), learning as it runs.
 // Each gives a binary mask (255 = changed) of the frame's size.
 #include <opencv2/core.hpp>
@@ -24,7 +24,7 @@ const char* backgroundMethodName(BackgroundMethod m);
 struct BackgroundOptions {
   BackgroundMethod method = BackgroundMethod::ScharrDiff;
   double edgeThreshold = 12;   ///< scharr-diff: grey levels of edge difference
-  double greyThreshold = 25;   ///< diff (per channel), running-average (grey): levels of difference
+  double greyThreshold = 25;   ///< diff, running-average: levels of difference (largest over B, G, R)
   double averageRate = 0.05;   ///< running-average: a per frame
   double mog2Rate = 0.002;     ///< mog2: learning rate per frame while running
   double mog2VarMin = 9;       ///< mog2: floor of each Gaussian's variance (grey levels^2)
@@ -60,7 +60,7 @@ class BackgroundModel {
  private:
   BackgroundOptions opt_;
   cv::Size size_;
-  cv::Mat edges_, grey_, average_, diff_, out_;
+  cv::Mat edges_, grey_, average_, diff_, out_, still_;
   EdgeBuffers buf_;
   cv::Ptr<cv::BackgroundSubtractorMOG2> mog2_;
 };

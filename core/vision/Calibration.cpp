@@ -1,5 +1,6 @@
 #include "vision/Calibration.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -68,17 +69,34 @@ CalibrationResult calibrateFromImages(const std::vector<std::string>& files, con
   return res;
 }
 
+std::vector<Camera> boardViewCameras(const Camera& c, const Chessboard& board, int n) {
+  const Eigen::Vector3d centre((board.cols - 1) * board.square / 2, (board.rows - 1) * board.square / 2, 0);
+  const double distance = 1.6 * (std::max(board.cols, board.rows) + 1) * board.square * c.K(0, 0) / c.width;
+  std::vector<Camera> views;
+  for (int k = 0; k < n; ++k) {
+    const double az = 2 * M_PI * k / n, tilt = 0.25 + 0.35 * ((k % 3) / 2.0);
+    const Eigen::Vector3d eye =
+        centre + distance * Eigen::Vector3d(std::sin(tilt) * std::cos(az), std::sin(tilt) * std::sin(az), std::cos(tilt));
+    const Eigen::Vector3d up = Eigen::AngleAxisd(0.3 * k, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitY();
+    Camera v = Camera::lookAt(c.name, eye, centre, up, 60, c.width, c.height);
+    v.K = c.K;
+    v.dist = c.dist;
+    views.push_back(v);
+  }
+  return views;
+}
+
 cv::Mat renderChessboard(const Camera& c, const Chessboard& board) {
-  // Supersampled: each image pixel takes the board's colour at 3 x 3 sub-pixel rays.
+  // Supersampled: each image pixel takes the board's colour at 2 x 2 sub-pixel rays.
   cv::Mat img(c.height, c.width, CV_8UC1, cv::Scalar(90));
   const double s = board.square;
   const Eigen::Vector3d centre = c.centre();
   for (int v = 0; v < c.height; ++v)
     for (int u = 0; u < c.width; ++u) {
       int sum = 0, n = 0;
-      for (int a = 0; a < 3; ++a)
-        for (int b = 0; b < 3; ++b) {
-          const Ray r = c.ray(Eigen::Vector2d(u + (a + 0.5) / 3.0, v + (b + 0.5) / 3.0));
+      for (int a = 0; a < 2; ++a)
+        for (int b = 0; b < 2; ++b) {
+          const Ray r = c.ray(Eigen::Vector2d(u + (a + 0.5) / 2.0, v + (b + 0.5) / 2.0));
           if (std::abs(r.dir.z()) < 1e-9) continue;
           const double lambda = -centre.z() / r.dir.z();
           if (lambda <= 0) continue;
@@ -90,7 +108,7 @@ cv::Mat renderChessboard(const Camera& c, const Chessboard& board) {
           sum += dark ? 20 : 235;
           ++n;
         }
-      if (n > 0) img.at<uchar>(v, u) = static_cast<uchar>((sum + (9 - n) * 90) / 9);
+      if (n > 0) img.at<uchar>(v, u) = static_cast<uchar>((sum + (4 - n) * 90) / 4);
     }
   cv::Mat bgr;
   cv::cvtColor(img, bgr, cv::COLOR_GRAY2BGR);

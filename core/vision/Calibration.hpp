@@ -36,6 +36,11 @@ CalibrationResult calibrateFromImages(const std::vector<std::string>& files, con
 /// rendered through `c` (its pose puts the board in view), grey background.
 cv::Mat renderChessboard(const Camera& c, const Chessboard& board);
 
+/// n cameras with the intrinsics of `c` looking at the board from around it, tilted 14 to
+/// 34 deg and turned, the board filling about 60 % of the width: views a calibration
+/// can use (it needs depth and rotation).
+std::vector<Camera> boardViewCameras(const Camera& c, const Chessboard& board, int n);
+
 /// A camera's pose from reference points: world coordinates [m] and their pixels. Keeps K
 /// and the distortion of `c`. Throws CameraFileError with fewer than four points or when
 /// solvePnP fails. `rms` receives the reprojection RMS [px].

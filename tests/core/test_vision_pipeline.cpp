@@ -224,7 +224,9 @@ TEST(VisionToNmpc, SpheresTheCamerasSeeAreAvoidedOnLine) {
       }
     }
     EXPECT_EQ(e.summary().stop, engine::StopReason::None);
-    if (cameras) EXPECT_EQ(c->nmpc().cost().sphereCount(), 1) << "the cameras' sphere in the cost";
+    if (cameras) {
+      EXPECT_EQ(c->nmpc().cost().sphereCount(), 1) << "the cameras' sphere in the cost";
+    }
     return least;
   };
   EXPECT_LT(leastClearance(false), 0) << "blind, the arm runs through the sphere";

@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -577,25 +579,157 @@ TEST(CliExperiment, NmpcHorizonsComparesBothPresets) {
   EXPECT_EQ(cli("experiment nmpc-horizons --robot nosuchrobot").code, 2);
 }
 
-TEST(CliVision, DetectFusesTheSyntheticCellsSpheres) {
-  const CliRun r = cli("vision detect --sphere 0.35,-0.3,0.04,0.04 --sphere 0.6,0.3,0.05,0.05 --q 0.4,0,1.5708,0,1.5708,0 --json");
+namespace {
+std::string visionDir(const std::string& tag) {
+  const std::string d = testing::TempDir() + "wb_vision_" + tag + "_" + std::to_string(getpid());
+  std::system(("rm -rf '" + d + "' && mkdir -p '" + d + "'").c_str());
+  return d;
+}
+std::string list(const std::string& dir, const std::string& suffix) {
+  std::string out;
+  for (const char* c : {"rv2f-above", "rv2f-behind", "rv2f-right"}) out += (out.empty() ? "" : ",") + dir + "/" + c + suffix;
+  return out;
+}
+}  // namespace
+
+TEST(CliVision, SynthThenDetectFindsTheScenesSpheresWithEveryMethod) {
+  const std::string d = visionDir("detect");
+  {
+    std::ofstream scene(d + "/scene.json");
+    scene << R"({"q": [0.4, 0, 1.5708, 0, 1.5708, 0], "noise": 2,
+                 "spheres": [{"centre": [0.35, -0.3, 0.04], "radius": 0.04},
+                             {"centre": [0.6, 0.3, 0.05], "radius": 0.05, "colour": [40, 60, 200]}]})";
+  }
+  const CliRun synth = cli("vision synth --scene " + d + "/scene.json --out " + d + "/img --json");
+  ASSERT_EQ(synth.code, 0) << synth.err;
+  const json js = parse(synth);
+  ASSERT_EQ(js["cameras"].size(), 3u);
+  ASSERT_EQ(js["truth"].size(), 2u);
+  for (const char* method : {"scharr-diff", "diff", "running-average", "mog2"}) {
+    const CliRun r = cli("vision detect --background " + list(d + "/img", "-background.png") + " --frames " +
+                         list(d + "/img", "-frame.png") + " --q 0.4,0,1.5708,0,1.5708,0 --method " + method + " --json");
+    ASSERT_EQ(r.code, 0) << method << ": " << r.err;
+    const json j = parse(r);
+    ASSERT_EQ(j["obstacles"].size(), 2u) << method << " " << j.dump();
+    ASSERT_EQ(j["cameras"].size(), 3u);
+    for (const auto& c : j["cameras"]) {
+      EXPECT_EQ(c["blobs"].size(), 2u) << method;
+      EXPECT_GT(c["ms"].get<double>(), 0.0);
+      for (const auto& b : c["blobs"]) EXPECT_GT(b["area"].get<double>(), 25.0);
+    }
+    for (const auto& truth : js["truth"]) {
+      double best = 1e9;
+      json nearest;
+      for (const auto& o : j["obstacles"]) {
+        double d2 = 0;
+        for (int k = 0; k < 3; ++k) d2 += std::pow(o["position"][k].get<double>() - truth["position"][k].get<double>(), 2);
+        if (std::sqrt(d2) < best) {
+          best = std::sqrt(d2);
+          nearest = o;
+        }
+      }
+      EXPECT_LT(best, 0.01) << method << " " << truth.dump();
+      EXPECT_EQ(nearest["cameras"], json::array({0, 1, 2})) << method;
+      EXPECT_LT(nearest["residual"].get<double>(), 0.005) << "ray gap [m]";
+      EXPECT_NEAR(nearest["radius"].get<double>(), truth["radius"].get<double>(), 0.015) << method;
+    }
+  }
+}
+
+TEST(CliVision, BadInputIsNamed) {
+  const std::string d = visionDir("bad");
+  {
+    std::ofstream scene(d + "/scene.json");
+    scene << R"({"spheres": [{"centre": [0.35, -0.3, 0.04], "radius": 0.04}]})";
+    std::ofstream bad(d + "/bad.json");
+    bad << R"({"spheres": [{"centre": [0.35, -0.3], "radius": 0.04}]})";
+    std::ofstream neg(d + "/neg.json");
+    neg << R"({"spheres": [{"centre": [0.35, -0.3, 0.1], "radius": -1}]})";
+  }
+  ASSERT_EQ(cli("vision synth --scene " + d + "/scene.json --out " + d + "/img").code, 0);
+  struct Case {
+    std::string args, expect;
+  };
+  const std::string bgs = list(d + "/img", "-background.png"), frames = list(d + "/img", "-frame.png");
+  const std::vector<Case> cases{
+      {"vision synth --scene " + d + "/bad.json --out " + d + "/x", "/spheres/0/centre: want [x, y, z] in m"},
+      {"vision synth --scene " + d + "/neg.json --out " + d + "/x", "/spheres/0/radius: want a radius > 0 m"},
+      {"vision synth --scene " + d + "/none.json --out " + d + "/x", "none.json: cannot be read"},
+      {"vision detect --background " + bgs + " --frames " + d + "/img/rv2f-above-frame.png", "3 cameras but 1 frames"},
+      {"vision detect --background " + bgs + " --frames " + d + "/img/missing.png," + frames.substr(frames.find(',') + 1),
+       "missing.png: no such file"},
+      {"vision detect --background " + bgs + " --frames " + frames + " --method optical-flow", "'optical-flow' is not scharr-diff"},
+      {"vision detect --calibration /nonexistent/a.yaml,/nonexistent/b.yaml --background a,b --frames a,b",
+       "/nonexistent/a.yaml: does not exist"},
+      {"vision detect --background " + bgs + " --frames " + frames + " --q 0,0", "--q"},
+      {"vision calibrate --images " + d + "/img --board 9by6", "'9by6' is not COLSxROWS"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = cli(c.args);
+    EXPECT_EQ(r.code, 2) << c.args;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
+  }
+  // A frame of the wrong size for its camera's calibration: views through a 160x120 camera.
+  {
+    std::ifstream in(std::string(WB_RESOURCE_DIR) + "/cameras/rv2f-above.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    yaml.replace(yaml.find("image_width: 320"), 16, "image_width: 160");
+    yaml.replace(yaml.find("image_height: 240"), 17, "image_height: 120");
+    std::ofstream(d + "/small.yaml") << yaml;
+  }
+  ASSERT_EQ(cli("vision board --camera " + d + "/small.yaml --out " + d + "/small --views 3 --json").code, 0);
+  const CliRun size = cli("vision detect --background " + bgs + " --frames " + d + "/img/rv2f-above-frame.png," + d +
+                          "/small/board-00.png," + d + "/img/rv2f-right-frame.png");
+  EXPECT_EQ(size.code, 2);
+  EXPECT_NE(size.err.find("board-00.png is 160x120 but camera rv2f-behind is calibrated at 320x240"), std::string::npos)
+      << size.err;
+}
+
+TEST(CliVision, BoardViewsCalibrateBackToTheCamera) {
+  const std::string d = visionDir("calib");
+  ASSERT_EQ(cli("vision board --out " + d + "/board --views 10 --json").code, 0);
+  const CliRun r = cli("vision calibrate --images " + d + "/board --board 9x6 --square 0.025 --out " + d + "/cam.yaml --json");
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = parse(r);
-  ASSERT_EQ(j["cameras"].size(), 3u);
-  ASSERT_EQ(j["objects"].size(), 2u);
-  for (const auto& truth : j["truth"]) {
-    double best = 1e9;
-    for (const auto& o : j["objects"]) {
-      double d2 = 0;
-      for (int k = 0; k < 3; ++k) d2 += std::pow(o["centre_m"][k].get<double>() - truth["centre_m"][k].get<double>(), 2);
-      best = std::min(best, std::sqrt(d2));
-    }
-    EXPECT_LT(best, 0.01) << truth.dump();
+  const double fx = 0.5 * 320 / std::tan(0.5 * 60 * M_PI / 180);  // the shipped rig: 60 deg at 320 px
+  EXPECT_NEAR(j["fx"].get<double>(), fx, 0.02 * fx);
+  EXPECT_NEAR(j["cx"].get<double>(), 160, 4);
+  EXPECT_LT(j["rms_px"].get<double>(), 0.5);
+  EXPECT_EQ(j["used"].size(), 10u);
+  // Its pose from the table's reference points, as the shipped camera sees them.
+  std::ifstream shipped(std::string(WB_RESOURCE_DIR) + "/cameras/rv2f-above.yaml");
+  ASSERT_TRUE(shipped.good());
+  const CliRun noPoints = cli("vision locate --camera " + d + "/cam.yaml --points " + d + "/none.json");
+  EXPECT_EQ(noPoints.code, 2);
+  EXPECT_NE(noPoints.err.find("none.json: cannot be read"), std::string::npos) << noPoints.err;
+  {
+    std::ofstream few(d + "/few.json");
+    few << R"([{"world": [0, 0, 0], "pixel": [1, 2]}, {"world": [1, 0, 0], "pixel": [3, 2]}])";
   }
-  const CliRun bad = cli("vision detect --camera /nonexistent/cam.yaml --camera /nonexistent/b.yaml");
-  EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.err.find("/nonexistent/cam.yaml: does not exist"), std::string::npos) << bad.err;
-  const CliRun three = cli("vision detect --sphere 0.1,0.2,0.3");
-  EXPECT_EQ(three.code, 2);
-  EXPECT_NE(three.err.find("x,y,z,radius"), std::string::npos) << three.err;
+  const CliRun tooFew = cli("vision locate --camera " + d + "/cam.yaml --points " + d + "/few.json");
+  EXPECT_EQ(tooFew.code, 2);
+  EXPECT_NE(tooFew.err.find("at least 4, got 2"), std::string::npos) << tooFew.err;
+}
+
+TEST(CliVision, BenchReportsStagesPerModeAndTwoCamerasJitter) {
+  const CliRun r = cli("vision bench --frames 30 --seconds 0.6 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  ASSERT_EQ(j["modes"].size(), 2u);
+  EXPECT_EQ(j["modes"][0]["width"], 320);
+  EXPECT_EQ(j["modes"][1]["width"], 160);
+  for (const auto& m : j["modes"]) {
+    for (const char* stage : {"table", "mask", "background", "change", "blobs"}) {
+      EXPECT_GT(m["stage_ms"][stage]["median"].get<double>(), 0.0) << stage;
+      EXPECT_GE(m["stage_ms"][stage]["p99"].get<double>(), m["stage_ms"][stage]["median"].get<double>()) << stage;
+    }
+    EXPECT_NEAR(m["objects_per_frame"].get<double>(), 1.0, 1e-9) << "the moving sphere, every frame";
+  }
+  ASSERT_EQ(j["two_cameras"].size(), 2u);
+  for (const auto& c : j["two_cameras"]) {
+    EXPECT_GT(c["frames"].get<int>(), 10);
+    EXPECT_GT(c["interval_mean_ms"].get<double>(), 0.0);
+  }
 }

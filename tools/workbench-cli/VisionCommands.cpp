@@ -418,12 +418,6 @@ struct CalibArgs {
   int views = 12;
 };
 
-Eigen::Matrix3d rotationXYZ(double rx, double ry, double rz) {
-  return (Eigen::AngleAxisd(rz, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(ry, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rx, Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
 void runCalibrate(const Output& out, const CalibArgs& a) {
   vision::Chessboard board;
   if (!vision::Chessboard::parse(a.board, board)) throw UsageError("--board: '" + a.board + "' is not COLSxROWS of inner corners (e.g. 9x6)");
@@ -479,18 +473,10 @@ void runBoard(const Output& out, const CalibArgs& a) {
   std::error_code ec;
   fs::create_directories(a.out, ec);
   if (!fs::is_directory(a.out)) throw UsageError("--out: " + a.out + ": cannot create the folder");
-  const Eigen::Vector3d centre((board.cols - 1) * board.square / 2, (board.rows - 1) * board.square / 2, 0);
-  const double size = std::max(board.cols + 1, board.rows + 1) * board.square;
-  const double distance = 1.3 * size * c.K(0, 0) / c.width;  // the board spans ~3/4 of the image
   json files = json::array();
-  for (int k = 0; k < a.views; ++k) {
-    // Views from around the board, tilted up to ~35 deg and turned, so calibration sees depth.
-    const double az = 2 * M_PI * k / a.views, tilt = 0.25 + 0.35 * ((k % 3) / 2.0);
-    const Eigen::Vector3d eye = centre + distance * Eigen::Vector3d(std::sin(tilt) * std::cos(az), std::sin(tilt) * std::sin(az), std::cos(tilt));
-    vision::Camera v = vision::Camera::lookAt("board", eye, centre, rotationXYZ(0, 0, 0.3 * k) * Eigen::Vector3d::UnitY(), 60, c.width, c.height);
-    v.K = c.K;
-    v.dist = c.dist;
-    const std::string f = a.out + "/board-" + std::to_string(100 + k).substr(1) + ".png";
+  int k = 0;
+  for (const auto& v : vision::boardViewCameras(c, board, a.views)) {
+    const std::string f = a.out + "/board-" + std::to_string(100 + k++).substr(1) + ".png";
     if (!cv::imwrite(f, vision::renderChessboard(v, board))) throw UsageError("--out: cannot write " + f);
     files.push_back(f);
   }
