@@ -78,7 +78,7 @@ target_compile_options(wb_core PRIVATE -fno-math-errno $<$<CONFIG:Release,RelWit
 
 # wb_vision: the only part of core that links OpenCV (camera models and files, triangulation,
 # the image pipeline).
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d video)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d video objdetect)
 add_library(wb_vision STATIC
   vision/Camera.cpp
   vision/CameraFile.cpp
@@ -89,6 +89,8 @@ add_library(wb_vision STATIC
   vision/Background.cpp
   vision/Calibration.cpp
   vision/CameraSource.cpp
+  vision/Operators.cpp
+  vision/Surf.cpp
   vision/CameraWorker.cpp
   vision/VisionRig.cpp
 )

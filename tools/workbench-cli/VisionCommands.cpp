@@ -7,11 +7,14 @@
 #include <fstream>
 #include <iomanip>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <thread>
 
 #include "model/RobotLoader.hpp"
 #include "vision/Calibration.hpp"
+#include "vision/Operators.hpp"
+#include "vision/Surf.hpp"
 #include "vision/CameraFile.hpp"
 #include "vision/CameraWorker.hpp"
 #include "vision/Fusion.hpp"
@@ -411,6 +414,68 @@ void runBench(const Output& out, const BenchArgs& a) {
   emit(out, {{"command", "vision bench"}, {"method", a.method}, {"modes", modes}, {"two_cameras", jitter}}, t.str());
 }
 
+// ---------------------------------------------------------------- operators
+struct OperatorArgs {
+  int runs = 50;
+};
+
+void runOperators(const Output& out, const OperatorArgs& a) {
+  const model::RobotModel m = loadRobotOrThrow("rv2f");
+  const auto rig = vision::loadDefaultRig();
+  vision::SceneOptions so;
+  so.noise = 2.0;
+  vision::SyntheticScene scene(m, so, 3);
+  scene.spheres() = {{Eigen::Vector3d(0.35, 0.25, 0.06), 0.05}, {Eigen::Vector3d(0.55, -0.3, 0.05), 0.04}};
+  cv::Mat grey;
+  cv::cvtColor(scene.render(rig[0]), grey, cv::COLOR_BGR2GRAY);
+  const cv::Mat tex = vision::texturedImage(cv::Size(320, 240), 7);
+  json ops = json::array();
+  std::ostringstream t;
+  t << std::fixed << std::setprecision(3) << "operator        ms (median, 320x240)   found\n";
+  auto time = [&](const char* name, const cv::Mat& img, auto&& f) {
+    std::vector<double> ms;
+    std::size_t n = 0;
+    for (int i = 0; i < a.runs; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      n = f(img);
+      ms.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3);
+    }
+    const Stats s = stats(ms);
+    ops.push_back({{"operator", name}, {"ms", toJson(s)}, {"found", n}});
+    t << std::left << std::setw(16) << name << std::right << std::setw(8) << s.median << std::setw(22) << n << "\n";
+  };
+  time("harris", grey, [](const cv::Mat& g) { return vision::harrisCorners(g).size(); });
+  time("fast", grey, [](const cv::Mat& g) { return vision::fastCorners(g).size(); });
+  time("susan", grey, [](const cv::Mat& g) { return vision::susanCorners(g).size(); });
+  time("sobel", grey, [](const cv::Mat& g) { return static_cast<std::size_t>(cv::countNonZero(vision::sobelEdges(g) > 20)); });
+  time("scharr", grey, [](const cv::Mat& g) { return static_cast<std::size_t>(cv::countNonZero(vision::scharrEdgesGrey(g) > 20)); });
+  time("canny", grey, [](const cv::Mat& g) { return static_cast<std::size_t>(cv::countNonZero(vision::cannyEdges(g))); });
+  time("log-1.4", grey, [](const cv::Mat& g) { return vision::logBlobs(g, 1.4).size(); });
+  time("mser", grey, [](const cv::Mat& g) { return vision::mserRegions(g).size(); });
+  time("sift", tex, [](const cv::Mat& g) { return vision::siftFeatures(g).size(); });
+  time("surf", tex, [](const cv::Mat& g) { return vision::Surf().detectAndCompute(g).keypoints.size(); });
+  time("hog", grey, [](const cv::Mat& g) { return vision::hogDescriptor(g).size(); });
+  t << "(corners, edges, blobs, HOG on the synthetic cell; SIFT and SURF on a textured image)\n";
+
+  // SURF beside SIFT: keypoints that reappear after a rotation and a scaling.
+  json rep = json::array();
+  const vision::Surf surf;
+  const auto sa = surf.detectAndCompute(tex);
+  const auto fa = vision::siftFeatures(tex);
+  t << "\nrepeatability    SURF    SIFT\n";
+  for (const auto& [deg, scale] : std::vector<std::pair<double, double>>{{15, 1.0}, {30, 1.0}, {45, 1.0}, {90, 1.0}, {0, 1.2}, {0, 1.5}, {30, 1.2}}) {
+    const cv::Mat A = cv::getRotationMatrix2D(cv::Point2f(160, 120), deg, scale);
+    cv::Mat w;
+    cv::warpAffine(tex, w, A, tex.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    const auto rs = vision::repeatability(sa.keypoints, surf.detectAndCompute(w).keypoints, A, tex.size(), w.size());
+    const auto rf = vision::repeatability(fa, vision::siftFeatures(w), A, tex.size(), w.size());
+    rep.push_back({{"rotation_deg", deg}, {"scale", scale}, {"surf", rs.ratio}, {"sift", rf.ratio}});
+    t << std::setw(4) << static_cast<int>(deg) << " deg x" << std::setprecision(1) << scale << std::setprecision(3) << std::setw(10)
+      << rs.ratio << std::setw(8) << rf.ratio << "\n";
+  }
+  emit(out, {{"command", "vision operators"}, {"operators", ops}, {"repeatability", rep}}, t.str());
+}
+
 // ---------------------------------------------------------------- calibration
 struct CalibArgs {
   std::string images, board = "9x6", out, camera, points;
@@ -572,6 +637,13 @@ void addVisionCommands(CLI::App& app, const Output& out, std::function<void()>& 
   b->add_option("--seconds", ba->seconds, "how long the two-camera run lasts [s] (0: skip it)")->capture_default_str()->check(CLI::Range(0.0, 600.0));
   b->add_option("--method", ba->method, "background method: scharr-diff, diff, running-average or mog2")->capture_default_str();
   b->callback([&out, &action, ba] { action = [&out, ba] { runBench(out, *ba); }; });
+
+  auto oa = std::make_shared<OperatorArgs>();
+  CLI::App* op = v->add_subcommand("operators", "Time the operator catalogue (Harris, FAST, SUSAN, Sobel, Scharr, Canny, LoG, MSER,\n"
+                                                 "SIFT, SURF, HOG) at 320x240, and SURF's repeatability beside SIFT's under rotation\n"
+                                                 "and scale.");
+  op->add_option("--runs", oa->runs, "runs per operator (the median is reported)")->capture_default_str()->check(CLI::Range(1, 10000));
+  op->callback([&out, &action, oa] { action = [&out, oa] { runOperators(out, *oa); }; });
 
   auto ca = std::make_shared<CalibArgs>();
   CLI::App* c = v->add_subcommand("calibrate", "Intrinsics from chessboard images (OpenCV corners, sub-pixel, calibrateCamera).");
