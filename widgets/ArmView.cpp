@@ -94,17 +94,16 @@ void ArmView::setJointValues(const QVector<double>& q) {
 
 void ArmView::setObstacles(const QVector<QVector4D>& spheres) {
   obstacles_ = spheres;
-  for (auto& a : obstacleActors_) renderer_->RemoveActor(a);
-  for (auto& a : fusedActors_) renderer_->RemoveActor(a);
-  obstacleActors_.clear();
-  fusedActors_.clear();
-  addObstacleActors();
-  render();
+  redrawObstacles();
 }
 
 void ArmView::setFusedObstacles(const QVector<QVector4D>& spheres) {
-  if (spheres == fused_) return;
+  if (spheres == fused_) return;  // the cameras repeat themselves at 15 Hz
   fused_ = spheres;
+  redrawObstacles();
+}
+
+void ArmView::redrawObstacles() {
   for (auto& a : obstacleActors_) renderer_->RemoveActor(a);
   for (auto& a : fusedActors_) renderer_->RemoveActor(a);
   obstacleActors_.clear();

@@ -74,6 +74,7 @@ class ArmView : public QWidget {
   QVector<QVector<QVector3D>> frusta_;
   std::vector<vtkSmartPointer<vtkActor>> frustumActors_, fusedActors_;
   void addObstacleActors();
+  void redrawObstacles();
   void addFrustumActors();
   vtkSmartPointer<vtkAxesActor> baseAxes_, toolAxes_;
   double scale_ = 1.0;     // characteristic robot size [m]
