@@ -76,6 +76,21 @@ wb_warnings(wb_core)
 # sin and cos of one angle fuse into one sincos call only when they need not set errno.
 target_compile_options(wb_core PRIVATE -fno-math-errno $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
 
+# wb_ident: system identification of the axes (polynomial models, PEM, the neural model,
+# data files, excitation on the simulated controller).
+add_library(wb_ident STATIC
+  ident/Polynomial.cpp
+  ident/PolyModel.cpp
+  ident/Estimation.cpp
+  ident/Validation.cpp
+  ident/Dataset.cpp
+  ident/Excitation.cpp
+  ident/NeuralModel.cpp
+)
+target_link_libraries(wb_ident PUBLIC wb_core)
+target_compile_options(wb_ident PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
+wb_warnings(wb_ident)
+
 # wb_vision: the only part of core that links OpenCV (camera models and files, triangulation,
 # the image pipeline).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d features2d video objdetect)

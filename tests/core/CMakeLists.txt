@@ -27,6 +27,8 @@ wb_core_test(test_control)
 wb_core_test(test_control_allocation)
 wb_core_test(test_adaptive)
 wb_core_test(test_nmpc)
+wb_core_test(test_ident)
+target_link_libraries(test_ident PRIVATE wb_ident)
 target_link_libraries(test_latest_value PRIVATE Threads::Threads)
 
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
