@@ -55,6 +55,23 @@ double PolyModel::gain() const {
   return den == 0 ? 0 : B.sum() / den;
 }
 
+link::AxisResponse toAxisResponse(const PolyModel& m, int axis, const std::string& source) {
+  const Eigen::VectorXd den = polyMul(m.A, m.F);
+  if (m.B.size() > link::AxisResponse::kMax || den.size() > link::AxisResponse::kMax)
+    throw std::invalid_argument("model: orders above " + std::to_string(link::AxisResponse::kMax - 1) + " do not fit a simulated axis");
+  link::AxisResponse r;
+  r.axis = axis;
+  r.nNum = static_cast<int>(m.B.size());
+  r.nDen = static_cast<int>(den.size());
+  for (int k = 0; k < r.nNum; ++k) r.num[static_cast<std::size_t>(k)] = m.B[k];
+  for (int k = 0; k < r.nDen; ++k) r.den[static_cast<std::size_t>(k)] = den[k];
+  r.u0 = m.u0;
+  r.y0 = m.y0;
+  r.dt = m.dt;
+  r.source = source;
+  return r;
+}
+
 namespace {
 nlohmann::json vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 Eigen::VectorXd readPoly(const nlohmann::json& j, const char* key, bool monic) {

@@ -8,6 +8,8 @@
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 
+#include "link/AxisResponse.hpp"
+
 namespace wb::ident {
 
 enum class Structure { Arx, Armax, Oe, Bj };
@@ -40,6 +42,10 @@ struct PolyModel {
   /// The steady-state gain B(1) / (A(1) F(1)).
   double gain() const;
 };
+
+/// The model as a simulated axis (0-based `axis`): num = B, den = A F. Throws
+/// std::invalid_argument when its orders exceed the link's capacity.
+link::AxisResponse toAxisResponse(const PolyModel& m, int axis, const std::string& source = {});
 
 nlohmann::json toJson(const PolyModel& m);
 /// Throws std::runtime_error naming the field and the reason.

@@ -51,6 +51,32 @@ ControllerEmulator::ControllerEmulator(const model::RobotModel& m, double period
 void ControllerEmulator::reset(const Eigen::VectorXd& q) noexcept {
   plant_.reset(q, Eigen::VectorXd::Zero(m_.dof()));
   target_ = q;
+  qPrev_ = q;
+  for (int i = 0; i < m_.dof(); ++i)
+    if (identified_[static_cast<std::size_t>(i)]) filters_[static_cast<std::size_t>(i)].reset(q[i]);
+}
+
+bool ControllerEmulator::setAxisResponse(const AxisResponse& r, std::string& error) {
+  const std::string what = "identified axis " + std::to_string(r.axis + 1) + (r.source.empty() ? "" : " (" + r.source + ")");
+  if (r.axis < 0 || r.axis >= m_.dof()) {
+    error = what + ": the " + m_.name + " has axes 1.." + std::to_string(m_.dof());
+    return false;
+  }
+  if (!(r.dt > 0) || std::abs(r.dt - dt_) > 1e-6 * dt_) {
+    error = what + ": the model is sampled at " + std::to_string(r.dt * 1e3) + " ms, the link runs at " + std::to_string(dt_ * 1e3) +
+            " ms (identify it at the link's period)";
+    return false;
+  }
+  if (r.nNum < 1 || r.nDen < 1 || r.nNum > AxisResponse::kMax || r.nDen > AxisResponse::kMax || r.den[0] == 0) {
+    error = what + ": want 1.." + std::to_string(AxisResponse::kMax) + " coefficients in each polynomial and den[0] != 0";
+    return false;
+  }
+  const auto i = static_cast<std::size_t>(r.axis);
+  filters_[i].configure(r);
+  if (!identified_[i]) ++identifiedCount_;
+  identified_[i] = true;
+  filters_[i].reset(plant_.q()[r.axis]);
+  return true;
 }
 
 std::uint16_t ControllerEmulator::setTarget(const Joints& target) noexcept {
@@ -83,6 +109,15 @@ void ControllerEmulator::advance() noexcept {
       tau_[i] = M_(i, i) * a + g_[i];
     }
     plant_.step(tau_, h);
+  }
+  if (identifiedCount_ == 0) return;
+  // Identified axes answer as their model (the rate by difference); the others feel them
+  // through the rigid body from the next period on.
+  for (int i = 0; i < m_.dof(); ++i) {
+    if (!identified_[static_cast<std::size_t>(i)]) continue;
+    const double y = filters_[static_cast<std::size_t>(i)].step(target_[i]);
+    plant_.setJoint(i, y, (y - qPrev_[i]) / dt_);
+    qPrev_[i] = y;
   }
 }
 

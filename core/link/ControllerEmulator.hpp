@@ -8,9 +8,12 @@
 // cross-coupling left to the plant), integrated with RK4 at about 2 kHz.
 #include <Eigen/Core>
 #include <cstdint>
+#include <array>
 #include <memory>
+#include <string>
 
 #include "dynamics/DynamicsWorkspace.hpp"
+#include "link/AxisResponse.hpp"
 #include "link/RobotLink.hpp"
 #include "model/RobotModel.hpp"
 #include "sim/Plant.hpp"
@@ -36,6 +39,10 @@ class ControllerEmulator {
   std::uint16_t setTarget(const Joints& target) noexcept;
   /// Move the servos on by one period.
   void advance() noexcept;
+  /// Let an axis answer as an identified model (see AxisResponse); false and a sentence when
+  /// it does not fit (axis, sample time against the period, orders). Call before reset().
+  bool setAxisResponse(const AxisResponse& r, std::string& error);
+  int identifiedAxes() const { return static_cast<int>(identifiedCount_); }
 
   const model::RobotModel& model() const { return m_; }
   int dof() const { return m_.dof(); }
@@ -55,6 +62,10 @@ class ControllerEmulator {
   Eigen::VectorXd wn_, zeta_, target_, tau_, g_;
   Eigen::MatrixXd M_;
   std::uint64_t rejected_ = 0;
+  std::array<AxisFilter, engine::ArmState::kMaxJoints> filters_;
+  std::array<bool, engine::ArmState::kMaxJoints> identified_{};
+  std::size_t identifiedCount_ = 0;
+  Eigen::VectorXd qPrev_;
 };
 
 }  // namespace wb::link

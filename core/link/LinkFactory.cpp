@@ -11,7 +11,16 @@ std::unique_ptr<RobotLink> makeLink(const std::string& spec, const model::RobotM
     error = "the period must be > 0";
     return nullptr;
   }
-  if (spec == "sim" || spec == "simulated") return std::make_unique<SimulatedLink>(m, o.period, o.simStart);
+  if (spec == "sim" || spec == "simulated") {
+    auto sim = std::make_unique<SimulatedLink>(m, o.period, o.simStart);
+    for (const auto& r : o.simAxes)
+      if (!sim->setAxisResponse(r, error)) return nullptr;
+    return sim;
+  }
+  if (!o.simAxes.empty()) {
+    error = "link '" + spec + "': identified axes drive only the simulated link";
+    return nullptr;
+  }
   const std::string prefix = "melfa://";
   if (spec.rfind(prefix, 0) == 0) {
     MelfaLinkConfig c;

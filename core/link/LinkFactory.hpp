@@ -4,6 +4,9 @@
 #include <memory>
 #include <string>
 
+#include <vector>
+
+#include "link/AxisResponse.hpp"
 #include "link/RobotLink.hpp"
 #include "model/RobotModel.hpp"
 
@@ -14,6 +17,7 @@ struct LinkOptions {
   int lostAfter = 100;     ///< consecutive missing replies (MELFA)
   double openTimeout = 1.0;///< s (MELFA)
   Eigen::VectorXd simStart;///< the simulated arm's start pose (empty: the robot's ready pose)
+  std::vector<AxisResponse> simAxes;  ///< simulated axes that answer as identified models
 };
 
 /// Null with `error` set ("unknown link 'x' (sim or melfa://HOST:PORT)", a bad address...).

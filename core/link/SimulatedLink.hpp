@@ -19,8 +19,12 @@ class SimulatedLink final : public RobotLink {
   void close() noexcept override {}
   int dof() const noexcept override { return emu_.dof(); }
   double period() const noexcept override { return emu_.period(); }
-  std::string describe() const override { return "sim"; }
+  std::string describe() const override {
+    return emu_.identifiedAxes() ? "sim (" + std::to_string(emu_.identifiedAxes()) + " identified axes)" : "sim";
+  }
   const ControllerEmulator& emulator() const { return emu_; }
+  /// An axis answering as an identified model (before open).
+  bool setAxisResponse(const AxisResponse& r, std::string& error) { return emu_.setAxisResponse(r, error); }
 
  private:
   void fill(LinkFeedback& fb) const noexcept;

@@ -32,6 +32,11 @@ class Plant {
   Plant(const model::RobotModel& m, const PlantOptions& opt);
 
   void reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+  /// Overwrite one joint's position and rate, keeping the time (an axis driven from outside).
+  void setJoint(int i, double q, double qd) noexcept {
+    x_[i] = q;
+    x_[n_ + i] = qd;
+  }
   /// Hold input u for dt seconds. No allocation.
   void step(const Eigen::Ref<const Eigen::VectorXd>& u, double dt) noexcept;
 

@@ -17,6 +17,7 @@
 #include "ident/NeuralModel.hpp"
 #include "ident/Polynomial.hpp"
 #include "ident/Validation.hpp"
+#include "link/ControllerEmulator.hpp"
 #include "model/RobotLoader.hpp"
 
 using namespace wb::ident;
@@ -328,4 +329,61 @@ TEST(Excitation, EveryStructureIdentifiesASimulatedRv2fAxis) {
     EXPECT_NEAR(pm.gain(), 1.0, 0.05) << "a position servo follows its target";
   }
   EXPECT_THROW(runExcitation(m, 7, o, 3.5e-3), std::invalid_argument);
+}
+
+TEST(Excitation, AnIdentifiedModelDrivesTheSimulatedAxis) {
+  const auto m = wb::model::loadRobot("rv2f");
+  ExcitationOptions o;
+  o.signal = Signal::Prbs;
+  o.amplitude = 0.1;
+  o.bitTime = 0.05;
+  o.duration = 6;
+  const ExcitationRun train = runExcitation(m, 3, o, 3.5e-3);
+  double u0 = 0, y0 = 0;
+  const IdData d = detrend(train.data(), Detrend::Mean, &u0, &y0);
+  Orders ord;
+  ord.nb = 2;
+  ord.nf = 2;
+  PolyModel pm = fitPem(d, Structure::Oe, ord);
+  pm.u0 = u0;
+  pm.y0 = y0;
+  // A model 20 % faster than the arm (its poles moved), so the axis visibly follows it.
+  pm.F = polyMul(v({1, -0.8}), v({1, -0.8}));
+  pm.B = v({0, 0.02, 0.02});
+  wb::link::ControllerEmulator emu(m, 3.5e-3);
+  std::string error;
+  ASSERT_TRUE(emu.setAxisResponse(toAxisResponse(pm, 2, "test"), error)) << error;
+  EXPECT_EQ(emu.identifiedAxes(), 1);
+  const Eigen::VectorXd q0 = m.readyPose();
+  emu.reset(q0);
+  ExcitationOptions sq;  // smooth enough for the controller's per-cycle step
+  sq.signal = Signal::Chirp;
+  sq.amplitude = 0.05;
+  sq.f0 = 0.5;
+  sq.f1 = 3;
+  sq.duration = 1.4;
+  const VectorXd s = excitationSignal(sq, 3.5e-3, 400);
+  VectorXd u(400), y(400);
+  wb::link::Joints target{};
+  for (int k = 0; k < 400; ++k) {
+    for (int i = 0; i < m.dof(); ++i) target[static_cast<std::size_t>(i)] = q0[i];
+    target[2] = q0[2] + s[k];
+    ASSERT_EQ(emu.setTarget(target), wb::link::kTargetAccepted);
+    emu.advance();
+    u[k] = target[2];
+    y[k] = emu.q()[2];
+  }
+  // The model from the same start: y0 + B/F (u - u0), started at rest at q0.
+  VectorXd expect(400);
+  wb::link::AxisFilter f;
+  f.configure(toAxisResponse(pm, 2));
+  f.reset(q0[2]);
+  for (int k = 0; k < 400; ++k) expect[k] = f.step(u[k]);
+  EXPECT_LT((y - expect).cwiseAbs().maxCoeff(), 1e-12) << "the axis is the model";
+  EXPECT_GT((y - u).cwiseAbs().maxCoeff(), 0.01) << "and it lags its target as the model says";
+
+  PolyModel other = pm;
+  other.dt = 7.11e-3;
+  EXPECT_FALSE(emu.setAxisResponse(toAxisResponse(other, 2), error));
+  EXPECT_NE(error.find("sampled at 7.110000 ms, the link runs at 3.500000 ms"), std::string::npos) << error;
 }

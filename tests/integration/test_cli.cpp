@@ -733,3 +733,59 @@ TEST(CliVision, BenchReportsStagesPerModeAndTwoCamerasJitter) {
     EXPECT_GT(c["interval_mean_ms"].get<double>(), 0.0);
   }
 }
+
+TEST(CliIdentify, ExciteIdentifyEveryStructureAndDriveTheSimulatedAxis) {
+  const std::string d = visionDir("ident");
+  ASSERT_EQ(cli("excite --axis 2 --signal prbs --amplitude 0.1 --bit-time 0.05 --duration 8 --out " + d + "/train.csv --json").code, 0);
+  const CliRun ex = cli("excite --axis 2 --signal square --amplitude 0.15 --period 1 --duration 4 --out " + d + "/check.csv --json");
+  ASSERT_EQ(ex.code, 0) << ex.err;
+  EXPECT_EQ(parse(ex)["columns"], json::array({"t_s", "q_cmd2_rad", "q2_rad", "qd2_rad_per_s"}));
+  const std::string common = "identify --data " + d + "/train.csv --input q_cmd2_rad --output q2_rad --validation " + d + "/check.csv";
+  for (const char* model : {"arx", "armax", "oe", "bj", "nn"}) {
+    const CliRun r = cli(common + " --model " + model + " --epochs 60 --save " + d + "/" + model + ".json --json");
+    ASSERT_EQ(r.code, 0) << model << ": " << r.err;
+    const json j = parse(r);
+    EXPECT_GT(j["validation_fit_percent"].get<double>(), 90.0) << model;
+    EXPECT_GT(j["one_step_fit_percent"].get<double>(), 90.0) << model;
+    EXPECT_EQ(j["model"]["type"], model);
+    if (std::string(model) != "nn") {
+      EXPECT_EQ(j["model"]["A"][0], 1.0);
+      EXPECT_EQ(j["model"]["nk"], 1);
+      EXPECT_EQ(j["model"]["B"][0], 0.0) << "nk leading zeros";
+      EXPECT_NEAR(j["model"]["dt"].get<double>(), 3.5e-3, 1e-12);
+    }
+  }
+  const CliRun scan = cli("identify --data " + d + "/train.csv --input q_cmd2_rad --output q2_rad --order-scan na=1..3,nb=1..3 --json");
+  ASSERT_EQ(scan.code, 0) << scan.err;
+  const json rows = parse(scan)["order_scan"];
+  ASSERT_EQ(rows.size(), 9u);
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_GE(rows[i]["aic"].get<double>(), rows[0]["aic"].get<double>());
+
+  // The saved OE model drives axis 2 of the simulated robot; the run is recorded.
+  const CliRun run = cli("run --preset rv2f-line --virtual-time --axis-model 2=" + d + "/oe.json --record " + d + "/run.csv --json");
+  ASSERT_EQ(run.code, 0) << run.err;
+  EXPECT_EQ(parse(run)["completed"], true);
+  const CliRun back = cli("identify --data " + d + "/run.csv --input q_cmd2_rad --output q2_rad --model oe --split 0.6 --json");
+  ASSERT_EQ(back.code, 0) << back.err;
+
+  struct Case {
+    std::string args, expect;
+  };
+  const std::vector<Case> bad{
+      {"identify --data " + d + "/none.csv --input a --output b", "none.csv: cannot be read"},
+      {"identify --data " + d + "/train.csv --input torque --output q2_rad", "no column 'torque'"},
+      {"identify --data " + d + "/train.csv --input q_cmd2_rad --output q2_rad --model narx", "'narx' is not arx, armax, oe, bj or nn"},
+      {"identify --data " + d + "/train.csv --input q_cmd2_rad --output q2_rad --order-scan na=3..1,nb=1..2", "wants 0 <= LO <= HI"},
+      {"identify --data " + d + "/train.csv --input q_cmd2_rad --output q2_rad --na -1", "na = -1 is not in 0..50"},
+      {"excite --axis 9 --out " + d + "/x.csv", "axis 9 is not one of the rv2f's 1..6"},
+      {"excite --signal sine --out " + d + "/x.csv", "'sine' is not step, square, prbs or chirp"},
+      {"run --preset rv2f-line --virtual-time --axis-model 2=" + d + "/nn.json", "a neural model does not drive the simulated link"},
+      {"run --preset rv2f-line --virtual-time --period-ms 7.11 --axis-model 2=" + d + "/oe.json", "the link runs at 7.110000 ms"},
+      {"run --preset rv2f-line --virtual-time --axis-model two=" + d + "/oe.json", "is not N=MODEL.json"},
+  };
+  for (const auto& c : bad) {
+    const CliRun r = cli(c.args);
+    EXPECT_EQ(r.code, 2) << c.args;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
+  }
+}

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "IdentCommands.hpp"
 #include "engine/BareLoop.hpp"
 #include "engine/Engine.hpp"
 #include "engine/FollowTrajectory.hpp"
@@ -19,6 +20,7 @@ using nlohmann::json;
 
 struct RunArgs {
   std::string link = "sim", robot = "rv2f", trajectory, preset, method = "spline3", record, start;
+  std::vector<std::string> axisModels;  ///< N=FILE.json
   double hold = -1, periodMs = 3.5, speed = 0.5;
   int lostAfter = 100, watchdog = 25;
   bool virtualTime = false;
@@ -87,13 +89,14 @@ void runEngine(const Output& out, const RunArgs& a) {
   link::LinkOptions lo;
   lo.period = a.periodMs * 1e-3;
   lo.lostAfter = a.lostAfter;
-  std::string err;
-  std::unique_ptr<link::RobotLink> lnk = link::makeLink(a.link, *model, lo, err);
-  if (!lnk) throw UsageError("--link: " + err);
   if (!a.start.empty()) {
     if (a.link != "sim") throw UsageError("--start sets the simulated arm's pose; a real arm starts where it is");
-    lnk = std::make_unique<link::SimulatedLink>(*model, lo.period, parseJoints(*model, a.start, "--start"));
+    lo.simStart = parseJoints(*model, a.start, "--start");
   }
+  for (const auto& spec : a.axisModels) lo.simAxes.push_back(loadAxisModel(spec, "--axis-model"));
+  std::string err;
+  std::unique_ptr<link::RobotLink> lnk = link::makeLink(a.link, *model, lo, err);
+  if (!lnk) throw UsageError((a.axisModels.empty() ? "--link: " : "--axis-model: ") + err);
   const std::string linkName = lnk->describe();
   engine::EngineConfig cfg;
   cfg.virtualTime = a.virtualTime;
@@ -234,6 +237,8 @@ void addEngineCommands(CLI::App& app, const Output& out, std::function<void()>& 
       ->capture_default_str()->check(CLI::Range(0.2, 100.0));
   run->add_option("--record", ra->record, "write the run to CSV (plus FILE.json describing it)");
   run->add_option("--start", ra->start, "simulated arm's start pose, rad (default: the robot's ready pose)");
+  run->add_option("--axis-model", ra->axisModels,
+                  "N=MODEL.json: simulated axis N answers as this identified model (from `identify --save`), repeatable");
   run->add_option("--lost-after", ra->lostAfter, "consecutive missing replies that declare a MELFA link lost")
       ->capture_default_str()->check(CLI::PositiveNumber);
   run->add_option("--watchdog", ra->watchdog, "cycles without feedback before the engine stops")

@@ -5,6 +5,7 @@
 
 #include "CliSupport.hpp"
 #include "ControlCommands.hpp"
+#include "IdentCommands.hpp"
 #include "VisionCommands.hpp"
 #include "DynamicsCommands.hpp"
 #include "EngineCommands.hpp"
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   wb::cli::addTrajectoryCommands(app, out, action);
   wb::cli::addEngineCommands(app, out, action);
   wb::cli::addControlCommands(app, out, action);
+  wb::cli::addIdentCommands(app, out, action);
   wb::cli::addVisionCommands(app, out, action);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
