@@ -12,4 +12,6 @@ target_include_directories(test_melfa_loopback PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(test_melfa_loopback PRIVATE WB_MELFA_SIM="$<TARGET_FILE:melfa-sim>")
 add_dependencies(test_melfa_loopback melfa-sim)
 wb_warnings(test_melfa_loopback)
-gtest_discover_tests(test_melfa_loopback PROPERTIES LABELS integration TIMEOUT 60 DISCOVERY_TIMEOUT 60)
+# Serial: the link keeps real time against melfa-sim (a reply delayed near the period must
+# still arrive in it), which another test loading both cores at once can break.
+gtest_discover_tests(test_melfa_loopback PROPERTIES LABELS integration TIMEOUT 60 RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
