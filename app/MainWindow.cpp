@@ -20,6 +20,9 @@
 #include "qt/ArmStateSource.hpp"
 #include "qt/EngineController.hpp"
 #include "CameraPanel.hpp"
+#include "IdentificationPanel.hpp"
+#include "ident/PolyModel.hpp"
+#include <nlohmann/json.hpp>
 #include "ControllerExplorerPanel.hpp"
 #include "VisionBridge.hpp"
 #include "control/ControllerComparison.hpp"
@@ -75,11 +78,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto* explorerDock = dock(explorerPanel_, tr("Controllers"), "dock_controllers", Qt::BottomDockWidgetArea, false);
   cameraPanel_ = new widgets::CameraPanel;
   auto* cameraDock = dock(cameraPanel_, tr("Cameras"), "dock_cameras", Qt::BottomDockWidgetArea, false);
+  identPanel_ = new widgets::IdentificationPanel;
+  auto* identDock = dock(identPanel_, tr("Identification"), "dock_identification", Qt::BottomDockWidgetArea, false);
   tabifyDockWidget(jointDock, trajDock);
   tabifyDockWidget(trajDock, jogDock);
   tabifyDockWidget(errDock, jitterDock);
   tabifyDockWidget(jitterDock, explorerDock);
   tabifyDockWidget(explorerDock, cameraDock);
+  tabifyDockWidget(cameraDock, identDock);
   jointDock->raise();
   errDock->raise();
 
@@ -111,6 +117,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
           [this] { engine_->post(engine::EngineCommand::simple(engine::EngineCommand::Type::ResetStop)); });
   connect(jogPanel_, &widgets::JogPanel::runTrajectoryRequested, this, &MainWindow::runTrajectory);
   connect(explorerPanel_, &widgets::ControllerExplorerPanel::runLiveRequested, this, &MainWindow::runNmpcLive);
+  connect(identPanel_, &widgets::IdentificationPanel::applyRequested, this, &MainWindow::applyIdentifiedAxis);
   connect(explorerPanel_, &widgets::ControllerExplorerPanel::spheresChanged, armView_, &widgets::ArmView::setObstacles);
   connect(jogPanel_, &widgets::JogPanel::recordToggled, this, &MainWindow::toggleRecording);
   // Esc is the E-stop wherever the focus is.
@@ -149,6 +156,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   viewMenu->addAction(jitterDock->toggleViewAction());
   viewMenu->addAction(explorerDock->toggleViewAction());
   viewMenu->addAction(cameraDock->toggleViewAction());
+  viewMenu->addAction(identDock->toggleViewAction());
   viewMenu->addAction(tr("&Reset 3D view"), armView_, &widgets::ArmView::resetView);
 
   auto* tools = addToolBar(tr("Robot"));
@@ -192,6 +200,31 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() {
   disconnectEngine();
   vision_->stop();
+}
+
+bool MainWindow::applyIdentifiedAxis(int axis, const QString& modelJson) {
+  try {
+    const auto r = ident::toAxisResponse(ident::polyModelFromJson(nlohmann::json::parse(modelJson.toStdString())), axis - 1,
+                                         tr("identified in the workbench").toStdString());
+    std::vector<link::AxisResponse> axes;
+    for (const auto& a : engine_->simAxes())
+      if (a.axis != r.axis) axes.push_back(a);
+    axes.push_back(r);
+    const auto before = engine_->simAxes();
+    engine_->setSimAxes(axes);
+    const bool wasSim = engine_->connected() && engine_->linkName().startsWith(QLatin1String("sim"));
+    if (wasSim && !connectEngine(QStringLiteral("sim"))) {
+      engine_->setSimAxes(before);  // the model does not fit this link: keep what ran
+      connectEngine(QStringLiteral("sim"));
+      return false;
+    }
+    statusBar()->showMessage(tr("Simulated axis %1 answers as the identified model%2").arg(axis).arg(wasSim ? tr(" (reconnected)") : QString()),
+                             8000);
+    return true;
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("Model not applied: %1").arg(QString::fromStdString(e.what())), 10000);
+    return false;
+  }
 }
 
 bool MainWindow::startVision() {
@@ -317,7 +350,7 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
     if (m->dof() > engine::ArmState::kMaxJoints)
       throw model::ModelError(m->filePath, "/joints",
                               "the workbench drives at most " + std::to_string(engine::ArmState::kMaxJoints) + " joints");
-    const bool wasSim = engine_->connected() && engine_->linkName() == QLatin1String("sim");
+    const bool wasSim = engine_->connected() && engine_->linkName().startsWith(QLatin1String("sim"));
     if (engine_->connected()) disconnectEngine();  // the engine runs one robot model
     robot_ = std::move(m);
     reconnectSim_ = wasSim;
@@ -337,6 +370,9 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
   jogPanel_->setRobot(*robot_);
   trajectoryPanel_->setRobot(*robot_);
   explorerPanel_->setRobot(QString::fromStdString(robot_->name));  // when it is a built-in one
+  const bool fromFile = nameOrPath.contains(QLatin1Char('/')) || nameOrPath.endsWith(QLatin1String(".json"));
+  identPanel_->setRobot(fromFile ? QFileInfo(nameOrPath).absoluteFilePath() : nameOrPath, robot_->dof());
+  engine_->setSimAxes({});  // identified axes belong to the robot they were identified on
   setWindowTitle(tr("Tracking Workbench - %1").arg(QString::fromStdString(robot_->displayName)));
   const bool isFile = nameOrPath.contains(QLatin1Char('/')) || nameOrPath.endsWith(QLatin1String(".json"));
   QSettings().setValue(QStringLiteral("robot/last"), isFile ? QFileInfo(nameOrPath).absoluteFilePath() : nameOrPath);

@@ -17,6 +17,7 @@ class EngineController;
 namespace wb::widgets {
 class ArmView;
 class CameraPanel;
+class IdentificationPanel;
 class JitterPanel;
 class ControllerExplorerPanel;
 class JogPanel;
@@ -51,6 +52,10 @@ class MainWindow : public QMainWindow {
   widgets::JitterPanel* jitterPanel() const { return jitterPanel_; }
   widgets::ControllerExplorerPanel* explorerPanel() const { return explorerPanel_; }
   widgets::CameraPanel* cameraPanel() const { return cameraPanel_; }
+  widgets::IdentificationPanel* identificationPanel() const { return identPanel_; }
+  /// The simulated robot's axis (from 1) answers as this identified model (JSON); the
+  /// simulated link reconnects. False and the reason in the status bar when it does not fit.
+  bool applyIdentifiedAxis(int axis, const QString& modelJson);
   VisionBridge* vision() const { return vision_; }
   /// Start the cameras: three synthetic views of the cell (what runs with no camera attached).
   bool startVision();
@@ -96,6 +101,7 @@ class MainWindow : public QMainWindow {
   widgets::JitterPanel* jitterPanel_ = nullptr;
   widgets::ControllerExplorerPanel* explorerPanel_ = nullptr;
   widgets::CameraPanel* cameraPanel_ = nullptr;
+  widgets::IdentificationPanel* identPanel_ = nullptr;
   VisionBridge* vision_ = nullptr;
   qint64 previewUntilMs_ = 0;
   bool reconnectSim_ = false;

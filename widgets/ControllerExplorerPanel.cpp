@@ -27,37 +27,13 @@
 #include <qwt_plot_grid.h>
 
 #include "PlotExport.hpp"
+#include "PlotKit.hpp"
 #include "control/Gains.hpp"
 #include "model/RobotLoader.hpp"
 
 namespace wb::widgets {
 
 namespace {
-QwtPlot* makePlot(QWidget* parent, const QString& name, const QString& y) {
-  auto* p = new QwtPlot(parent);
-  p->setObjectName(name);
-  p->setAxisTitle(QwtPlot::xBottom, QObject::tr("time [s]"));
-  p->setAxisTitle(QwtPlot::yLeft, y);
-  p->setCanvasBackground(Qt::white);
-  p->insertLegend(new QwtLegend, QwtPlot::TopLegend);
-  p->setMinimumSize(260, 150);
-  auto* grid = new QwtPlotGrid;
-  grid->setMajorPen(QColor(220, 220, 220), 0, Qt::DotLine);
-  grid->attach(p);
-  return p;
-}
-
-void addCurve(QwtPlot* plot, const QString& title, const std::vector<double>& x, const std::vector<double>& y,
-              const QColor& colour, bool dashed, QwtPlot::Axis axis = QwtPlot::yLeft) {
-  auto* c = new QwtPlotCurve(title);
-  c->setPen(colour, dashed ? 1.0 : 1.4, dashed ? Qt::DashLine : Qt::SolidLine);
-  c->setRenderHint(QwtPlotItem::RenderAntialiased);
-  c->setSamples(x.data(), y.data(), static_cast<int>(std::min(x.size(), y.size())));
-  c->setYAxis(axis);
-  c->attach(plot);
-}
-
-void clearCurves(QwtPlot* p) { p->detachItems(QwtPlotItem::Rtti_PlotCurve, true); }
 
 /// Spheres as (x, y, z, radius) for the 3D view and the window.
 QVector<QVector4D> toVec4(const std::vector<nmpc::Sphere>& list) {

@@ -52,7 +52,7 @@ PolyModel fitArx(const IdData& d, int na, int nb, int nk) {
   m.B = Eigen::VectorXd::Zero(nk + nb);
   m.B.tail(nb) = theta.tail(nb);
   m.loss = meanSquare(d.y.tail(N) - Phi * theta);
-  m.fitPercent = fitPercent(d.y, m.simulate(d.u));
+  m.fitPercent = fitPercent(d.y, m.simulate(d.u, d.y));
   return m;
 }
 
@@ -231,7 +231,7 @@ PolyModel fitPem(const IdData& d, Structure s, const Orders& o, const PemOptions
   }
   rep.finalLoss = V / static_cast<double>(N);
   m.loss = rep.finalLoss;
-  m.fitPercent = fitPercent(d.y, m.simulate(d.u));
+  m.fitPercent = fitPercent(d.y, m.simulate(d.u, d.y));
   if (report) *report = rep;
   return m;
 }

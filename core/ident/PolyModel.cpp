@@ -1,6 +1,7 @@
 #include "ident/PolyModel.hpp"
 
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <stdexcept>
 
 #include "ident/Polynomial.hpp"
@@ -43,6 +44,23 @@ int PolyModel::parameterCount() const {
 }
 
 Eigen::VectorXd PolyModel::simulate(const Eigen::VectorXd& u) const { return filter(B, polyMul(A, F), u); }
+
+Eigen::VectorXd PolyModel::simulate(const Eigen::VectorXd& u, const Eigen::VectorXd& yMeasured) const {
+  const Eigen::VectorXd den = polyMul(A, F);
+  const Eigen::Index n = u.size(), n0 = std::min<Eigen::Index>(den.size() - 1, std::min(n, yMeasured.size()));
+  Eigen::VectorXd y(n);
+  for (Eigen::Index t = 0; t < n; ++t) {
+    if (t < n0) {
+      y[t] = yMeasured[t];
+      continue;
+    }
+    double s = 0;
+    for (Eigen::Index k = 0; k < B.size() && k <= t; ++k) s += B[k] * u[t - k];
+    for (Eigen::Index k = 1; k < den.size(); ++k) s -= den[k] * y[t - k];
+    y[t] = s / den[0];
+  }
+  return y;
+}
 
 Eigen::VectorXd PolyModel::predict(const Eigen::VectorXd& u, const Eigen::VectorXd& y) const {
   return filter(polyMul(D, B), polyMul(C, F), u) + y - filter(polyMul(D, A), C, y);

@@ -35,6 +35,9 @@ struct PolyModel {
   int parameterCount() const;
   /// The noise-free response B / (A F) u (zero initial conditions).
   Eigen::VectorXd simulate(const Eigen::VectorXd& u) const;
+  /// The same from the state the data is in: the first deg(A F) outputs are the measured
+  /// ones (as the neural model starts from its five), the rest simulated from them.
+  Eigen::VectorXd simulate(const Eigen::VectorXd& u, const Eigen::VectorXd& yMeasured) const;
   /// One-step-ahead prediction (D B / (C F)) u + (1 - D A / C) y.
   Eigen::VectorXd predict(const Eigen::VectorXd& u, const Eigen::VectorXd& y) const;
   /// y - predict(u, y).

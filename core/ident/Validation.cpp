@@ -45,7 +45,7 @@ Correlations residualCorrelations(const Eigen::VectorXd& u, const Eigen::VectorX
 
 Validation validate(const PolyModel& m, const Eigen::VectorXd& u, const Eigen::VectorXd& y, int maxLag) {
   Validation v;
-  v.fitPercent = fitPercent(y, m.simulate(u));
+  v.fitPercent = fitPercent(y, m.simulate(u, y));
   v.oneStepFitPercent = fitPercent(y, m.predict(u, y));
   v.correlations = residualCorrelations(u, m.residuals(u, y), maxLag);
   return v;

@@ -1,5 +1,6 @@
 #pragma once
-// Validating a model on data: the simulation fit 100 (1 - |y - y_hat| / |y - mean(y)|), the
+// Validating a model on data: the simulation fit 100 (1 - |y - y_hat| / |y - mean(y)|) (the
+// simulation started from the data's first outputs, not from rest), the
 // one-step-ahead fit, the residuals' autocorrelation and their cross-correlation with the
 // input, each normalised, with the 99 % confidence bound 2.576 / sqrt(N) of white residuals
 // independent of the input.

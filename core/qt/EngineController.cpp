@@ -22,6 +22,7 @@ bool EngineController::connectLink(const QString& spec, std::shared_ptr<const mo
   link::LinkOptions o;
   o.period = period;
   o.simStart = simStart;
+  if (spec == QLatin1String("sim")) o.simAxes = simAxes_;
   std::string err;
   auto lnk = link::makeLink(spec.toStdString(), *model, o, err);
   if (!lnk) {

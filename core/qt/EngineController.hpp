@@ -3,6 +3,9 @@
 // drain, and on a GUI-thread timer (50 Hz) hands the new samples over as one batch and the
 // engine status when it changed. The engine thread never touches a QObject.
 #include <QObject>
+#include <vector>
+
+#include "link/AxisResponse.hpp"
 #include <QString>
 #include <QTimer>
 #include <memory>
@@ -26,6 +29,10 @@ class EngineController : public QObject {
   bool connectLink(const QString& spec, std::shared_ptr<const model::RobotModel> model, double period, QString& error,
                    const Eigen::VectorXd& simStart = {});
   void disconnectLink();
+  /// Simulated axes that answer as identified models, from the next "sim" connection on
+  /// (empty: every axis is its servo and the rigid body).
+  void setSimAxes(std::vector<link::AxisResponse> axes) { simAxes_ = std::move(axes); }
+  const std::vector<link::AxisResponse>& simAxes() const { return simAxes_; }
   bool connected() const { return engine_ != nullptr; }
   QString linkName() const { return linkName_; }
   const model::RobotModel* model() const { return model_.get(); }
@@ -54,6 +61,7 @@ class EngineController : public QObject {
   std::vector<engine::CycleSample> batch_;
   engine::EngineStatus status_;
   QString linkName_;
+  std::vector<link::AxisResponse> simAxes_;
   QTimer timer_;
 };
 

@@ -213,7 +213,7 @@ TEST(Neural, BeatsArxOnANonlinearSystemAndRoundTripsThroughJson) {
   EXPECT_LT(nn.trainLoss.back(), nn.trainLoss.front()) << "the loss falls over the epochs";
   const double nnFit = fitPercent(check.y, nn.simulate(check.u, check.y));
   const PolyModel arx = fitArx(train, 2, 2, 1);
-  const double arxFit = fitPercent(check.y, arx.simulate(check.u));
+  const double arxFit = fitPercent(check.y, arx.simulate(check.u, check.y));
   std::printf("nonlinear axis, validation: neural fit %.1f %%, ARX(2,2) fit %.1f %% (best epoch %d)\n", nnFit, arxFit, nn.bestEpoch);
   EXPECT_GT(nnFit, arxFit + 5);
   const NeuralModel back = neuralModelFromJson(toJson(nn));
@@ -323,7 +323,7 @@ TEST(Excitation, EveryStructureIdentifiesASimulatedRv2fAxis) {
   ord.nk = 1;
   for (Structure s : {Structure::Arx, Structure::Armax, Structure::Oe, Structure::Bj}) {
     const PolyModel pm = fitModel(d, s, ord);
-    const double fit = fitPercent(v.y, pm.simulate(v.u));
+    const double fit = fitPercent(v.y, pm.simulate(v.u, v.y));
     std::printf("RV-2F axis 2, %s: train fit %.2f %%, validation fit %.2f %%, gain %.3f\n", structureName(s), pm.fitPercent, fit, pm.gain());
     EXPECT_GT(fit, 90.0) << structureName(s);
     EXPECT_NEAR(pm.gain(), 1.0, 0.05) << "a position servo follows its target";

@@ -100,7 +100,7 @@ void runIdentify(const Output& out, const IdentifyArgs& a) {
     for (const auto& r : rows) {
       const ident::PolyModel m = ident::fitArx(train, r.na, r.nb, r.nk);
       const bool stable = ident::isStable(m.A);
-      const double vf = stable ? ident::fitPercent(check.y, m.simulate(check.u)) : 0.0;
+      const double vf = stable ? ident::fitPercent(check.y, m.simulate(check.u, check.y)) : 0.0;
       table.push_back({{"na", r.na}, {"nb", r.nb}, {"nk", r.nk}, {"parameters", r.parameters}, {"loss", r.loss}, {"aic", r.aic},
                        {"fpe", r.fpe}, {"stable", stable}, {"validation_fit_percent", stable ? json(vf) : json(nullptr)}});
       char line[160];

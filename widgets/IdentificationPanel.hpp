@@ -1,0 +1,115 @@
+#pragma once
+// System identification of one axis, as a student runs it: data from an excitation of the
+// simulated robot (step, square, PRBS, chirp) or from any CSV (choosing the time, input and
+// output columns; validation on the last part or on a second file); a structure (ARX, ARMAX,
+// OE, Box-Jenkins, the neural model) and its orders, with the ARX order scan (AIC, FPE);
+// the fit on a worker thread with progress and cancel; plots of measured against simulated
+// output (training and validation), the residuals' correlations with their 99 % bounds, the
+// neural model's loss per epoch; a table of every model fitted; save a model, or hand it to
+// the simulated robot as the axis's response.
+#include <QString>
+#include <QWidget>
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "ident/Dataset.hpp"
+#include "ident/NeuralModel.hpp"
+#include "ident/PolyModel.hpp"
+#include "ident/Validation.hpp"
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QStackedWidget;
+class QTableWidget;
+class QThread;
+class QTimer;
+class QwtPlot;
+
+namespace wb::widgets {
+
+class IdentificationPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit IdentificationPanel(QWidget* parent = nullptr);
+  ~IdentificationPanel() override;
+
+  /// The robot excitations run on (a shipped name or a file) and its joint count.
+  void setRobot(const QString& nameOrPath, int dof);
+
+  // What a test drives; the buttons call the same.
+  /// Excite the chosen axis of the simulated robot: training and validation data (a second,
+  /// different run). False and a message when the options are refused.
+  bool runExcitation();
+  /// Load a CSV (and optionally a validation CSV) with the chosen columns.
+  bool loadFiles(const QString& data, const QString& validation, const QString& time, const QString& input, const QString& output);
+  /// Fit the chosen structure on a worker thread; emits fitFinished.
+  bool fit();
+  void cancel();
+  bool orderScan();
+  bool busy() const { return worker_ != nullptr; }
+  bool hasData() const { return train_.y.size() > 0; }
+  /// Save the current model (JSON); false and a message on failure.
+  bool saveModel(const QString& path);
+
+  void setStructure(const QString& name);  ///< arx, armax, oe, bj, nn
+  void setOrders(int na, int nb, int nc, int nd, int nf, int nk);
+  void setEpochs(int epochs);
+  QTableWidget* modelTable() const { return models_; }
+  QTableWidget* scanTable() const { return scan_; }
+  QLabel* message() const { return message_; }
+  QList<QwtPlot*> plots() const;
+  /// The current model's validation fit [%]; nullopt before a fit.
+  std::optional<double> validationFit() const;
+
+ signals:
+  void fitFinished(bool ok);
+  /// "Apply to the simulated robot": axis from 1 and the model's JSON.
+  void applyRequested(int axis, const QString& modelJson);
+
+ private:
+  void finish();
+  void redraw();
+  void updateOrderFields();
+  void addModelRow();
+
+  QString robot_ = QStringLiteral("rv2f");
+  QComboBox *source_, *signal_, *structure_, *timeCol_, *inCol_, *outCol_;
+  QSpinBox *axis_, *na_, *nb_, *nc_, *nd_, *nf_, *nk_, *epochs_;
+  QDoubleSpinBox *amplitude_, *duration_, *periodMs_, *split_;
+  QLineEdit *file_, *validationFile_, *hidden_;
+  QStackedWidget* sourceStack_;
+  QPushButton *excite_, *fit_, *cancel_, *scanButton_, *save_, *apply_;
+  QProgressBar* progress_;
+  QLabel* message_;
+  QwtPlot *outPlot_, *corrPlot_, *lossPlot_;
+  QTableWidget *models_, *scan_;
+  QTimer* poll_;
+
+  ident::IdData train_, check_;
+  std::vector<double> tTrain_, tCheck_;
+  double u0_ = 0, y0_ = 0;
+  QString dataLabel_;
+
+  // The current model and what it gives.
+  std::optional<ident::PolyModel> poly_;
+  std::optional<ident::NeuralModel> nn_;
+  ident::Validation validation_;
+  Eigen::VectorXd simTrain_, simCheck_;
+
+  // Worker.
+  QThread* worker_ = nullptr;
+  std::atomic<bool> cancelFlag_{false};
+  std::atomic<double> progressValue_{0.0};
+  std::optional<ident::PolyModel> pendingPoly_;
+  std::optional<ident::NeuralModel> pendingNn_;
+  QString pendingError_;
+};
+
+}  // namespace wb::widgets
