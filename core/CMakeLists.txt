@@ -86,6 +86,7 @@ add_library(wb_ident STATIC
   ident/Dataset.cpp
   ident/Excitation.cpp
   ident/NeuralModel.cpp
+  ident/PhysicalIdentification.cpp
 )
 target_link_libraries(wb_ident PUBLIC wb_core)
 target_compile_options(wb_ident PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)

@@ -387,3 +387,31 @@ TEST(Excitation, AnIdentifiedModelDrivesTheSimulatedAxis) {
   EXPECT_FALSE(emu.setAxisResponse(toAxisResponse(other, 2), error));
   EXPECT_NE(error.find("sampled at 7.110000 ms, the link runs at 3.500000 ms"), std::string::npos) << error;
 }
+
+#include "ident/PhysicalIdentification.hpp"
+
+TEST(Physical, BaseParametersOfTheRobotFileAreRecovered) {
+  for (const char* robot : {"puma560", "rv2f", "twolink"}) {
+    const auto m = wb::model::loadRobot(robot);
+    PhysicalOptions o;
+    o.duration = 10;
+    const PhysicalResult exact = identifyPhysical(m, o);
+    EXPECT_LT(exact.baseParameters, exact.parameters) << "not every parameter acts on the torques";
+    EXPECT_LT(exact.largestRelativeError, 1e-6) << robot;
+    EXPECT_LT(exact.validationErrorRms, 1e-8 * std::max(1.0, exact.validationTorqueRms)) << robot;
+    o.torqueNoise = 0.05;  // N m
+    const PhysicalResult noisy = identifyPhysical(m, o);
+    std::printf("%s: %d of %d parameters identifiable, condition %.0f; with 0.05 N m noise: validation torque error %.4f of RMS %.3f N m, "
+                "largest base-parameter error %.1f %%\n",
+                robot, noisy.baseParameters, noisy.parameters, noisy.conditionNumber, noisy.validationErrorRms, noisy.validationTorqueRms,
+                100 * noisy.largestRelativeError);
+    EXPECT_LT(noisy.validationErrorRms, 0.05) << robot << ": torques predicted within the noise";
+  }
+  const auto puma = wb::model::loadRobot("puma560");
+  PhysicalOptions withFriction;
+  withFriction.actuation = true;
+  withFriction.duration = 10;
+  const PhysicalResult a = identifyPhysical(puma, withFriction);
+  EXPECT_GT(a.parameters, 60);
+  EXPECT_LT(a.largestRelativeError, 1e-5) << "armature and friction too";
+}

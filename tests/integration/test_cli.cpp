@@ -789,3 +789,17 @@ TEST(CliIdentify, ExciteIdentifyEveryStructureAndDriveTheSimulatedAxis) {
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\n" << r.err;
   }
 }
+
+TEST(CliIdentify, DynamicsBaseParametersMatchTheRobotFile) {
+  const CliRun r = cli("identify-dynamics --robot puma560 --duration 8 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  EXPECT_EQ(j["parameters"], 60);
+  EXPECT_LT(j["base_parameters"].get<int>(), 60);
+  EXPECT_EQ(j["base"].size(), j["base_parameters"].get<std::size_t>());
+  EXPECT_LT(j["largest_relative_error"].get<double>(), 1e-6);
+  EXPECT_LT(j["validation_error_rms"].get<double>(), 1e-6);
+  const CliRun noMotors = cli("identify-dynamics --robot rv2f --actuation");
+  EXPECT_EQ(noMotors.code, 2);
+  EXPECT_NE(noMotors.err.find("actuation needs motor data; joint J1 has none"), std::string::npos) << noMotors.err;
+}

@@ -8,6 +8,7 @@
 #include "ident/Estimation.hpp"
 #include "ident/Excitation.hpp"
 #include "ident/NeuralModel.hpp"
+#include "ident/PhysicalIdentification.hpp"
 #include "ident/Polynomial.hpp"
 #include "ident/Validation.hpp"
 
@@ -240,6 +241,44 @@ void runExcite(const Output& out, const ExciteArgs& a) {
        t.str());
 }
 
+struct PhysicalArgs {
+  std::string robot = "rv2f";
+  bool actuation = false;
+  double duration = 20, noise = 0.0;
+  unsigned seed = 1;
+};
+
+void runPhysical(const Output& out, const PhysicalArgs& a) {
+  const model::RobotModel m = loadRobotOrThrow(a.robot);
+  ident::PhysicalOptions o;
+  o.actuation = a.actuation;
+  o.duration = a.duration;
+  o.torqueNoise = a.noise;
+  o.seed = a.seed;
+  ident::PhysicalResult r;
+  try {
+    r = ident::identifyPhysical(m, o);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  json base = json::array();
+  std::ostringstream t;
+  t << m.name << ": " << r.baseParameters << " base parameters of " << r.parameters << " (" << r.samples
+    << " samples of a Fourier excitation), condition number " << std::setprecision(3) << r.conditionNumber << "\n";
+  t << "validation: torque error RMS " << r.validationErrorRms << " N m of " << r.validationTorqueRms << " N m; largest base-parameter error "
+    << 100 * r.largestRelativeError << " %\n";
+  t << std::left << std::setw(36) << "base parameter" << std::right << std::setw(14) << "identified" << std::setw(14) << "robot file" << "\n";
+  for (int k = 0; k < r.baseParameters; ++k) {
+    base.push_back({{"name", r.baseNames[static_cast<std::size_t>(k)]}, {"identified", r.estimated[k]}, {"from_file", r.fromFile[k]}});
+    t << std::left << std::setw(36) << r.baseNames[static_cast<std::size_t>(k)] << std::right << std::setw(14) << r.estimated[k]
+      << std::setw(14) << r.fromFile[k] << "\n";
+  }
+  emit(out, {{"command", "identify-dynamics"}, {"robot", m.name}, {"parameters", r.parameters}, {"base_parameters", r.baseParameters},
+             {"samples", r.samples}, {"condition_number", r.conditionNumber}, {"validation_torque_rms", r.validationTorqueRms},
+             {"validation_error_rms", r.validationErrorRms}, {"largest_relative_error", r.largestRelativeError}, {"base", base}},
+       t.str());
+}
+
 }  // namespace
 
 link::AxisResponse loadAxisModel(const std::string& spec, const std::string& option) {
@@ -295,6 +334,17 @@ void addIdentCommands(CLI::App& app, const Output& out, std::function<void()>& a
   id->add_option("--hidden", a->hidden, "nn: hidden layer sizes")->capture_default_str();
   id->add_option("--save", a->save, "write the model (JSON) here");
   id->callback([&out, &action, a] { action = [&out, a] { runIdentify(out, *a); }; });
+
+  auto ph = std::make_shared<PhysicalArgs>();
+  CLI::App* pd = app.add_subcommand("identify-dynamics",
+                                    "Identify the rigid-body model's base parameters (inertial; with --actuation also armature and\n"
+                                    "friction) from a simulated multi-axis excitation, against the robot file's values");
+  pd->add_option("--robot", ph->robot, "shipped robot or robot file")->capture_default_str();
+  pd->add_flag("--actuation", ph->actuation, "also the motors' armature and the friction (needs motor data)");
+  pd->add_option("--duration", ph->duration, "excitation [s]")->capture_default_str()->check(CLI::Range(1.0, 600.0));
+  pd->add_option("--noise", ph->noise, "torque measurement noise, std dev [N m]")->capture_default_str()->check(CLI::Range(0.0, 100.0));
+  pd->add_option("--seed", ph->seed, "excitation's random coefficients")->capture_default_str();
+  pd->callback([&out, &action, ph] { action = [&out, ph] { runPhysical(out, *ph); }; });
 
   auto e = std::make_shared<ExciteArgs>();
   CLI::App* ex = app.add_subcommand("excite", "Excite one axis of the simulated robot (its controller closing the loop) and record it");

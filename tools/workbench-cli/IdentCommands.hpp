@@ -7,7 +7,7 @@
 
 namespace wb::cli {
 
-/// Adds identify and excite.
+/// Adds identify, identify-dynamics and excite.
 void addIdentCommands(CLI::App& app, const Output& out, std::function<void()>& action);
 
 /// "N=MODEL.json" -> the model as simulated axis N (1-based in the text). Throws UsageError
