@@ -296,13 +296,21 @@ TEST(Dataset, CsvProblemsAreNamedByFileLineAndColumn) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(Excitation, EveryStructureIdentifiesASimulatedRv2fAxis) {
-  const auto m = wb::model::loadRobot("rv2f");
+namespace {
+/// The PRBS the identification of a simulated axis starts from: 0.1 rad, 50 ms bits.
+ExcitationOptions prbs(double duration) {
   ExcitationOptions o;
   o.signal = Signal::Prbs;
   o.amplitude = 0.1;
   o.bitTime = 0.05;
-  o.duration = 8;
+  o.duration = duration;
+  return o;
+}
+}  // namespace
+
+TEST(Excitation, EveryStructureIdentifiesASimulatedRv2fAxis) {
+  const auto m = wb::model::loadRobot("rv2f");
+  ExcitationOptions o = prbs(8);
   const ExcitationRun train = runExcitation(m, 2, o, 3.5e-3);
   o.signal = Signal::Square;
   o.amplitude = 0.15;
@@ -333,12 +341,7 @@ TEST(Excitation, EveryStructureIdentifiesASimulatedRv2fAxis) {
 
 TEST(Excitation, AnIdentifiedModelDrivesTheSimulatedAxis) {
   const auto m = wb::model::loadRobot("rv2f");
-  ExcitationOptions o;
-  o.signal = Signal::Prbs;
-  o.amplitude = 0.1;
-  o.bitTime = 0.05;
-  o.duration = 6;
-  const ExcitationRun train = runExcitation(m, 3, o, 3.5e-3);
+  const ExcitationRun train = runExcitation(m, 3, prbs(6), 3.5e-3);
   double u0 = 0, y0 = 0;
   const IdData d = detrend(train.data(), Detrend::Mean, &u0, &y0);
   Orders ord;
