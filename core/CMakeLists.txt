@@ -76,6 +76,11 @@ wb_warnings(wb_core)
 # sin and cos of one angle fuse into one sincos call only when they need not set errno.
 target_compile_options(wb_core PRIVATE -fno-math-errno $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
 
+# wb_encoder: the RV-2F encoder bus (frames, stream parser, turn counting).
+add_library(wb_encoder STATIC encoder/EncoderFrame.cpp encoder/StreamParser.cpp)
+target_include_directories(wb_encoder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+wb_warnings(wb_encoder)
+
 # wb_ident: system identification of the axes (polynomial models, PEM, the neural model,
 # data files, excitation on the simulated controller).
 add_library(wb_ident STATIC
