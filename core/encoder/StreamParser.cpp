@@ -43,6 +43,10 @@ bool StreamParser::next(ParsedFrame& out) noexcept {
 }
 
 void StreamParser::expect(std::uint8_t command, double deadline) noexcept {
+  // Half duplex: once the master asks again, what is left of the last reply is over. A
+  // frame pieced together from two replies could pass the weak XOR check (1 in 256).
+  c_.skippedBytes += len_;
+  len_ = 0;
   expected_ = command;
   deadline_ = deadline;
 }

@@ -30,8 +30,9 @@ class StreamParser {
   void feed(const std::uint8_t* data, std::size_t n, double now) noexcept;
   /// The oldest decoded frame; false when none is waiting.
   bool next(ParsedFrame& out) noexcept;
-  /// A request `command` was sent: its reply is due by `deadline` [s]. ID replies carry no
-  /// check byte, so they are taken only while an ID request is pending.
+  /// A request `command` was sent: its reply is due by `deadline` [s]; bytes left from the
+  /// previous reply are dropped. ID replies carry no check byte, so they are taken only
+  /// while an ID request is pending.
   void expect(std::uint8_t command, double deadline) noexcept;
   /// Counts a timeout when the reply is overdue at `now`.
   void poll(double now) noexcept;

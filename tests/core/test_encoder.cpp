@@ -153,3 +153,60 @@ TEST(TurnCounter, CountsTurnsAcrossTheWrapAround) {
   }
   EXPECT_EQ(t.absolute(), 130 - 2 * static_cast<std::int64_t>(kCountRange));
 }
+
+#include <sstream>
+
+#include "encoder/Capture.hpp"
+
+TEST(Capture, GeneratedTrafficReplaysToTheTrueCountsWithEveryFaultCounted) {
+  GeneratorOptions o;
+  o.duration = 0.5;
+  o.garbageRate = 0.05;
+  o.dropRate = 0.03;
+  o.corruptRate = 0.03;
+  o.silenceRate = 0.02;
+  const GeneratedCapture g = generateCapture(o);
+  // Through the text format and back, as a file would go.
+  std::stringstream file;
+  writeCapture(file, g.transfers);
+  const auto back = readCapture(file, "capture.txt");
+  ASSERT_EQ(back.size(), g.transfers.size());
+  const auto axes = replay(back, o.axes);
+  ASSERT_EQ(axes.size(), 6u);
+  for (int a = 0; a < o.axes; ++a) {
+    const auto& r = axes[static_cast<std::size_t>(a)];
+    const auto& truth = g.truth[static_cast<std::size_t>(a)];
+    EXPECT_EQ(r.count, truth) << "axis " << a + 1 << ": every intact frame, nothing else";
+    EXPECT_EQ(r.counters.good, truth.size());
+    const std::uint64_t requests = static_cast<std::uint64_t>(std::floor(o.duration * o.requestRate));
+    EXPECT_EQ(r.counters.good + r.counters.timedOut, requests) << "each request answered or timed out";
+    EXPECT_GT(r.counters.timedOut, 0u);
+    EXPECT_GT(r.counters.skippedBytes, 0u);
+    // The motion is a sine of peak 0.7 turns/s: turns counted across the wrap, never a jump.
+    for (std::size_t k = 1; k < r.absolute.size(); ++k)
+      EXPECT_LT(std::llabs(r.absolute[k] - r.absolute[k - 1]), static_cast<long long>(kCountRange / 100)) << "axis " << a + 1;
+  }
+  // Deterministic for a seed.
+  std::stringstream again;
+  writeCapture(again, generateCapture(o).transfers);
+  std::stringstream first;
+  writeCapture(first, g.transfers);
+  EXPECT_EQ(again.str(), first.str());
+}
+
+TEST(Capture, MalformedLinesAreNamed) {
+  for (const auto& [text, expect] : std::vector<std::pair<std::string, std::string>>{
+           {"0.1 1 > 1A\n0.2 1 < 1A 0G\n", "capture:2: '0G' is not a hex byte"},
+           {"0.1 1 ? 1A\n", "capture:1: want"},
+           {"0.2 1 > 1A\n0.1 1 > 1A\n", "capture:2: time goes backwards"},
+           {"0.1 0 > 1A\n", "capture:1: axis 0 is not 1..16"},
+           {"# comment\n0.1 1 >\n", "capture:2: no bytes"}}) {
+    std::stringstream s(text);
+    try {
+      readCapture(s, "capture");
+      FAIL() << text;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(expect), std::string::npos) << e.what();
+    }
+  }
+}

@@ -803,3 +803,26 @@ TEST(CliIdentify, DynamicsBaseParametersMatchTheRobotFile) {
   EXPECT_EQ(noMotors.code, 2);
   EXPECT_NE(noMotors.err.find("actuation needs motor data; joint J1 has none"), std::string::npos) << noMotors.err;
 }
+
+TEST(CliEncoder, GenerateThenReplayCountsFaults) {
+  const std::string d = visionDir("encoder");
+  const CliRun g = cli("encoder generate --out " + d + "/cap.txt --duration 0.2 --drop 0.05 --corrupt 0.05 --silence 0.02 --json");
+  ASSERT_EQ(g.code, 0) << g.err;
+  EXPECT_EQ(parse(g)["requests"], 6 * 800);
+  const CliRun r = cli("encoder replay " + d + "/cap.txt --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  ASSERT_EQ(j["axes"].size(), 6u);
+  for (const auto& a : j["axes"]) {
+    EXPECT_GT(a["good"].get<int>(), 650);
+    EXPECT_EQ(a["good"].get<int>() + a["timed_out"].get<int>(), 800) << a.dump();
+    EXPECT_GT(a["bad_checksum"].get<int>() + a["bad_frame"].get<int>(), 0);
+  }
+  {
+    std::ofstream bad(d + "/bad.txt");
+    bad << "0.1 1 > 1A\n0.2 1 < 1A ZZ\n";
+  }
+  const CliRun b = cli("encoder replay " + d + "/bad.txt");
+  EXPECT_EQ(b.code, 2);
+  EXPECT_NE(b.err.find("bad.txt:2: 'ZZ' is not a hex byte"), std::string::npos) << b.err;
+}

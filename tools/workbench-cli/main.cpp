@@ -5,6 +5,7 @@
 
 #include "CliSupport.hpp"
 #include "ControlCommands.hpp"
+#include "EncoderCommands.hpp"
 #include "IdentCommands.hpp"
 #include "VisionCommands.hpp"
 #include "DynamicsCommands.hpp"
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   wb::cli::addEngineCommands(app, out, action);
   wb::cli::addControlCommands(app, out, action);
   wb::cli::addIdentCommands(app, out, action);
+  wb::cli::addEncoderCommands(app, out, action);
   wb::cli::addVisionCommands(app, out, action);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;

@@ -1,0 +1,12 @@
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+
+#include "CliSupport.hpp"
+
+namespace wb::cli {
+
+/// Adds encoder generate and encoder replay.
+void addEncoderCommands(CLI::App& app, const Output& out, std::function<void()>& action);
+
+}  // namespace wb::cli
