@@ -218,7 +218,9 @@ bool MainWindow::applyIdentifiedAxis(int axis, const QString& modelJson) {
       connectEngine(QStringLiteral("sim"));
       return false;
     }
-    statusBar()->showMessage(tr("Simulated axis %1 answers as the identified model%2").arg(axis).arg(wasSim ? tr(" (reconnected)") : QString()),
+    statusBar()->showMessage(tr("Simulated axis %1 answers as the identified model%2")
+                                 .arg(axis)
+                                 .arg(wasSim ? tr(" (reconnected)") : tr(" from the next connection of the simulated link")),
                              8000);
     return true;
   } catch (const std::exception& e) {

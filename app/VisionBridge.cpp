@@ -208,7 +208,8 @@ void VisionBridge::poll() {
     v.running = st.running;
     v.error = QString::fromStdString(st.error);
     vision::CameraResult r;
-    if (w.latest(r)) {
+    const bool have = w.latest(r);
+    if (have) {
       v.image = toQImage(r.frame.image);
       v.armMask = toQImage(r.armMask);
       v.edges = toQImage(r.edges);
@@ -226,7 +227,7 @@ void VisionBridge::poll() {
     }
     for (const auto& o : snap.objects) {
       Eigen::Vector2d px;
-      if (w.camera().project(o.centre, px)) v.fused << QPointF(px.x(), px.y());
+      if ((have ? r.camera : w.camera()).project(o.centre, px)) v.fused << QPointF(px.x(), px.y());
     }
     views << v;
   }

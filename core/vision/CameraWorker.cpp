@@ -27,7 +27,7 @@ bool scaleCamera(const Camera& c, int width, int height, Camera& out) {
 
 CameraWorker::CameraWorker(std::unique_ptr<CameraSource> source, Camera camera, const model::RobotModel& robot,
                            std::shared_ptr<const SharedScene> scene, PipelineOptions pipeline)
-    : source_(std::move(source)), camera_(std::move(camera)), scene_(std::move(scene)), silhouette_(robot),
+    : source_(std::move(source)), configured_(camera), camera_(std::move(camera)), scene_(std::move(scene)), silhouette_(robot),
       pipeline_(pipeline) {}
 
 CameraWorker::~CameraWorker() { stop(); }
@@ -112,6 +112,7 @@ void CameraWorker::run() {
       const SceneOptions o;  // the cell's table
       pipeline_.setWorkspace(workspaceRegion(camera_, o.tableCentre, o.tableHalfX, o.tableHalfY, 0.5));
     }
+    r.camera = camera_;
     r.frame.image = bgr.clone();
     r.frame.seq = ++seq;
     r.frame.stamp = seconds(t0);

@@ -15,6 +15,7 @@ namespace wb::vision {
 
 struct CameraResult {
   Frame frame;
+  Camera camera;               ///< the calibration this frame was processed with (scaled for a binned mode)
   std::vector<Blob> blobs;
   cv::Mat armMask;             ///< 255 where the arm is (masked out)
   cv::Mat edges;               ///< Scharr edge magnitude (8 bit), when overlays ask for it
@@ -46,7 +47,8 @@ class CameraWorker {
   void stop();
   bool running() const { return running_.load(); }
 
-  const Camera& camera() const { return camera_; }
+  /// The calibration as configured (a result's own `camera` holds the one it was seen with).
+  const Camera& camera() const { return configured_; }
   std::string describe() const { return source_->describe(); }
   Mailbox<CameraResult>& forFusion() { return fusionBox_; }
   /// The newest result for a viewer (does not take it from the fusion).
@@ -66,7 +68,8 @@ class CameraWorker {
   bool prepare(const cv::Mat& bgr, std::string& error);
 
   std::unique_ptr<CameraSource> source_;
-  Camera camera_;
+  const Camera configured_;
+  Camera camera_;  // the worker thread's own: scaled when the source delivers a binned mode
   std::shared_ptr<const SharedScene> scene_;
   SyntheticScene silhouette_;  // only its arm mask is used: where the model puts the links
   ScenePipeline pipeline_;

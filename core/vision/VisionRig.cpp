@@ -87,7 +87,7 @@ void VisionRig::fuseLoop() {
     const auto f0 = Clock::now();
     std::vector<CameraBlobs> views;
     for (std::size_t i = 0; i < workers_.size(); ++i)
-      if (fresh[i]) views.push_back({&workers_[i]->camera(), results[i].blobs, static_cast<int>(i)});
+      if (fresh[i]) views.push_back({&results[i].camera, results[i].blobs, static_cast<int>(i)});
     const double now = std::chrono::duration<double>(f0 - t0).count();
     const auto& objects = fusion.update(views, now);
     feed_->publish(toObstacleSet(objects, now, opt_.margin));

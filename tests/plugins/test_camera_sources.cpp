@@ -237,8 +237,9 @@ TEST(CameraWorker, RefusesFramesOfAnotherShapeAndScalesBinnedOnes) {
   vision::CameraWorker binned(std::make_unique<plugins::SyntheticSource>(s), rig[0], m, scene);
   ASSERT_TRUE(binned.start(e)) << e;
   ASSERT_TRUE(binned.forFusion().waitTake(r, std::chrono::milliseconds(2000)));
-  EXPECT_EQ(binned.camera().width, 160);
-  EXPECT_NEAR(binned.camera().K(0, 0), rig[0].K(0, 0) / 2, 1e-9);
+  EXPECT_EQ(r.camera.width, 160) << "the frame was processed with the binned calibration";
+  EXPECT_NEAR(r.camera.K(0, 0), rig[0].K(0, 0) / 2, 1e-9);
+  EXPECT_EQ(binned.camera().width, 320) << "the configured one stays";
   EXPECT_TRUE(binned.stats().error.empty()) << binned.stats().error;
 }
 
