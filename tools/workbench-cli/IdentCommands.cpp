@@ -49,11 +49,6 @@ void parseScan(const std::string& text, int& naLo, int& naHi, int& nbLo, int& nb
   if (naLo < 0 || nbLo < 0) throw UsageError("--order-scan: give both na=LO..HI and nb=LO..HI");
 }
 
-json polyJson(const ident::PolyModel& m) {
-  json j = ident::toJson(m);
-  return j;
-}
-
 void runIdentify(const Output& out, const IdentifyArgs& a) {
   ident::Detrend how;
   if (a.detrend == "none") how = ident::Detrend::None;
@@ -165,7 +160,7 @@ void runIdentify(const Output& out, const IdentifyArgs& a) {
     m.u0 = u0;
     m.y0 = y0;
     const ident::Validation v = ident::validate(m, check.u, check.y);
-    result = {{"model", polyJson(m)},
+    result = {{"model", ident::toJson(m)},
               {"fit_percent", m.fitPercent},
               {"validation_fit_percent", v.fitPercent},
               {"one_step_fit_percent", v.oneStepFitPercent},
@@ -189,7 +184,7 @@ void runIdentify(const Output& out, const IdentifyArgs& a) {
     if (m.F.size() > 1) poly("F", m.F);
     if (!a.save.empty()) {
       std::ofstream f(a.save);
-      if (!(f << polyJson(m).dump(2) << "\n")) throw UsageError("--save: " + a.save + ": cannot be written");
+      if (!(f << ident::toJson(m).dump(2) << "\n")) throw UsageError("--save: " + a.save + ": cannot be written");
     }
   }
   result["command"] = "identify";
