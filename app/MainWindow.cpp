@@ -38,6 +38,9 @@
 #include "PoseText.hpp"
 #include "SplineErrorPanel.hpp"
 #include "TrajectoryPanel.hpp"
+#include "ServoMonitorPanel.hpp"
+#include "IoPanel.hpp"
+#include "util/SearchPath.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 #include "model/ModelError.hpp"
 #include "model/RobotLoader.hpp"
@@ -80,12 +83,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto* cameraDock = dock(cameraPanel_, tr("Cameras"), "dock_cameras", Qt::BottomDockWidgetArea, false);
   identPanel_ = new widgets::IdentificationPanel;
   auto* identDock = dock(identPanel_, tr("Identification"), "dock_identification", Qt::BottomDockWidgetArea, false);
+  servoPanel_ = new widgets::ServoMonitorPanel;
+  auto* servoDock = dock(servoPanel_, tr("Servo monitor"), "dock_servo", Qt::BottomDockWidgetArea, false);
+  ioPanel_ = new widgets::IoPanel;
+  auto* ioDock = dock(ioPanel_, tr("I/O"), "dock_io", Qt::BottomDockWidgetArea, false);
   tabifyDockWidget(jointDock, trajDock);
   tabifyDockWidget(trajDock, jogDock);
   tabifyDockWidget(errDock, jitterDock);
   tabifyDockWidget(jitterDock, explorerDock);
   tabifyDockWidget(explorerDock, cameraDock);
   tabifyDockWidget(cameraDock, identDock);
+  tabifyDockWidget(identDock, servoDock);
+  tabifyDockWidget(servoDock, ioDock);
   jointDock->raise();
   errDock->raise();
 
@@ -93,6 +102,27 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   engine_ = new coreqt::EngineController(this);
   connect(engine_, &coreqt::EngineController::samplesArrived, jitterPanel_, &widgets::JitterPanel::addSamples);
   connect(engine_, &coreqt::EngineController::statusChanged, jogPanel_, &widgets::JogPanel::setStatus);
+  connect(engine_, &coreqt::EngineController::samplesArrived, servoPanel_, &widgets::ServoMonitorPanel::addSamples);
+  connect(engine_, &coreqt::EngineController::samplesArrived, ioPanel_, &widgets::IoPanel::addSamples);
+  connect(engine_, &coreqt::EngineController::connectionChanged, ioPanel_, &widgets::IoPanel::setConnected);
+  connect(engine_, &coreqt::EngineController::connectionChanged, this, [this](bool on) {
+    if (!on) return;
+    // A new link starts from the panels' choices.
+    servoPanel_->clear();
+    engine_->post(engine::EngineCommand::setMonitor(servoPanel_->monitorTypes()));
+    engine_->post(engine::EngineCommand::ioWindow(static_cast<std::uint16_t>(ioPanel_->window())));
+  });
+  connect(servoPanel_, &widgets::ServoMonitorPanel::monitorTypesChanged, this,
+          [this](const link::MonitorTypes& t) { engine_->post(engine::EngineCommand::setMonitor(t)); });
+  connect(ioPanel_, &widgets::IoPanel::windowChanged, this,
+          [this](int top) { engine_->post(engine::EngineCommand::ioWindow(static_cast<std::uint16_t>(top))); });
+  connect(ioPanel_, &widgets::IoPanel::writeRequested, this, [this](const link::IoWrite& w) {
+    if (!engine_->post(engine::EngineCommand::writeOutputs(w))) statusBar()->showMessage(tr("I/O write not sent: not connected"), 5000);
+  });
+  for (const auto& dir : util::resourceSearchPath("WB_IO_PATH", "io")) {
+    QString err;
+    if (ioPanel_->loadNames(QString::fromStdString(dir + "/melfa-sim.json"), err)) break;
+  }
   connect(jogPanel_, &widgets::JogPanel::connectRequested, this,
           [this](const QString& spec, double period) { connectEngine(spec, period); });
   connect(jogPanel_, &widgets::JogPanel::disconnectRequested, this, &MainWindow::disconnectEngine);

@@ -19,6 +19,8 @@ class ArmView;
 class CameraPanel;
 class IdentificationPanel;
 class JitterPanel;
+class ServoMonitorPanel;
+class IoPanel;
 class ControllerExplorerPanel;
 class JogPanel;
 class JointPanel;
@@ -53,6 +55,8 @@ class MainWindow : public QMainWindow {
   widgets::ControllerExplorerPanel* explorerPanel() const { return explorerPanel_; }
   widgets::CameraPanel* cameraPanel() const { return cameraPanel_; }
   widgets::IdentificationPanel* identificationPanel() const { return identPanel_; }
+  widgets::ServoMonitorPanel* servoMonitorPanel() const { return servoPanel_; }
+  widgets::IoPanel* ioPanel() const { return ioPanel_; }
   /// The simulated robot's axis (from 1) answers as this identified model (JSON); the
   /// simulated link reconnects. False and the reason in the status bar when it does not fit.
   bool applyIdentifiedAxis(int axis, const QString& modelJson);
@@ -102,6 +106,8 @@ class MainWindow : public QMainWindow {
   widgets::ControllerExplorerPanel* explorerPanel_ = nullptr;
   widgets::CameraPanel* cameraPanel_ = nullptr;
   widgets::IdentificationPanel* identPanel_ = nullptr;
+  widgets::ServoMonitorPanel* servoPanel_ = nullptr;
+  widgets::IoPanel* ioPanel_ = nullptr;
   VisionBridge* vision_ = nullptr;
   qint64 previewUntilMs_ = 0;
   bool reconnectSim_ = false;

@@ -60,6 +60,9 @@ add_library(wb_core STATIC
   link/ControllerEmulator.cpp
   link/SimulatedLink.cpp
   link/MelfaPacket.cpp
+  link/Monitor.cpp
+  util/SearchPath.cpp
+  link/IoBank.cpp
   link/UdpSocket.cpp
   link/MelfaLink.cpp
   link/LinkFactory.cpp

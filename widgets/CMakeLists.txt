@@ -17,6 +17,10 @@ add_library(wb_widgets STATIC
   IdentificationPanel.cpp IdentificationPanel.hpp
   ControllerExplorerPanel.cpp ControllerExplorerPanel.hpp
   CameraPanel.cpp CameraPanel.hpp CameraViewData.hpp
+  ScopeCapture.cpp ScopeCapture.hpp
+  ServoMonitorPanel.cpp ServoMonitorPanel.hpp
+  IoNames.cpp IoNames.hpp
+  IoPanel.cpp IoPanel.hpp
 )
 set_target_properties(wb_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(wb_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

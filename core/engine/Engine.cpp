@@ -187,6 +187,11 @@ void Engine::drainCommands(const ControlInput& in) noexcept {
           hold_.start(in);
         }
         break;
+      case T::SetMonitor: link_->setMonitorTypes(c.monitor); break;
+      case T::SetIoWindow: link_->setIoWindow(static_cast<std::uint16_t>(c.axis)); break;
+      case T::WriteOutputs:
+        if (!link_->writeOutputs(c.io)) ++ioRefused_;
+        break;
       case T::None: break;
     }
     release(std::move(c.controller));
@@ -278,6 +283,8 @@ void Engine::cycle(std::int64_t scheduled, std::int64_t woke) noexcept {
     s.qCmd[k] = cmd_[i];
   }
   s.stop = stop_;
+  s.monitor = fb_.monitor;
+  s.io = fb_.io;
   s.wakeLatencyNs = woke - scheduled;
   s.computeNs = done - woke;
   s.periodNs = woke - prevWoke_;
@@ -315,6 +322,7 @@ void Engine::publish(const CycleSample& s) noexcept {
   st.tasksFinished = tasksFinished_;
   st.commandsIgnored = ignored_;
   st.implausible = implausible_;
+  st.ioWritesRefused = ioRefused_;
   std::strncpy(st.controller, stop_ == StopReason::None ? active_->name() : "stopped", sizeof st.controller - 1);
   status_.publish(st);
 }

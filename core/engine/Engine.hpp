@@ -31,7 +31,7 @@ struct EngineConfig {
   double softMargin = 0.01;      ///< fraction of each joint range kept free at both ends
   double followingError = 0.5;   ///< rad (or m): measured vs commanded before a stop
   double receiveShare = 0.75;    ///< share of the period the receive may wait (the rest is for compute)
-  std::size_t sampleCapacity = 1 << 16;  ///< ~3.8 min at 286 Hz: the reader has ample time
+  std::size_t sampleCapacity = 1 << 15;  ///< ~1.9 min at 286 Hz: the reader (draining every few ms) has ample time
 };
 
 struct EngineSummary {
@@ -118,7 +118,7 @@ class Engine {
   Eigen::VectorXd q_, qIn_, qPrev_, qd_, qRef_, desired_, cmd_;
   bool prevOk_ = false;
   int missed_ = 0;
-  std::uint64_t cycles_ = 0, overruns_ = 0, dropped_ = 0, tasksFinished_ = 0, ignored_ = 0, implausible_ = 0;
+  std::uint64_t cycles_ = 0, overruns_ = 0, dropped_ = 0, tasksFinished_ = 0, ignored_ = 0, implausible_ = 0, ioRefused_ = 0;
   bool overrunPending_ = false, taskDone_ = false;
   StopReason stop_ = StopReason::None;
   bool lost_ = false, opened_ = false;

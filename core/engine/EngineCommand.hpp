@@ -6,6 +6,7 @@
 
 #include "engine/Controller.hpp"
 #include "engine/Status.hpp"
+#include "link/Monitor.hpp"
 
 namespace wb::engine {
 
@@ -19,6 +20,9 @@ struct EngineCommand {
     Hold,           ///< drop the current task and hold position
     EStop,          ///< stop commanding motion now
     ResetStop,      ///< the operator acknowledges a stop: hold position, ready again
+    SetMonitor,     ///< ask for `monitor` in the link's three monitor slots
+    SetIoWindow,    ///< read the 16 I/O bits from `axis` on
+    WriteOutputs,   ///< change output bits once (`io`): only on an explicit, confirmed user action
   };
   Type type = Type::None;
   std::shared_ptr<Controller> controller;
@@ -26,12 +30,17 @@ struct EngineCommand {
   double value = 0;
   std::array<double, 6> twist{};
   bool toolFrame = false;
+  link::MonitorTypes monitor{};
+  link::IoWrite io{};
 
   static EngineCommand run(std::shared_ptr<Controller> c) { EngineCommand e; e.type = Type::RunController; e.controller = std::move(c); return e; }
   static EngineCommand jogJoint(int axis, double velocity) { EngineCommand e; e.type = Type::JogJoint; e.axis = axis; e.value = velocity; return e; }
   static EngineCommand jogCartesian(const std::array<double, 6>& twist, bool toolFrame) {
     EngineCommand e; e.type = Type::JogCartesian; e.twist = twist; e.toolFrame = toolFrame; return e;
   }
+  static EngineCommand setMonitor(const link::MonitorTypes& m) { EngineCommand e; e.type = Type::SetMonitor; e.monitor = m; return e; }
+  static EngineCommand ioWindow(std::uint16_t top) { EngineCommand e; e.type = Type::SetIoWindow; e.axis = top; return e; }
+  static EngineCommand writeOutputs(const link::IoWrite& w) { EngineCommand e; e.type = Type::WriteOutputs; e.io = w; return e; }
   static EngineCommand simple(Type t) { EngineCommand e; e.type = t; return e; }
 };
 
@@ -49,6 +58,7 @@ struct EngineStatus {
   std::uint64_t tasksFinished = 0;   ///< controllers (e.g. trajectories) that ran to their end
   std::uint64_t commandsIgnored = 0; ///< motion commands refused while stopped
   std::uint64_t implausible = 0;     ///< feedback packets dropped as physically impossible
+  std::uint64_t ioWritesRefused = 0; ///< output writes the link would not take (one still unconfirmed)
   char controller[24] = {};          ///< name of the active controller
 };
 

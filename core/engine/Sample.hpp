@@ -5,6 +5,7 @@
 
 #include "engine/ArmState.hpp"
 #include "engine/Status.hpp"
+#include "link/Monitor.hpp"
 
 namespace wb::engine {
 
@@ -21,6 +22,8 @@ struct CycleSample {
   std::int64_t wakeLatencyNs = 0;  ///< actual - scheduled wake
   std::int64_t computeNs = 0;      ///< wake to the command sent
   std::int64_t periodNs = 0;       ///< since the previous wake
+  link::MonitorValues monitor{};   ///< the servo monitor slots of this cycle's feedback
+  link::IoState io{};              ///< the I/O the controller last reported
 };
 
 }  // namespace wb::engine

@@ -5,6 +5,9 @@
 
 #include "dynamics/MassMatrix.hpp"
 #include "dynamics/NewtonEuler.hpp"
+#include "kinematics/ForwardKinematics.hpp"
+#include "link/Monitor.hpp"
+#include "math/Rotation.hpp"
 
 namespace wb::link {
 
@@ -45,6 +48,21 @@ ControllerEmulator::ControllerEmulator(const model::RobotModel& m, double period
   tau_ = Eigen::VectorXd::Zero(n);
   g_ = Eigen::VectorXd::Zero(n);
   M_ = Eigen::MatrixXd::Zero(n, n);
+  tauCmd_ = tauFb_ = Eigen::VectorXd::Zero(n);
+  tauRated_.resize(n);
+  countsPerRad_.resize(n);
+  qTmp_ = Eigen::VectorXd::Zero(n);
+  {
+    const Eigen::VectorXd ready = m.readyPose();
+    dynamics::massMatrix(m, ready, ws_, M_);
+    dynamics::gravityTorque(m, ready, ws_, g_);
+    for (int i = 0; i < n; ++i) {
+      const auto& j = m.joints[static_cast<std::size_t>(i)];
+      const double acc = j.limits.acceleration > 0 ? j.limits.acceleration : 10.0;
+      tauRated_[i] = std::max(0.1, M_(i, i) * acc + std::abs(g_[i]));
+      countsPerRad_[i] = j.countsPerJointTurn() / (j.revolute() ? 2 * M_PI : 1.0);
+    }
+  }
   reset(m.readyPose());
 }
 
@@ -52,6 +70,8 @@ void ControllerEmulator::reset(const Eigen::VectorXd& q) noexcept {
   plant_.reset(q, Eigen::VectorXd::Zero(m_.dof()));
   target_ = q;
   qPrev_ = q;
+  qFilt_ = q;
+  if (tauCmd_.size() == q.size()) tauCmd_.setZero(), tauFb_.setZero();
   for (int i = 0; i < m_.dof(); ++i)
     if (identified_[static_cast<std::size_t>(i)]) filters_[static_cast<std::size_t>(i)].reset(q[i]);
 }
@@ -99,6 +119,7 @@ std::uint16_t ControllerEmulator::setTarget(const Joints& target) noexcept {
 
 void ControllerEmulator::advance() noexcept {
   const double h = dt_ / substeps_;
+  tauCmd_.setZero();
   for (int s = 0; s < substeps_; ++s) {
     const auto q = plant_.q();
     const auto qd = plant_.qd();
@@ -109,7 +130,12 @@ void ControllerEmulator::advance() noexcept {
       tau_[i] = M_(i, i) * a + g_[i];
     }
     plant_.step(tau_, h);
+    tauCmd_ += tau_ / substeps_;  // the period's mean: what a drive reporting once per cycle shows
   }
+  // The drive's current loop: a 1 ms lag behind the commanded torque.
+  tauFb_ += (tauCmd_ - tauFb_) * (1 - std::exp(-dt_ / 1e-3));
+  if (filterTime_ > 0) qFilt_ += (target_ - qFilt_) * (1 - std::exp(-dt_ / filterTime_));
+  else qFilt_ = target_;
   if (identifiedCount_ == 0) return;
   // Identified axes answer as their model (the rate by difference); the others feel them
   // through the rigid body from the next period on.
@@ -119,6 +145,63 @@ void ControllerEmulator::advance() noexcept {
     plant_.setJoint(i, y, (y - qPrev_[i]) / dt_);
     qPrev_[i] = y;
   }
+}
+
+}  // namespace wb::link
+
+namespace wb::link {
+
+void ControllerEmulator::monitorValues(std::uint16_t type, std::array<double, 8>& out) noexcept {
+  out.fill(0);
+  const int n = m_.dof();
+  using namespace melfa;
+  auto joints = [&](std::uint16_t t) -> const Eigen::VectorXd& {
+    if (t == kJoint || t == kPose || t == kPulse) return target_;
+    if (t == kFJoint || t == kFPose || t == kFPulse) return qFilt_;
+    qTmp_ = plant_.q();
+    return qTmp_;
+  };
+  switch (type) {
+    case kCmdCurrent:
+    case kFbCurrent: {
+      const Eigen::VectorXd& tau = type == kCmdCurrent ? tauCmd_ : tauFb_;
+      for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = std::round(100.0 * tau[i] / tauRated_[i]);
+      return;
+    }
+    case kJoint: case kFJoint: case kFbJoint: {
+      const Eigen::VectorXd& q = joints(type);
+      for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = q[i];
+      return;
+    }
+    case kPulse: case kFPulse: case kFbPulse: {
+      const Eigen::VectorXd& q = joints(type);
+      for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = std::round(q[i] * countsPerRad_[i]);
+      return;
+    }
+    case kPose: case kFPose: case kFbPose: {
+      const Eigen::VectorXd& q = joints(type);
+      kinematics::forwardKinematics(m_, q, ws_.kin, false);
+      const math::Transform& T = ws_.kin.tool;
+      const Eigen::Vector3d rpy = math::rotationToRpy(T.R);
+      for (int k = 0; k < 3; ++k) out[static_cast<std::size_t>(k)] = T.p[k] * 1e3;
+      for (int k = 0; k < 3; ++k) out[static_cast<std::size_t>(3 + k)] = rpy[k];
+      return;
+    }
+    default: return;
+  }
+}
+
+void ControllerEmulator::answerMonitor(const MelfaPacket& req, MelfaPacket& rep) noexcept {
+  for (std::size_t k = 0; k < rep.monitor.size(); ++k) {
+    const std::uint16_t t = req.monitor[k].type;
+    rep.monitor[k] = {};
+    if (t == melfa::kNone || t > melfa::kFbCurrent) continue;
+    std::array<double, 8> v;
+    monitorValues(t, v);
+    rep.monitor[k].type = t;
+    writeSlot(t, v, rep.monitor[k].dat);
+  }
+  io_.answer(req, rep, time());
 }
 
 }  // namespace wb::link

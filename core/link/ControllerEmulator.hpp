@@ -14,6 +14,8 @@
 
 #include "dynamics/DynamicsWorkspace.hpp"
 #include "link/AxisResponse.hpp"
+#include "link/IoBank.hpp"
+#include "link/MelfaPacket.hpp"
 #include "link/RobotLink.hpp"
 #include "model/RobotModel.hpp"
 #include "sim/Plant.hpp"
@@ -44,6 +46,22 @@ class ControllerEmulator {
   bool setAxisResponse(const AxisResponse& r, std::string& error);
   int identifiedAxes() const { return static_cast<int>(identifiedCount_); }
 
+  /// The Mxt command filter (the robot program's `Mxt 1,1,<ms>`; the maker recommends 10 ms):
+  /// a first-order lag of the target, reported as the filtered command (FJOINT, FPULSE, FPOSE).
+  void setCommandFilter(double seconds) noexcept { filterTime_ = seconds > 0 ? seconds : 0; }
+  /// One monitor value set, in the units of link/Monitor.hpp: JOINT the target, FJOINT the
+  /// filtered target, FB_JOINT the measured joints; POSE types the tool pose of those;
+  /// PULSE types those joints in encoder pulses; CMDCUR / FBKCUR the commanded and the
+  /// delivered (1 ms current-loop lag) torque in % of the axis's rating.
+  void monitorValues(std::uint16_t type, std::array<double, 8>& out) noexcept;
+  /// Fill a reply's three monitor slots and its I/O fields as a request asks.
+  void answerMonitor(const MelfaPacket& req, MelfaPacket& rep) noexcept;
+  /// The torque that is 100 % on the current monitor: the axis's inertia in the ready pose
+  /// times its maximum acceleration, plus its gravity load there (the simulated drive's
+  /// rating; the maker's is not published).
+  const Eigen::VectorXd& ratedTorque() const { return tauRated_; }
+  const IoBank& io() const { return io_; }
+
   const model::RobotModel& model() const { return m_; }
   int dof() const { return m_.dof(); }
   double period() const { return dt_; }
@@ -66,6 +84,10 @@ class ControllerEmulator {
   std::array<bool, engine::ArmState::kMaxJoints> identified_{};
   std::size_t identifiedCount_ = 0;
   Eigen::VectorXd qPrev_;
+  // Monitor state
+  double filterTime_ = 10e-3;
+  Eigen::VectorXd qFilt_, tauCmd_, tauFb_, tauRated_, countsPerRad_, qTmp_;
+  IoBank io_;
 };
 
 }  // namespace wb::link

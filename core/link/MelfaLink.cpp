@@ -18,6 +18,11 @@ bool MelfaLink::sendPacket(const MelfaPacket& p) noexcept {
   return true;
 }
 
+void MelfaLink::addMonitor(MelfaPacket& p) noexcept {
+  for (std::size_t k = 0; k < p.monitor.size(); ++k) p.monitor[k].type = cfg_.monitor[k];
+  io_.fill(p);
+}
+
 bool MelfaLink::open(LinkFeedback& initial, std::string& error) {
   if (cfg_.dof < 1 || cfg_.dof > 8) {
     error = "melfa link: " + std::to_string(cfg_.dof) + " joints (the packet carries 1..8)";
@@ -37,6 +42,7 @@ bool MelfaLink::open(LinkFeedback& initial, std::string& error) {
     p.command = melfa::kNull;
     p.sendType = melfa::kNone;
     p.recvType = melfa::kJoint;
+    addMonitor(p);
     p.cCount = ++sendCount_;
     if (!sendPacket(p)) {
       error = "melfa link: cannot send to " + cfg_.controller.toString();
@@ -88,6 +94,12 @@ LinkResult MelfaLink::awaitReply(LinkFeedback& fb, std::int64_t timeoutNs) noexc
     fb.counter = p.cCount;
     fb.missed = p.tCount;
     fb.status = p.reserve;
+    for (std::size_t k = 0; k < p.monitor.size(); ++k) {
+      fb.monitor[k].type = p.monitor[k].type;
+      readSlot(p.monitor[k].type, p.monitor[k].dat, fb.monitor[k].v);
+    }
+    io_.take(p);
+    fb.io = io_.state();
     if (p.reserve != 0) ++counters_.rejected;
     ++counters_.received;
     return LinkResult::Ok;
@@ -121,6 +133,7 @@ LinkResult MelfaLink::send(const LinkCommand& cmd) noexcept {
   p.sendType = melfa::kJoint;
   p.recvType = melfa::kJoint;
   for (int i = 0; i < cfg_.dof; ++i) p.dat.setJoint(i, static_cast<float>(cmd.q[static_cast<std::size_t>(i)]));
+  addMonitor(p);
   p.cCount = ++sendCount_;
   if (!sendPacket(p)) return LinkResult::Error;
   outstanding_ = true;

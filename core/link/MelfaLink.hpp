@@ -20,6 +20,7 @@ struct MelfaLinkConfig {
   double replyTimeoutPeriods = 2;   ///< wait for a reply at most this many periods
   int lostAfter = 100;              ///< consecutive missing replies that declare the link lost
   double openTimeout = 1.0;         ///< s to wait for the first (NULL) reply
+  MonitorTypes monitor = kDefaultMonitorTypes;  ///< RecvType1..3 asked for in every packet
 };
 
 class MelfaLink final : public RobotLink {
@@ -33,6 +34,9 @@ class MelfaLink final : public RobotLink {
   int dof() const noexcept override { return cfg_.dof; }
   double period() const noexcept override { return cfg_.period; }
   std::string describe() const override { return "melfa://" + cfg_.controller.toString(); }
+  void setMonitorTypes(const MonitorTypes& types) noexcept override { cfg_.monitor = types; }
+  void setIoWindow(std::uint16_t top) noexcept override { io_.setWindow(top); }
+  bool writeOutputs(const IoWrite& w) noexcept override { return io_.requestWrite(w); }
   const MelfaLinkConfig& config() const { return cfg_; }
   /// The local address replies must reach (valid after open).
   UdpAddress localAddress() const { return sock_.localAddress(); }
@@ -43,6 +47,8 @@ class MelfaLink final : public RobotLink {
   /// One reply from the controller, or Timeout. Drops foreign, malformed and stale packets.
   LinkResult awaitReply(LinkFeedback& fb, std::int64_t timeoutNs) noexcept;
   bool sendPacket(const MelfaPacket& p) noexcept;
+  /// The monitor slots and I/O fields every request carries.
+  void addMonitor(MelfaPacket& p) noexcept;
 
   MelfaLinkConfig cfg_;
   UdpSocket sock_;
@@ -52,6 +58,7 @@ class MelfaLink final : public RobotLink {
   bool outstanding_ = false;  // a packet was sent and its reply has not come yet
   LinkFeedback last_;         // the last accepted feedback
   DecodeStatus lastDecodeError_ = DecodeStatus::Ok;
+  IoSchedule io_;
   std::array<std::uint8_t, 512> buf_{};
 };
 

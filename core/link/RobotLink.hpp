@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/ArmState.hpp"
+#include "link/Monitor.hpp"
 
 namespace wb::link {
 
@@ -17,6 +18,8 @@ struct LinkFeedback {
   std::uint32_t counter = 0;   ///< the controller's exchange counter
   std::uint16_t missed = 0;    ///< the controller's count of missed exchanges (TCount)
   std::uint16_t status = 0;    ///< the controller's status code for the last target (0 = accepted)
+  MonitorValues monitor{};     ///< the reply's extra monitor slots (type kNone when not asked for)
+  IoState io{};                ///< the I/O the controller reported
 };
 
 struct LinkCommand {
@@ -48,6 +51,13 @@ class RobotLink {
   virtual int dof() const noexcept = 0;
   virtual double period() const noexcept = 0;  ///< s
   virtual std::string describe() const = 0;   ///< e.g. "sim" or "melfa://127.0.0.1:10000"
+  // The servo and I/O monitor (called on the engine thread, between cycles; never block).
+  /// The data types asked for in the three monitor slots from the next exchange on.
+  virtual void setMonitorTypes(const MonitorTypes& types) noexcept { (void)types; }
+  /// The 16 I/O bits read every cycle start at `top`.
+  virtual void setIoWindow(std::uint16_t top) noexcept { (void)top; }
+  /// Change output bits once; false when the link has no I/O or a write is still unconfirmed.
+  virtual bool writeOutputs(const IoWrite& w) noexcept { (void)w; return false; }
   const LinkCounters& counters() const noexcept { return counters_; }
 
  protected:

@@ -20,6 +20,7 @@ bool SimulatedLink::open(LinkFeedback& initial, std::string& error) {
   emu_.reset(initial_);
   counters_ = {};
   counter_ = 0;
+  exchangeMonitor();
   fill(initial);
   return true;
 }
@@ -31,6 +32,20 @@ void SimulatedLink::fill(LinkFeedback& fb) const noexcept {
   fb.counter = counter_;
   fb.missed = 0;
   fb.status = lastStatus_;
+  fb.monitor = values_;
+  fb.io = io_.state();
+}
+
+void SimulatedLink::exchangeMonitor() noexcept {
+  MelfaPacket req, rep;
+  for (std::size_t k = 0; k < req.monitor.size(); ++k) req.monitor[k].type = monitor_[k];
+  io_.fill(req);
+  emu_.answerMonitor(req, rep);
+  for (std::size_t k = 0; k < rep.monitor.size(); ++k) {
+    values_[k].type = rep.monitor[k].type;
+    readSlot(rep.monitor[k].type, rep.monitor[k].dat, values_[k].v);
+  }
+  io_.take(rep);
 }
 
 LinkResult SimulatedLink::receive(LinkFeedback& fb, std::int64_t) noexcept {
@@ -43,6 +58,7 @@ LinkResult SimulatedLink::send(const LinkCommand& cmd) noexcept {
   lastStatus_ = emu_.setTarget(cmd.q);
   if (lastStatus_ != kTargetAccepted) ++counters_.rejected;
   emu_.advance();
+  exchangeMonitor();
   ++counter_;
   ++counters_.sent;
   return LinkResult::Ok;

@@ -23,15 +23,23 @@ class SimulatedLink final : public RobotLink {
     return emu_.identifiedAxes() ? "sim (" + std::to_string(emu_.identifiedAxes()) + " identified axes)" : "sim";
   }
   const ControllerEmulator& emulator() const { return emu_; }
+  void setMonitorTypes(const MonitorTypes& types) noexcept override { monitor_ = types; }
+  void setIoWindow(std::uint16_t top) noexcept override { io_.setWindow(top); }
+  bool writeOutputs(const IoWrite& w) noexcept override { return io_.requestWrite(w); }
   /// An axis answering as an identified model (before open).
   bool setAxisResponse(const AxisResponse& r, std::string& error) { return emu_.setAxisResponse(r, error); }
 
  private:
   void fill(LinkFeedback& fb) const noexcept;
+  /// The monitor and I/O go through the same packet fields melfa-sim answers.
+  void exchangeMonitor() noexcept;
   ControllerEmulator emu_;
   Eigen::VectorXd initial_;
   std::uint16_t lastStatus_ = kTargetAccepted;
   std::uint32_t counter_ = 0;
+  MonitorTypes monitor_ = kDefaultMonitorTypes;
+  IoSchedule io_;
+  MonitorValues values_{};
 };
 
 }  // namespace wb::link

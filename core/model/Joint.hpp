@@ -38,6 +38,15 @@ struct Servo {
   static constexpr double kDefaultNaturalFrequency = 60.0, kDefaultDamping = 1.0;
 };
 
+/// The axis's motor encoder: counts per motor turn. The joint angle is
+/// 2 pi * counts / (countsPerTurn * Rm), Rm the motor's gear ratio (1 without motor data).
+struct Encoder {
+  double countsPerTurn = kDefaultCountsPerTurn;
+  /// Without an `encoder` entry one wrap of the 26-bit count (thesis appendix B) is taken as
+  /// one motor turn: an assumption, stated wherever an angle is shown.
+  static constexpr double kDefaultCountsPerTurn = 67108864.0;  // 2^26
+};
+
 /// One joint: T_parent_child(q) = pre * Motion(axis, q + offset) * post.
 /// Every convention in a robot file maps onto this form (see resources/robots/README.md):
 /// standard DH puts the joint first (pre = identity), modified DH and the axis-offset form
@@ -52,6 +61,11 @@ struct Joint {
   JointLimits limits;
   std::optional<Motor> motor;
   std::optional<Servo> servo;
+  std::optional<Encoder> encoder;
+  /// Encoder counts per joint revolution (or per metre for a prismatic joint's motor turn).
+  double countsPerJointTurn() const {
+    return (encoder ? encoder->countsPerTurn : Encoder::kDefaultCountsPerTurn) * (motor ? motor->gearRatio : 1.0);
+  }
   /// The servo, or the defaults when the file gives none.
   Servo servoOrDefault() const { return servo ? *servo : Servo{Servo::kDefaultNaturalFrequency, Servo::kDefaultDamping}; }
 

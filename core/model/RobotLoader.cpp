@@ -205,7 +205,7 @@ Joint readJoint(const Reader& r, Convention conv, const Units& u, int index) {
   switch (conv) {
     case Convention::StandardDH:
     case Convention::ModifiedDH: {
-      r.allowOnly({"name", "type", "d", "a", "alpha", "theta", "limits", "link", "motor", "servo"});
+      r.allowOnly({"name", "type", "d", "a", "alpha", "theta", "limits", "link", "motor", "servo", "encoder"});
       const double d = r.numberOr("d", 0) * u.length, a = r.numberOr("a", 0) * u.length;
       const double alpha = r.numberOr("alpha", 0) * u.angle, theta = r.numberOr("theta", 0) * u.angle;
       const math::Transform Rz = math::Transform::rotation(math::rotZ(theta));
@@ -225,7 +225,7 @@ Joint readJoint(const Reader& r, Convention conv, const Units& u, int index) {
       break;
     }
     case Convention::AxisOffset: {
-      r.allowOnly({"name", "type", "xyz", "rpy", "axis", "offset", "limits", "link", "motor", "servo"});
+      r.allowOnly({"name", "type", "xyz", "rpy", "axis", "offset", "limits", "link", "motor", "servo", "encoder"});
       if (r.has("xyz")) j.pre.p = r.at("xyz").vec3() * u.length;
       if (r.has("rpy")) j.pre.R = math::rpyToRotation(r.at("rpy").vec3() * u.angle);
       j.axis = readAxis(r.at("axis"));
@@ -247,6 +247,14 @@ Joint readJoint(const Reader& r, Convention conv, const Units& u, int index) {
   if (j.limits.acceleration < 0) lim.at("acceleration").fail("must be >= 0");
   if (r.has("motor")) j.motor = readMotor(r.at("motor"));
   if (r.has("servo")) j.servo = readServo(r.at("servo"));
+  if (r.has("encoder")) {
+    const Reader e = r.at("encoder");
+    e.allowOnly({"counts_per_turn"});
+    Encoder enc;
+    enc.countsPerTurn = e.at("counts_per_turn").number();
+    if (!(enc.countsPerTurn >= 1)) e.at("counts_per_turn").fail("must be >= 1 count per motor turn");
+    j.encoder = enc;
+  }
   return j;
 }
 

@@ -230,3 +230,59 @@ TEST(MelfaLoopback, SimulatorRejectsBadTargetsAndMalformedPackets) {
   EXPECT_EQ(counters.value("rejected", 0), 3);
   EXPECT_EQ(counters.value("malformed", 0), 1);
 }
+
+// The servo and I/O monitor end to end: the engine's MELFA link asks melfa-sim for three
+// monitor types every cycle during a move, and writes outputs once with read-back.
+TEST(MelfaLoopback, MonitorSlotsAndOutputsEndToEnd) {
+  test::MelfaSimProcess sim({"--filter-ms", "10"});
+  ASSERT_GT(sim.port(), 0);
+  link::MelfaLinkConfig c;
+  c.controller = {0x7F000001u, static_cast<std::uint16_t>(sim.port())};
+  c.monitor = {link::melfa::kFbJoint, link::melfa::kFJoint, link::melfa::kCmdCurrent};
+  engine::EngineConfig cfg;
+  cfg.realtime = false;
+  engine::Engine e(rv2f(), std::make_unique<link::MelfaLink>(c), cfg);
+  std::string err;
+  ASSERT_TRUE(e.open(err)) << err;
+  engine::ArmState a;
+  e.armState().read(a);
+  const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(a.q.data(), 6);
+  Eigen::VectorXd q1 = q0;
+  q1[0] += 0.5;
+  e.post(engine::EngineCommand::run(std::make_shared<engine::FollowTrajectory>(
+      std::shared_ptr<const trajectory::JointTrajectory>(trajectory::jointMove(*rv2f(), q0, q1, 0.5)), 0.01)));
+  e.post(engine::EngineCommand::writeOutputs({0, 0x0003, 0x0002, 5}));
+  e.runCycles(100);
+  e.post(engine::EngineCommand::ioWindow(16));
+  e.post(engine::EngineCommand::setMonitor({link::melfa::kFbPulse, link::melfa::kFbCurrent, link::melfa::kFbPose}));
+  e.runCycles(100);
+  engine::CycleSample s, last;
+  int withJoint = 0, filteredLags = 0, currents = 0, pulses = 0;
+  while (e.samples().tryPop(s)) {
+    if (!(s.flags & engine::kFeedbackOk)) continue;
+    const auto& m = s.monitor;
+    if (m[0].type == link::melfa::kFbJoint) {
+      ++withJoint;
+      for (int i = 0; i < 6; ++i) EXPECT_NEAR(m[0].v[static_cast<std::size_t>(i)], s.q[static_cast<std::size_t>(i)], 1e-6);
+      // While J1 moves, the filtered command trails the command the engine sent.
+      if (m[1].type == link::melfa::kFJoint && std::abs(m[1].v[0] - s.qCmd[0]) > 1e-4) ++filteredLags;
+      if (m[2].type == link::melfa::kCmdCurrent && m[2].v[1] != 0) ++currents;
+    } else if (m[0].type == link::melfa::kFbPulse) {
+      ++pulses;
+      EXPECT_NEAR(m[0].v[0], s.q[0] * 67108864.0 / (2 * M_PI), 8) << "pulses of float joints";
+      EXPECT_EQ(m[2].type, link::melfa::kFbPose);
+    }
+    last = s;
+  }
+  EXPECT_GT(withJoint, 90);
+  EXPECT_GT(filteredLags, 50);
+  EXPECT_GT(currents, 90) << "J2 carries the arm's weight";
+  EXPECT_GT(pulses, 80);
+  EXPECT_EQ(last.io.writeId, 5u);
+  EXPECT_EQ(last.io.write, link::IoWriteState::Confirmed);
+  EXPECT_EQ(last.io.window, 16);
+  EXPECT_TRUE(last.io.inputsValid);
+  EXPECT_EQ(last.io.inputs & 0x0003, 0x0002) << "output 1 looped back on input 17";
+  e.stop();
+  EXPECT_EQ(e.summary().stop, engine::StopReason::None);
+}

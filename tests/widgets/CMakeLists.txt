@@ -18,12 +18,16 @@ wb_widget_test(test_jog_panel xcb)
 wb_widget_test(test_controller_explorer offscreen)
 wb_widget_test(test_camera_panel xcb)
 wb_widget_test(test_identification_panel xcb)
+wb_widget_test(test_servo_io_panels xcb)
 # Widget tests that open the window load the camera plugin modules.
-foreach(t test_main_window test_jog_panel test_camera_panel test_identification_panel)
+foreach(t test_main_window test_jog_panel test_camera_panel test_identification_panel test_servo_io_panels)
   add_dependencies(${t} camera_synthetic camera_file camera_v4l2)
 endforeach()
 target_compile_definitions(test_jog_panel PRIVATE WB_MELFA_SIM="$<TARGET_FILE:melfa-sim>")
 add_dependencies(test_jog_panel melfa-sim)
+target_compile_definitions(test_servo_io_panels PRIVATE WB_MELFA_SIM="$<TARGET_FILE:melfa-sim>")
+add_dependencies(test_servo_io_panels melfa-sim)
+target_compile_definitions(test_servo_io_panels PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
 
 # The app's own command line, as README uses it for the screenshot.
 add_test(NAME workbench_screenshot

@@ -45,7 +45,19 @@ Like the real controller it refuses a MOVE whose target is outside the joint lim
 further than speed limit x period from the previous target, or is not finite, and a packet
 that does not decode; the previous target is kept and the reply's `reserve` field (offset 6,
 0 on a real controller) says why: 1 outside limits, 2 step too large, 3 not finite,
-4 malformed packet. The first peer to send is the session's PC; packets from any other
+4 malformed packet.
+
+The servo monitor: each reply fills the three extra slots (RecvType1..3) with the types asked
+for: JOINT / POSE / PULSE the target, FJOINT / FPOSE / FPULSE the target after the Mxt
+filter (--filter-ms), FB_JOINT / FB_POSE / FB_PULSE the measured arm, CMDCUR / FBKCUR the
+commanded and delivered torque in % of the axis's simulated rating. Pulses use the robot
+file's encoder counts per turn and gear ratio (one 26-bit wrap per motor turn when absent).
+The I/O fields answer from 256 input and 256 output bits: SendIOType OUTPUT writes IoData
+under BitMask at BitTop; the reply's SendIOType and IoData carry the 16 bits at BitTop of
+what RecvIOType asked for. Inputs 0 servo on, 1 operation enabled, 2 part present (toggles
+every 2 s), 3 door closed; inputs 16..31 are outputs 0..15 looped back.
+
+The first peer to send is the session's PC; packets from any other
 address are ignored until that peer sends END. Each request moves the arm on by one period.
 
 Faults (applied to replies, seeded by --seed): --loss, --burst-loss, --delay-ms,
@@ -61,12 +73,15 @@ int main(int argc, char** argv) {
   std::string robotName = "rv2f";
   double periodMs = 3.5;
   bool json = false;
+  double filterMs = 10;
   melfasim::FaultConfig f;
   app.add_option("--bind", bind, "address to listen on")->capture_default_str();
   app.add_option("--port", port, "UDP port (0: any free port, printed at start)")->capture_default_str()->check(CLI::Range(0, 65535));
   app.add_option("--robot", robotName, "robot name or file (its joint limits and dynamics)")->capture_default_str();
   app.add_option("--period-ms", periodMs, "control period: 3.5 (CR800-R/D) or 7.11 (CR750, CR800-Q)")
       ->capture_default_str()->check(CLI::Range(0.1, 1000.0));
+  app.add_option("--filter-ms", filterMs, "the Mxt command filter reported as FJOINT/FPULSE/FPOSE (0: none)")
+      ->capture_default_str()->check(CLI::Range(0.0, 1000.0));
   app.add_option("--loss", f.loss, "probability a reply is dropped")->check(CLI::Range(0.0, 1.0));
   app.add_option("--burst-loss", f.burstLoss, "drop N consecutive replies once, from exchange --burst-at")->check(CLI::NonNegativeNumber);
   app.add_option("--burst-at", f.burstAt, "exchange where the burst starts")->capture_default_str()->check(CLI::PositiveNumber);
@@ -104,6 +119,7 @@ int main(int argc, char** argv) {
   }
   const double period = periodMs * 1e-3;
   link::ControllerEmulator ctrl(*robot, period);
+  ctrl.setCommandFilter(filterMs * 1e-3);
   melfasim::FaultInjector faults(f);
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
@@ -175,6 +191,7 @@ int main(int argc, char** argv) {
     rep.reserve = status;
     const auto q = ctrl.q();
     for (int i = 0; i < robot->dof(); ++i) rep.dat.setJoint(i, static_cast<float>(q[i]));
+    if (st == link::DecodeStatus::Ok) ctrl.answerMonitor(req, rep);
     rep.tCount = tCount;
     rep.cCount = st == link::DecodeStatus::Ok ? req.cCount : lastCCount;
     const bool endSession = st == link::DecodeStatus::Ok && req.command == link::melfa::kEnd;

@@ -1,0 +1,18 @@
+#pragma once
+// Names of I/O bits for the I/O panel, from a JSON file:
+//   {"inputs": {"0": "servo on", ...}, "outputs": {"0": "gripper close", ...}}
+// Bit numbers are 0..65535; other keys ("source", comments) are ignored.
+#include <QHash>
+#include <QString>
+
+namespace wb::widgets {
+
+struct IoNames {
+  QHash<int, QString> inputs, outputs;
+  QString source;  ///< the file they came from
+};
+
+/// False with `error` naming the file and what is wrong (the names are left unchanged).
+bool loadIoNames(const QString& file, IoNames& names, QString& error);
+
+}  // namespace wb::widgets
