@@ -402,22 +402,27 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
   jogPanel_->setRobot(*robot_);
   trajectoryPanel_->setRobot(*robot_);
   explorerPanel_->setRobot(QString::fromStdString(robot_->name));  // when it is a built-in one
-  const bool fromFile = nameOrPath.contains(QLatin1Char('/')) || nameOrPath.endsWith(QLatin1String(".json"));
+  servoPanel_->setAxisCount(robot_->dof());
+  const bool fromFile = nameOrPath.contains(QLatin1Char('/')) || nameOrPath.endsWith(QLatin1String(".json")) ||
+                        nameOrPath.endsWith(QLatin1String(".urdf"));
   identPanel_->setRobot(fromFile ? QFileInfo(nameOrPath).absoluteFilePath() : nameOrPath, robot_->dof());
   engine_->setSimAxes({});  // identified axes belong to the robot they were identified on
   setWindowTitle(tr("Tracking Workbench - %1").arg(QString::fromStdString(robot_->displayName)));
-  const bool isFile = nameOrPath.contains(QLatin1Char('/')) || nameOrPath.endsWith(QLatin1String(".json"));
+  const bool isFile = nameOrPath.contains(QLatin1Char('/')) || nameOrPath.endsWith(QLatin1String(".json")) ||
+                      nameOrPath.endsWith(QLatin1String(".urdf"));
   QSettings().setValue(QStringLiteral("robot/last"), isFile ? QFileInfo(nameOrPath).absoluteFilePath() : nameOrPath);
   refreshRobotSelector();
   publishJoints(jointPanel_->jointValues());
   armSource_->poll();  // show the new robot at once, not at the next tick
   if (reconnectSim_) connectEngine(QStringLiteral("sim"));
   reconnectSim_ = false;
-  statusBar()->showMessage(tr("Loaded %1 (%2 joints) from %3")
+  QString notes;
+  for (const auto& n : robot_->importNotes) notes += QStringLiteral("; ") + QString::fromStdString(n);
+  statusBar()->showMessage(tr("Loaded %1 (%2 joints) from %3%4")
                                .arg(QString::fromStdString(robot_->displayName))
                                .arg(robot_->dof())
-                               .arg(QString::fromStdString(robot_->filePath)),
-                           5000);
+                               .arg(QString::fromStdString(robot_->filePath), notes),
+                           notes.isEmpty() ? 5000 : 15000);
   return true;
 }
 
@@ -439,7 +444,7 @@ void MainWindow::refreshRobotSelector() {
 
 void MainWindow::openRobotFile() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Open robot file"), QString(),
-                                                    tr("Robot descriptions (*.json);;All files (*)"));
+                                                    tr("Robot descriptions (*.json *.urdf);;All files (*)"));
   if (!path.isEmpty()) loadRobot(path);
 }
 

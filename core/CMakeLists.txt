@@ -3,6 +3,7 @@ add_library(wb_core STATIC
   math/Rotation.cpp
   model/RobotModel.cpp
   model/RobotLoader.cpp
+  model/Urdf.cpp
   kinematics/ForwardKinematics.cpp
   kinematics/Jacobian.cpp
   kinematics/Singularity.cpp
@@ -72,7 +73,11 @@ add_library(wb_core STATIC
 )
 target_include_directories(wb_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(wb_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+# URDF import (urdfdom; its errors arrive through console_bridge).
+find_package(urdfdom REQUIRED)
+target_link_libraries(wb_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json urdfdom::urdfdom_model
+  ${console_bridge_LIBRARIES})
+target_include_directories(wb_core PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(wb_core PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
 set_target_properties(wb_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 wb_warnings(wb_core)

@@ -19,6 +19,7 @@ packages=(
   qtbase5-dev libqt5svg5-dev libqt5opengl5-dev libqwt-qt5-dev libvtk9-qt-dev
   libopencv-dev
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
+  liburdfdom-dev
   xvfb xauth
 )
 missing=()

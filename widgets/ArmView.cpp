@@ -22,6 +22,9 @@
 #include <vtkTransform.h>
 #include <vtkTubeFilter.h>
 
+#include <vtkCubeSource.h>
+#include <vtkOBJReader.h>
+#include <vtkSTLReader.h>
 #include <vtkSphereSource.h>
 
 #include "MethodStyle.hpp"
@@ -271,9 +274,77 @@ void ArmView::rebuildScene() {
   };
   baseAxes_ = makeAxes(0.25 * scale_);
   toolAxes_ = makeAxes(0.15 * scale_);
+  addVisualActors();
   addObstacleActors();
   addFrustumActors();
 }
+
+void ArmView::addVisualActors() {
+  visualActors_.clear();
+  for (std::size_t link = 0; link < model_->visuals.size(); ++link) {
+    for (const auto& v : model_->visuals[link]) {
+      vtkSmartPointer<vtkAlgorithm> src;
+      math::Transform local;  // the source's own frame onto the URDF shape's
+      Eigen::Vector3d scale = Eigen::Vector3d::Ones();
+      switch (v.shape) {
+        case model::LinkVisual::Shape::Mesh: {
+          const QString path = QString::fromStdString(v.mesh);
+          if (path.endsWith(QLatin1String(".obj"), Qt::CaseInsensitive)) {
+            auto r = vtkSmartPointer<vtkOBJReader>::New();
+            r->SetFileName(v.mesh.c_str());
+            src = r;
+          } else {
+            auto r = vtkSmartPointer<vtkSTLReader>::New();
+            r->SetFileName(v.mesh.c_str());
+            src = r;
+          }
+          scale = v.scale;
+          break;
+        }
+        case model::LinkVisual::Shape::Box: {
+          auto c = vtkSmartPointer<vtkCubeSource>::New();
+          c->SetXLength(v.size.x());
+          c->SetYLength(v.size.y());
+          c->SetZLength(v.size.z());
+          src = c;
+          break;
+        }
+        case model::LinkVisual::Shape::Cylinder: {  // URDF's along z, VTK's along y
+          auto c = vtkSmartPointer<vtkCylinderSource>::New();
+          c->SetRadius(v.size.x());
+          c->SetHeight(v.size.y());
+          c->SetResolution(32);
+          src = c;
+          local = cylinderAlong(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero());
+          break;
+        }
+        case model::LinkVisual::Shape::Sphere: {
+          auto c = vtkSmartPointer<vtkSphereSource>::New();
+          c->SetRadius(v.size.x());
+          c->SetThetaResolution(24);
+          c->SetPhiResolution(16);
+          src = c;
+          break;
+        }
+      }
+      auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+      mapper->SetInputConnection(src->GetOutputPort());
+      auto actor = vtkSmartPointer<vtkActor>::New();
+      actor->SetMapper(mapper);
+      actor->GetProperty()->SetColor(v.rgba[0], v.rgba[1], v.rgba[2]);
+      actor->GetProperty()->SetOpacity(v.rgba[3]);
+      actor->GetProperty()->SetSpecular(0.3);
+      renderer_->AddActor(actor);
+      visualActors_.push_back({actor, static_cast<int>(link), v.origin * local, scale});
+    }
+  }
+  // A robot that brings its own look is drawn with it, not as a stick figure.
+  const bool sticks = visualActors_.empty();
+  chainActor_->SetVisibility(sticks);
+  for (auto& a : jointActors_) a->SetVisibility(sticks);
+}
+
+bool ArmView::stickFigureShown() const { return chainActor_ && chainActor_->GetVisibility(); }
 
 void ArmView::updatePose() {
   if (!model_) return;
@@ -291,6 +362,12 @@ void ArmView::updatePose() {
   chain_->Modified();
   baseAxes_->SetUserMatrix(toVtk(ws_->frames[0]));
   toolAxes_->SetUserMatrix(toVtk(ws_->tool));
+  for (auto& va : visualActors_) {
+    auto M = toVtk(ws_->frames[static_cast<std::size_t>(va.link)] * va.origin);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) M->SetElement(r, c, M->GetElement(r, c) * va.scale[c]);
+    va.actor->SetUserMatrix(M);
+  }
 }
 
 void ArmView::setTrajectoryOverlay(std::shared_ptr<const trajectory::StudyResult> study) {

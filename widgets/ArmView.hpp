@@ -46,6 +46,9 @@ class ArmView : public QWidget {
   /// (m, base frame), drawn as thin grey pyramids.
   void setCameraFrusta(const QVector<QVector<QVector3D>>& frusta);
   int frustumCount() const { return static_cast<int>(frusta_.size()); }
+  /// Link visuals drawn (meshes and shapes from the robot file); 0 = the stick figure.
+  int visualCount() const { return static_cast<int>(visualActors_.size()); }
+  bool stickFigureShown() const;
   /// The rendered 3D image (renders first).
   QImage grabView();
   QVTKOpenGLNativeWidget* vtkWidget() const { return vtk_; }
@@ -76,6 +79,14 @@ class ArmView : public QWidget {
   void addObstacleActors();
   void redrawObstacles();
   void addFrustumActors();
+  void addVisualActors();
+  struct VisualActor {
+    vtkSmartPointer<vtkActor> actor;
+    int link;
+    math::Transform origin;
+    Eigen::Vector3d scale;
+  };
+  std::vector<VisualActor> visualActors_;
   vtkSmartPointer<vtkAxesActor> baseAxes_, toolAxes_;
   double scale_ = 1.0;     // characteristic robot size [m]
   double pedestal_ = 0.0;  // height of the drawn column under frame 0 [m]

@@ -12,6 +12,7 @@
 
 #include "math/Rotation.hpp"
 #include "model/ModelError.hpp"
+#include "model/Urdf.hpp"
 #include "util/SearchPath.hpp"
 
 namespace wb::model {
@@ -319,6 +320,7 @@ RobotModel loadRobotFromString(const std::string& text, const std::string& origi
 }
 
 RobotModel loadRobotFile(const std::string& path) {
+  if (fs::path(path).extension() == ".urdf") return importUrdfFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ModelError(path, "", "cannot open file");
   std::ostringstream ss;
@@ -339,8 +341,8 @@ std::vector<std::string> listRobots() {
 }
 
 RobotModel loadRobot(const std::string& nameOrPath) {
-  const bool looksLikePath = nameOrPath.find('/') != std::string::npos ||
-                             (nameOrPath.size() > 5 && nameOrPath.substr(nameOrPath.size() - 5) == ".json");
+  const std::string ext = fs::path(nameOrPath).extension().string();
+  const bool looksLikePath = nameOrPath.find('/') != std::string::npos || ext == ".json" || ext == ".urdf";
   if (looksLikePath) return loadRobotFile(nameOrPath);
   for (const auto& d : robotSearchPath()) {
     const fs::path p = fs::path(d) / (nameOrPath + ".json");
@@ -349,7 +351,7 @@ RobotModel loadRobot(const std::string& nameOrPath) {
   }
   std::string known;
   for (const auto& n : listRobots()) known += (known.empty() ? "" : ", ") + n;
-  throw ModelError(nameOrPath, "", "unknown robot (shipped: " + known + "; or give a path to a .json file)");
+  throw ModelError(nameOrPath, "", "unknown robot (shipped: " + known + "; or give a path to a .json or .urdf file)");
 }
 
 }  // namespace wb::model

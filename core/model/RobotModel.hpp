@@ -5,6 +5,7 @@
 #include "model/CompiledChain.hpp"
 #include "model/Joint.hpp"
 #include "model/LinkInertia.hpp"
+#include "model/LinkVisual.hpp"
 
 namespace wb::model {
 
@@ -30,6 +31,10 @@ struct RobotModel {
   /// empty: homeConfiguration()).
   Eigen::VectorXd ready;
   std::vector<LinkInertia> links;  ///< dof + 1 entries, [0] = base
+  /// Empty, or dof + 1 lists (link i's visuals in link frame i; [0] = base).
+  std::vector<std::vector<LinkVisual>> visuals;
+  /// What an import could not carry over or changed (lumped links, assumed ranges...).
+  std::vector<std::string> importNotes;
   CompiledChain chain;             ///< derived by compile(); what the hot loops read
 
   /// Rebuild `chain` (and each joint's preZ/postZ); call after editing base, joints, links or tool.

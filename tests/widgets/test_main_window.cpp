@@ -38,6 +38,52 @@ int orangePixels(const QImage& img) {
   return n;
 }
 
+// Pixels close to a pure green (the URDF test arm's colour).
+int greenPixels(const QImage& img) {
+  int n = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x) {
+      const QColor c = img.pixelColor(x, y);
+      if (c.green() > 90 && c.green() > 2 * c.red() && c.green() > 2 * c.blue()) ++n;
+    }
+  return n;
+}
+
+/// A two-joint URDF arm with an STL base, a green box and a green cylinder.
+QString writeUrdfArm(const QTemporaryDir& dir) {
+  QFile stl(dir.filePath(QStringLiteral("base.stl")));
+  stl.open(QIODevice::WriteOnly);
+  // A square pyramid, 0.3 m wide and 0.15 m high.
+  stl.write("solid p\n"
+            "facet normal 0 0 -1\nouter loop\nvertex -0.15 -0.15 0\nvertex 0.15 0.15 0\nvertex 0.15 -0.15 0\nendloop\nendfacet\n"
+            "facet normal 0 0 -1\nouter loop\nvertex -0.15 -0.15 0\nvertex -0.15 0.15 0\nvertex 0.15 0.15 0\nendloop\nendfacet\n"
+            "facet normal 0 -1 1\nouter loop\nvertex -0.15 -0.15 0\nvertex 0.15 -0.15 0\nvertex 0 0 0.15\nendloop\nendfacet\n"
+            "facet normal 1 0 1\nouter loop\nvertex 0.15 -0.15 0\nvertex 0.15 0.15 0\nvertex 0 0 0.15\nendloop\nendfacet\n"
+            "facet normal 0 1 1\nouter loop\nvertex 0.15 0.15 0\nvertex -0.15 0.15 0\nvertex 0 0 0.15\nendloop\nendfacet\n"
+            "facet normal -1 0 1\nouter loop\nvertex -0.15 0.15 0\nvertex -0.15 -0.15 0\nvertex 0 0 0.15\nendloop\nendfacet\n"
+            "endsolid p\n");
+  stl.close();
+  QFile f(dir.filePath(QStringLiteral("arm.urdf")));
+  f.open(QIODevice::WriteOnly);
+  f.write(R"(<robot name="greenarm">
+  <material name="green"><color rgba="0.1 0.8 0.1 1"/></material>
+  <link name="base"><visual><geometry><mesh filename="base.stl"/></geometry><material name="green"/></visual></link>
+  <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><origin xyz="0 0 0.15"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="1" velocity="1"/></joint>
+  <link name="l1"><inertial><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <visual><origin xyz="0 0 0.2"/><geometry><cylinder radius="0.04" length="0.4"/></geometry><material name="green"/></visual></link>
+  <joint name="j2" type="revolute"><parent link="l1"/><child link="l2"/><origin xyz="0 0 0.4"/><axis xyz="0 1 0"/>
+    <limit lower="-2" upper="2" effort="1" velocity="1"/></joint>
+  <link name="l2"><inertial><origin xyz="0.15 0 0"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <visual><origin xyz="0.15 0 0"/><geometry><box size="0.3 0.06 0.06"/></geometry><material name="green"/></visual></link>
+  <joint name="tool" type="fixed"><parent link="l2"/><child link="tcp"/><origin xyz="0.3 0 0"/></joint>
+  <link name="tcp"/>
+</robot>
+)");
+  f.close();
+  return dir.filePath(QStringLiteral("arm.urdf"));
+}
+
 }  // namespace
 
 class TestMainWindow : public QObject {
@@ -76,6 +122,35 @@ class TestMainWindow : public QObject {
     for (int y = 0; y < a.height(); y += 2)
       for (int x = 0; x < a.width(); x += 2) changed += a.pixel(x, y) != b.pixel(x, y);
     QVERIFY2(changed > 500, "the picture changes when a joint moves");
+  }
+
+  void aUrdfArmIsDrawnWithItsMeshesAndShapes() {
+    QTemporaryDir dir;
+    MainWindow w;
+    QVERIFY(w.loadRobot(writeUrdfArm(dir)));
+    QCOMPARE(w.robot()->dof(), 2);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.resize(1200, 800);  // after show: before it, tabbed docks count side by side
+    QTest::qWait(50);
+    QCOMPARE(w.armView()->visualCount(), 3);
+    QVERIFY(!w.armView()->stickFigureShown());
+    const QImage a = w.armView()->grabView();
+    QVERIFY2(greenPixels(a) > 1000, qPrintable(QString::number(greenPixels(a))));
+    QVERIFY2(orangePixels(a) < 50, "no stick figure under the meshes");
+    w.jointPanel()->slider(1)->setValue(900);  // j2 to 90 degrees: the box points down
+    QTest::qWait(100);
+    const QImage b = w.armView()->grabView();
+    int changed = 0;
+    for (int y = 0; y < a.height(); y += 2)
+      for (int x = 0; x < a.width(); x += 2) changed += a.pixel(x, y) != b.pixel(x, y);
+    QVERIFY2(changed > 300, "the meshes follow the joints");
+    const QByteArray shots = qgetenv("WB_SCREENSHOT_DIR");
+    if (!shots.isEmpty()) w.grab().save(QString::fromLocal8Bit(shots) + QStringLiteral("/urdf-arm.png"));
+    // Back to a robot without visuals: the stick figure again.
+    QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+    QCOMPARE(w.armView()->visualCount(), 0);
+    QVERIFY(w.armView()->stickFigureShown());
   }
 
   void aBadRobotFileShowsAnErrorAndKeepsTheRobot() {

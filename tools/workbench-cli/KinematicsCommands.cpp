@@ -11,6 +11,9 @@
 #include "math/Rotation.hpp"
 #include "model/ModelError.hpp"
 #include "model/RobotLoader.hpp"
+#include "model/Urdf.hpp"
+
+#include <fstream>
 
 namespace wb::cli {
 namespace {
@@ -19,6 +22,7 @@ using nlohmann::json;
 
 struct Args {
   std::string robot = "rv2f";
+  std::string importFile, exportName, urdfOut;
   std::string q, pose, seed;
   bool flange = false;
 };
@@ -30,21 +34,74 @@ std::string fmtVec(const Eigen::VectorXd& v, int prec = 6) {
   return os.str();
 }
 
-void runRobots(const Output& out) {
+json jointsJson(const model::RobotModel& m) {
+  json joints = json::array();
+  for (const auto& j : m.joints)
+    joints.push_back({{"name", j.name},
+                      {"type", j.revolute() ? "revolute" : "prismatic"},
+                      {"limits", {{"position", {j.limits.min, j.limits.max}},
+                                  {"velocity", j.limits.velocity},
+                                  {"acceleration", j.limits.acceleration}}}});
+  return joints;
+}
+
+/// `robots --import FILE.urdf`: what the import made of the file.
+void runImport(const Output& out, const Args& a) {
+  model::RobotModel m;
+  try {
+    m = model::importUrdfFile(a.importFile);
+  } catch (const model::ModelError& e) {
+    throw UsageError(std::string("--import: ") + e.what());
+  }
+  json links = json::array();
+  for (std::size_t i = 0; i < m.links.size(); ++i)
+    links.push_back({{"index", i}, {"mass_kg", m.links[i].mass}, {"com_m", {m.links[i].com.x(), m.links[i].com.y(), m.links[i].com.z()}},
+                     {"visuals", m.visuals.empty() ? 0 : m.visuals[i].size()}});
+  const auto& T = m.tool;
+  const json j = {{"name", m.name}, {"dof", m.dof()}, {"file", m.filePath}, {"source", m.source}, {"joints", jointsJson(m)},
+                  {"links", links}, {"tool", m.hasTool ? json{{"xyz_m", {T.p.x(), T.p.y(), T.p.z()}}} : json(nullptr)},
+                  {"notes", m.importNotes}};
+  std::ostringstream t;
+  t << a.importFile << ": " << m.name << ", " << m.dof() << " moving joints" << (m.hasTool ? ", with a tool frame" : "") << "\n";
+  for (const auto& jt : m.joints)
+    t << "  " << std::left << std::setw(12) << jt.name << (jt.revolute() ? "revolute " : "prismatic") << " [" << jt.limits.min << ", "
+      << jt.limits.max << "]\n";
+  for (const auto& n : m.importNotes) t << "  note: " << n << "\n";
+  emit(out, j, t.str());
+}
+
+/// `robots --export NAME --urdf FILE`.
+void runExport(const Output& out, const Args& a) {
+  model::RobotModel m;
+  try {
+    m = model::loadRobot(a.exportName);
+  } catch (const model::ModelError& e) {
+    throw UsageError(std::string("--export: ") + e.what());
+  }
+  std::vector<std::string> notes;
+  const std::string xml = model::exportUrdf(m, &notes);
+  std::ofstream f(a.urdfOut, std::ios::binary);
+  if (!f || !(f << xml) || !f.flush()) throw UsageError("--urdf " + a.urdfOut + ": cannot be written");
+  std::ostringstream t;
+  t << "wrote " << a.urdfOut << " (" << m.name << ", " << m.dof() << " joints, " << xml.size() << " bytes)\n";
+  for (const auto& n : notes) t << "  note: " << n << "\n";
+  emit(out, json{{"robot", m.name}, {"urdf", a.urdfOut}, {"bytes", xml.size()}, {"notes", notes}}, t.str());
+}
+
+void runRobots(const Output& out, const Args& a) {
+  if (!a.importFile.empty()) return runImport(out, a);
+  if (!a.exportName.empty()) {
+    if (a.urdfOut.empty()) throw UsageError("robots --export NAME needs --urdf FILE");
+    return runExport(out, a);
+  }
+  if (!a.urdfOut.empty()) throw UsageError("robots --urdf FILE goes with --export NAME");
   json list = json::array();
   std::ostringstream text;
   for (const auto& name : model::listRobots()) {
     try {
       const model::RobotModel m = model::loadRobot(name);
-      json joints = json::array();
-      for (const auto& j : m.joints)
-        joints.push_back({{"name", j.name},
-                          {"type", j.revolute() ? "revolute" : "prismatic"},
-                          {"limits", {{"position", {j.limits.min, j.limits.max}},
-                                      {"velocity", j.limits.velocity},
-                                      {"acceleration", j.limits.acceleration}}}});
       list.push_back({{"name", m.name}, {"display_name", m.displayName}, {"dof", m.dof()},
-                      {"convention", model::conventionName(m.convention)}, {"file", m.filePath}, {"joints", joints}});
+                      {"convention", model::conventionName(m.convention)}, {"file", m.filePath}, {"joints", jointsJson(m)}});
       text << std::left << std::setw(10) << m.name << " " << m.dof() << " joints  " << std::setw(12)
            << model::conventionName(m.convention) << " " << m.displayName << "\n";
     } catch (const model::ModelError& e) {
@@ -121,10 +178,14 @@ void runIk(const Output& out, const Args& a) {
 
 void addKinematicsCommands(CLI::App& app, const Output& out, std::function<void()>& action) {
   auto args = std::make_shared<Args>();
-  const std::string robotHelp = "shipped robot name (see 'robots') or path to a robot .json file";
+  const std::string robotHelp = "shipped robot name (see 'robots') or path to a robot .json or .urdf file";
 
-  auto* robots = app.add_subcommand("robots", "List the robots found on the robot search path");
-  robots->callback([&out, &action] { action = [&out] { runRobots(out); }; });
+  auto* robots = app.add_subcommand("robots", "List the robots found on the robot search path; import or export URDF");
+  robots->add_option("--import", args->importFile, "load a URDF file and report the model it makes (joints, links, tool, notes)")
+      ->check(CLI::ExistingFile);
+  robots->add_option("--export", args->exportName, "write this robot (name or file) as URDF, with --urdf FILE");
+  robots->add_option("--urdf", args->urdfOut, "the URDF file --export writes");
+  robots->callback([&out, &action, args] { action = [&out, args] { runRobots(out, *args); }; });
 
   auto* fk = app.add_subcommand("fk", "Forward kinematics: tool (or flange) pose for joint values");
   fk->add_option("--robot", args->robot, robotHelp)->capture_default_str();
