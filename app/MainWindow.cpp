@@ -40,6 +40,7 @@
 #include "TrajectoryPanel.hpp"
 #include "ServoMonitorPanel.hpp"
 #include "IoPanel.hpp"
+#include "EncoderPanel.hpp"
 #include "util/SearchPath.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 #include "model/ModelError.hpp"
@@ -87,6 +88,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   auto* servoDock = dock(servoPanel_, tr("Servo monitor"), "dock_servo", Qt::BottomDockWidgetArea, false);
   ioPanel_ = new widgets::IoPanel;
   auto* ioDock = dock(ioPanel_, tr("I/O"), "dock_io", Qt::BottomDockWidgetArea, false);
+  encoderPanel_ = new widgets::EncoderPanel;
+  auto* encoderDock = dock(encoderPanel_, tr("Encoders"), "dock_encoders", Qt::BottomDockWidgetArea, false);
   tabifyDockWidget(jointDock, trajDock);
   tabifyDockWidget(trajDock, jogDock);
   tabifyDockWidget(errDock, jitterDock);
@@ -95,6 +98,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   tabifyDockWidget(cameraDock, identDock);
   tabifyDockWidget(identDock, servoDock);
   tabifyDockWidget(servoDock, ioDock);
+  tabifyDockWidget(ioDock, encoderDock);
   jointDock->raise();
   errDock->raise();
 
@@ -104,6 +108,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(engine_, &coreqt::EngineController::statusChanged, jogPanel_, &widgets::JogPanel::setStatus);
   connect(engine_, &coreqt::EngineController::samplesArrived, servoPanel_, &widgets::ServoMonitorPanel::addSamples);
   connect(engine_, &coreqt::EngineController::samplesArrived, ioPanel_, &widgets::IoPanel::addSamples);
+  connect(engine_, &coreqt::EngineController::samplesArrived, encoderPanel_, &widgets::EncoderPanel::addSamples);
   connect(engine_, &coreqt::EngineController::connectionChanged, ioPanel_, &widgets::IoPanel::setConnected);
   connect(engine_, &coreqt::EngineController::connectionChanged, this, [this](bool on) {
     if (!on) return;
@@ -403,6 +408,7 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
   trajectoryPanel_->setRobot(*robot_);
   explorerPanel_->setRobot(QString::fromStdString(robot_->name));  // when it is a built-in one
   servoPanel_->setAxisCount(robot_->dof());
+  encoderPanel_->setRobot(*robot_);
   const bool fromFile = nameOrPath.contains(QLatin1Char('/')) || nameOrPath.endsWith(QLatin1String(".json")) ||
                         nameOrPath.endsWith(QLatin1String(".urdf"));
   identPanel_->setRobot(fromFile ? QFileInfo(nameOrPath).absoluteFilePath() : nameOrPath, robot_->dof());

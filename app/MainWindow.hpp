@@ -21,6 +21,7 @@ class IdentificationPanel;
 class JitterPanel;
 class ServoMonitorPanel;
 class IoPanel;
+class EncoderPanel;
 class ControllerExplorerPanel;
 class JogPanel;
 class JointPanel;
@@ -57,6 +58,7 @@ class MainWindow : public QMainWindow {
   widgets::IdentificationPanel* identificationPanel() const { return identPanel_; }
   widgets::ServoMonitorPanel* servoMonitorPanel() const { return servoPanel_; }
   widgets::IoPanel* ioPanel() const { return ioPanel_; }
+  widgets::EncoderPanel* encoderPanel() const { return encoderPanel_; }
   /// The simulated robot's axis (from 1) answers as this identified model (JSON); the
   /// simulated link reconnects. False and the reason in the status bar when it does not fit.
   bool applyIdentifiedAxis(int axis, const QString& modelJson);
@@ -108,6 +110,7 @@ class MainWindow : public QMainWindow {
   widgets::IdentificationPanel* identPanel_ = nullptr;
   widgets::ServoMonitorPanel* servoPanel_ = nullptr;
   widgets::IoPanel* ioPanel_ = nullptr;
+  widgets::EncoderPanel* encoderPanel_ = nullptr;
   VisionBridge* vision_ = nullptr;
   qint64 previewUntilMs_ = 0;
   bool reconnectSim_ = false;

@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
                                QStringLiteral("q"));
   QCommandLineOption resetOpt(QStringLiteral("reset-layout"), QStringLiteral("Forget the saved window layout."));
   QCommandLineOption panelOpt(QStringLiteral("panel"),
-                              QStringLiteral("Bring docked panels to the front: joints, trajectory, jog, spline_errors, jitter, controllers, cameras, identification, servo, io "
+                              QStringLiteral("Bring docked panels to the front: joints, trajectory, jog, spline_errors, jitter, controllers, cameras, identification, servo, io, encoders "
                                              "(comma-separated)."),
                               QStringLiteral("names"));
   QCommandLineOption linkOpt(QStringLiteral("link"),
@@ -89,7 +89,8 @@ int main(int argc, char** argv) {
     const QStringList known{QStringLiteral("joints"), QStringLiteral("trajectory"), QStringLiteral("jog"),
                             QStringLiteral("spline_errors"), QStringLiteral("jitter"),
                             QStringLiteral("controllers"), QStringLiteral("cameras"),
-                            QStringLiteral("identification"), QStringLiteral("servo"), QStringLiteral("io")};
+                            QStringLiteral("identification"), QStringLiteral("servo"), QStringLiteral("io"),
+                            QStringLiteral("encoders")};
     for (const QString& name : cli.value(panelOpt).split(QLatin1Char(','))) {
       if (!known.contains(name)) {
         std::fprintf(stderr, "workbench: --panel: '%s' is not one of %s\n", qPrintable(name), qPrintable(known.join(QStringLiteral(", "))));

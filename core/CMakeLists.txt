@@ -85,7 +85,9 @@ wb_warnings(wb_core)
 target_compile_options(wb_core PRIVATE -fno-math-errno $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
 
 # wb_encoder: the RV-2F encoder bus (frames, stream parser, turn counting).
-add_library(wb_encoder STATIC encoder/EncoderFrame.cpp encoder/StreamParser.cpp encoder/Capture.cpp)
+add_library(wb_encoder STATIC encoder/EncoderFrame.cpp encoder/StreamParser.cpp encoder/Capture.cpp encoder/SerialPort.cpp
+  encoder/EncoderMonitor.cpp)
+target_link_libraries(wb_encoder PUBLIC wb_core Threads::Threads)
 target_include_directories(wb_encoder PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 wb_warnings(wb_encoder)
 

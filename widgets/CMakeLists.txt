@@ -21,9 +21,10 @@ add_library(wb_widgets STATIC
   ServoMonitorPanel.cpp ServoMonitorPanel.hpp
   IoNames.cpp IoNames.hpp
   IoPanel.cpp IoPanel.hpp
+  EncoderPanel.cpp EncoderPanel.hpp
 )
 set_target_properties(wb_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(wb_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(wb_widgets PUBLIC wb_core wb_ident wb_core_qt Qt::Widgets Qt::Svg Qwt::Qwt ${VTK_LIBRARIES})
+target_link_libraries(wb_widgets PUBLIC wb_core wb_ident wb_encoder wb_core_qt Qt::Widgets Qt::Svg Qwt::Qwt ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS wb_widgets MODULES ${VTK_LIBRARIES})
 wb_warnings(wb_widgets)

@@ -5,6 +5,12 @@
 #include <sstream>
 
 #include "encoder/Capture.hpp"
+#include "encoder/EncoderMonitor.hpp"
+#include "model/ModelError.hpp"
+#include "model/RobotLoader.hpp"
+
+#include <chrono>
+#include <thread>
 
 namespace wb::cli {
 namespace {
@@ -72,6 +78,57 @@ void runReplay(const Output& out, const ReplayArgs& a) {
   emit(out, {{"command", "encoder replay"}, {"file", a.file}, {"transfers", ts.size()}, {"axes", list}}, t.str());
 }
 
+struct LiveArgs {
+  std::string devices, robot = "rv2f";
+  double seconds = 1.0, periodUs = 250, timeoutUs = 200;
+  int baud = 2500000;
+};
+
+/// Poll real encoders on serial ports for a while and report what came back.
+void runLive(const Output& out, const LiveArgs& a) {
+  encoder::MonitorSource src;
+  src.kind = encoder::MonitorSource::Kind::Serial;
+  std::stringstream ss(a.devices);
+  for (std::string d; std::getline(ss, d, ',');)
+    if (!d.empty()) src.devices.push_back(d);
+  src.baud = a.baud;
+  src.requestPeriod = a.periodUs * 1e-6;
+  src.replyTimeout = a.timeoutUs * 1e-6;
+  std::vector<encoder::AxisScale> scales;
+  try {
+    scales = encoder::scalesOf(model::loadRobot(a.robot));
+  } catch (const model::ModelError& e) {
+    throw UsageError(std::string("--robot: ") + e.what());
+  }
+  encoder::EncoderMonitor mon;
+  std::string err;
+  if (!mon.start(src, scales, err)) throw UsageError("--devices: " + err);
+  std::this_thread::sleep_for(std::chrono::duration<double>(a.seconds));
+  mon.stop();
+  encoder::Snapshot s;
+  mon.snapshots().read(s);
+  json list = json::array();
+  std::ostringstream t;
+  t << "axis  device            id      frames  bad check  bad frame  timed out   IC         angle [deg]  rate [deg/s]\n";
+  for (int i = 0; i < s.axes; ++i) {
+    const auto& r = s.axis[static_cast<std::size_t>(i)];
+    list.push_back({{"axis", i + 1}, {"device", src.devices[static_cast<std::size_t>(i)]}, {"id", r.haveId ? json(r.id) : json(nullptr)},
+                    {"requests", r.requests}, {"good", r.counters.good}, {"bad_checksum", r.counters.badChecksum},
+                    {"bad_frame", r.counters.badFrame}, {"timed_out", r.counters.timedOut}, {"count", r.valid ? json(r.count) : json(nullptr)},
+                    {"absolute_counts", r.absolute}, {"angle_rad", r.angle}, {"rate_rad_s", r.rate},
+                    {"resolution_assumed", i < static_cast<int>(scales.size()) ? scales[static_cast<std::size_t>(i)].assumed : true}});
+    char line[220];
+    std::snprintf(line, sizeof line, "%4d  %-16s %6s %9llu %10llu %10llu %10llu %10u %12.4f %13.3f\n", i + 1,
+                  src.devices[static_cast<std::size_t>(i)].c_str(), r.haveId ? std::to_string(r.id).c_str() : "-",
+                  static_cast<unsigned long long>(r.counters.good), static_cast<unsigned long long>(r.counters.badChecksum),
+                  static_cast<unsigned long long>(r.counters.badFrame), static_cast<unsigned long long>(r.counters.timedOut), r.count,
+                  r.angle * 180 / M_PI, r.rate * 180 / M_PI);
+    t << line;
+  }
+  if (s.error[0]) t << "stopped: " << s.error << "\n";
+  emit(out, {{"command", "encoder live"}, {"seconds", a.seconds}, {"axes", list}, {"error", s.error[0] ? json(s.error) : json(nullptr)}}, t.str());
+}
+
 }  // namespace
 
 void addEncoderCommands(CLI::App& app, const Output& out, std::function<void()>& action) {
@@ -99,6 +156,17 @@ void addEncoderCommands(CLI::App& app, const Output& out, std::function<void()>&
       ->capture_default_str()
       ->check(CLI::Range(10.0, 100000.0));
   rep->callback([&out, &action, r] { action = [&out, r] { runReplay(out, *r); }; });
+
+  auto l = std::make_shared<LiveArgs>();
+  CLI::App* live = e->add_subcommand("live", "Poll encoders on serial ports (one RS-485 bus per axis, 2.5 Mbit/s 8N1) and report\n"
+                                             "their IDs, frames, errors, counts and joint angles (through the robot file's encoder data)");
+  live->add_option("--devices", l->devices, "serial devices in axis order, e.g. /dev/ttyUSB0,/dev/ttyUSB1")->required();
+  live->add_option("--seconds", l->seconds, "how long to poll [s]")->capture_default_str()->check(CLI::Range(0.01, 3600.0));
+  live->add_option("--baud", l->baud, "bit rate [bit/s]")->capture_default_str()->check(CLI::Range(1200, 12000000));
+  live->add_option("--period-us", l->periodUs, "between requests on each bus [us]")->capture_default_str()->check(CLI::Range(50.0, 1e6));
+  live->add_option("--timeout-us", l->timeoutUs, "reply timeout [us]")->capture_default_str()->check(CLI::Range(10.0, 1e6));
+  live->add_option("--robot", l->robot, "robot whose encoder resolution and gear ratios turn counts into angles")->capture_default_str();
+  live->callback([&out, &action, l] { action = [&out, l] { runLive(out, *l); }; });
 }
 
 }  // namespace wb::cli
