@@ -17,7 +17,7 @@ void ScopeCapture::setSettings(const ScopeSettings& s) {
 void ScopeCapture::clear() {
   history_.clear();
   frame_.clear();
-  pending_ = stopped_ = frameTriggered_ = false;
+  pending_ = stopped_ = frameTriggered_ = rollDirty_ = false;
   triggers_ = 0;
   ++serial_;
 }
@@ -43,7 +43,7 @@ void ScopeCapture::add(double t, const link::MonitorValues& m) {
   while (history_.size() > 2 && history_.front().t < t - keep) history_.pop_front();
 
   if (s_.mode == ScopeMode::Roll) {
-    if (!frozen_) rollFrame();
+    if (!frozen_) rollDirty_ = true, frameTriggered_ = false, ++serial_;
     return;
   }
   if (stopped_) return;
@@ -61,16 +61,25 @@ void ScopeCapture::add(double t, const link::MonitorValues& m) {
     }
   }
   if (pending_ && t >= pendingAt_ + (1 - s_.preTrigger) * s_.window) completeTrigger();
-  if (s_.mode == ScopeMode::Auto && !pending_ && !frozen_ && t - lastTriggerOrFrame_ > s_.window) rollFrame();
+  if (s_.mode == ScopeMode::Auto && !pending_ && !frozen_ && t - lastTriggerOrFrame_ > s_.window) {
+    rollDirty_ = true;
+    frameTriggered_ = false;
+    ++serial_;
+  }
 }
 
-void ScopeCapture::rollFrame() {
-  const double t1 = history_.back().t, t0 = t1 - s_.window;
+const std::vector<ScopePoint>& ScopeCapture::frame() const {
+  if (rollDirty_) rollFrame();
+  return frame_;
+}
+
+void ScopeCapture::rollFrame() const {
+  rollDirty_ = false;
   frame_.clear();
+  if (history_.empty()) return;
+  const double t1 = history_.back().t, t0 = t1 - s_.window;
   for (const auto& p : history_)
     if (p.t >= t0) frame_.push_back(p);
-  frameTriggered_ = false;
-  ++serial_;
 }
 
 void ScopeCapture::completeTrigger() {
@@ -85,6 +94,7 @@ void ScopeCapture::completeTrigger() {
       frame_.back().t -= pendingAt_;
     }
   frameTriggered_ = true;
+  rollDirty_ = false;
   frameTrigger_ = pendingAt_;
   ++serial_;
   if (s_.mode == ScopeMode::Single) stopped_ = true;

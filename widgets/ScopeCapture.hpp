@@ -42,7 +42,7 @@ class ScopeCapture {
   bool frozen() const { return frozen_; }
 
   /// The frame to draw: times relative to the trigger (triggered) or absolute (rolling).
-  const std::vector<ScopePoint>& frame() const { return frame_; }
+  const std::vector<ScopePoint>& frame() const;
   bool frameTriggered() const { return frameTriggered_; }
   double frameTriggerTime() const { return frameTrigger_; }
   /// Bumped whenever frame() changed.
@@ -55,13 +55,14 @@ class ScopeCapture {
   std::size_t historySize() const { return history_.size(); }
 
  private:
-  void rollFrame();
+  void rollFrame() const;
   void completeTrigger();
   double channel(const ScopePoint& p) const;
 
   ScopeSettings s_;
   std::deque<ScopePoint> history_;
-  std::vector<ScopePoint> frame_;
+  mutable std::vector<ScopePoint> frame_;
+  mutable bool rollDirty_ = false;  // rolling: the frame is cut from the history when asked for
   link::MonitorTypes types_{};
   bool frozen_ = false, stopped_ = false, frameTriggered_ = false;
   bool pending_ = false;        // a trigger seen, waiting for its post-trigger part

@@ -94,9 +94,14 @@ void IoSchedule::fill(MelfaPacket& p) noexcept {
     return;
   }
   if (haveInFlight_) {  // read the written window back until it shows the new bits
-    p.recvIoType = melfa::kIoOutput;
-    p.bitTop = inFlight_.top;
-    return;
+    if (++waited_ > kConfirmCycles) {  // counted per exchange: lost replies end the wait too
+      state_.write = IoWriteState::NotConfirmed;
+      haveInFlight_ = false;
+    } else {
+      p.recvIoType = melfa::kIoOutput;
+      p.bitTop = inFlight_.top;
+      return;
+    }
   }
   readOutputs_ = !readOutputs_;
   p.recvIoType = readOutputs_ ? melfa::kIoOutput : melfa::kIoInput;
@@ -105,16 +110,9 @@ void IoSchedule::fill(MelfaPacket& p) noexcept {
 
 void IoSchedule::take(const MelfaPacket& r) noexcept {
   // The reply's SendIOType says what its IoData holds, BitTop where it starts.
-  if (r.sendIoType == melfa::kIoOutput && haveInFlight_ && r.bitTop == inFlight_.top) {
-    if (((r.ioData ^ inFlight_.data) & inFlight_.mask) == 0) {
-      state_.write = IoWriteState::Confirmed;
-      haveInFlight_ = false;
-    } else if (++waited_ >= kConfirmCycles) {
-      state_.write = IoWriteState::NotConfirmed;
-      haveInFlight_ = false;
-    }
-  } else if (haveInFlight_ && ++waited_ >= kConfirmCycles) {
-    state_.write = IoWriteState::NotConfirmed;  // replies lost or the window refused
+  if (r.sendIoType == melfa::kIoOutput && haveInFlight_ && r.bitTop == inFlight_.top &&
+      ((r.ioData ^ inFlight_.data) & inFlight_.mask) == 0) {
+    state_.write = IoWriteState::Confirmed;
     haveInFlight_ = false;
   }
   if (r.bitTop != state_.window) return;

@@ -147,6 +147,11 @@ TEST(IoMonitor, AWriteOutsideTheBankIsReportedNotConfirmed) {
   EXPECT_EQ(pc.state().write, IoWriteState::NotConfirmed);
   EXPECT_EQ(bank.writes(), 0u);
   EXPECT_TRUE(pc.requestWrite({0, 1, 1, 8})) << "a new write may follow a failed one";
+  // Replies that never come end the wait as well (counted per exchange sent).
+  MelfaPacket p;
+  for (int k = 0; k < IoSchedule::kConfirmCycles + 2; ++k) pc.fill(p);
+  EXPECT_EQ(pc.state().write, IoWriteState::NotConfirmed);
+  EXPECT_EQ(pc.state().writeId, 8u);
 }
 
 TEST(EmulatedMonitor, ValuesMatchIndependentComputations) {
