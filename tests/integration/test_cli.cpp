@@ -826,3 +826,48 @@ TEST(CliEncoder, GenerateThenReplayCountsFaults) {
   EXPECT_EQ(b.code, 2);
   EXPECT_NE(b.err.find("bad.txt:2: 'ZZ' is not a hex byte"), std::string::npos) << b.err;
 }
+
+TEST(CliEncoder, LiveNamesAMissingSerialDevice) {
+  const CliRun r = cli("encoder live --devices /dev/ttyNOSUCH9 --seconds 0.1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("axis 1: serial port /dev/ttyNOSUCH9: no such device"), std::string::npos) << r.err;
+  const CliRun n = cli("encoder live --devices /dev/null --seconds 0.1");
+  EXPECT_EQ(n.code, 2);
+  EXPECT_NE(n.err.find("not a serial port"), std::string::npos) << n.err;
+}
+
+TEST(CliUrdf, ExportImportAndUseAnExportedRobot) {
+  const std::string d = visionDir("urdf");
+  const CliRun e = cli("robots --export stanford --urdf " + d + "/stanford.urdf --json");
+  ASSERT_EQ(e.code, 0) << e.err;
+  const json ej = parse(e);
+  EXPECT_EQ(ej["robot"], "stanford");
+  EXPECT_FALSE(ej["notes"].empty());
+  const CliRun i = cli("robots --import " + d + "/stanford.urdf --json");
+  ASSERT_EQ(i.code, 0) << i.err;
+  const json ij = parse(i);
+  EXPECT_EQ(ij["dof"], 6);
+  EXPECT_EQ(ij["joints"][2]["type"], "prismatic");
+  EXPECT_FALSE(ij["tool"].is_null());
+  // The file is a robot like any other: the same tool pose as the original.
+  const CliRun a = cli("fk --robot stanford --q 0.1,0.2,0.3,0.4,0.5,0.6 --json");
+  const CliRun b = cli("fk --robot " + d + "/stanford.urdf --q 0.1,0.2,0.3,0.4,0.5,0.6 --json");
+  ASSERT_EQ(b.code, 0) << b.err;
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(parse(a)["position"][k].get<double>(), parse(b)["position"][k].get<double>(), 1e-12);
+  // Bad input is named and writes nothing.
+  {
+    std::ofstream bad(d + "/bad.urdf");
+    bad << "<robot name=\"x\"><link name=\"a\"/><joint name=\"j\" type=\"hinge\"><parent link=\"a\"/><child link=\"b\"/></joint><link name=\"b\"/></robot>";
+  }
+  const CliRun m = cli("robots --import " + d + "/bad.urdf");
+  EXPECT_EQ(m.code, 2);
+  EXPECT_NE(m.err.find("--import: " + d + "/bad.urdf: not a valid URDF"), std::string::npos) << m.err;
+  EXPECT_EQ(cli("robots --import " + d + "/missing.urdf").code, 2);
+  const CliRun u = cli("robots --export nosuch --urdf " + d + "/never.urdf");
+  EXPECT_EQ(u.code, 2);
+  EXPECT_NE(u.err.find("--export: nosuch: unknown robot"), std::string::npos) << u.err;
+  EXPECT_FALSE(std::ifstream(d + "/never.urdf").good());
+  const CliRun w = cli("robots --export rv2f");
+  EXPECT_EQ(w.code, 2);
+  EXPECT_NE(w.err.find("needs --urdf FILE"), std::string::npos) << w.err;
+}
