@@ -94,7 +94,7 @@ class EmulatedEncoders {
 TEST(EncoderMonitorLive, ReadsEncodersBehindSerialPortsAcrossTheWrap) {
   const std::uint32_t start = kCountRange - 20000;  // wraps after 40 requests of +500
   EmulatedEncoders enc(2, start, 500);
-  ASSERT_EQ(enc.devices().size(), 2u);
+  if (enc.devices().size() != 2u) GTEST_SKIP() << "no pseudo-terminals here (/dev/ptmx)";
   EncoderMonitor mon;
   MonitorSource src;
   src.kind = MonitorSource::Kind::Serial;
@@ -130,6 +130,7 @@ TEST(EncoderMonitorLive, ReadsEncodersBehindSerialPortsAcrossTheWrap) {
 
 TEST(EncoderMonitorLive, AMissingPortOfAnyAxisStartsNothing) {
   EmulatedEncoders enc(1, 0, 1);
+  if (enc.devices().empty()) GTEST_SKIP() << "no pseudo-terminals here (/dev/ptmx)";
   EncoderMonitor mon;
   MonitorSource src;
   src.kind = MonitorSource::Kind::Serial;
