@@ -155,7 +155,7 @@ void EncoderMonitor::runReplay() {
       }
       base += ts.back().time - first + 1e-3;
       k = 0;
-      for (auto& a : axes_) a.turns.zero(a.reading.count), a.lastTime = -1;  // a new pass starts from its own zero
+      for (auto& a : axes_) a.turns = TurnCounter{}, a.lastTime = -1;  // a new pass counts from its own first frame
     }
     if (elapsed - lastPublish >= 2e-3) {
       publish(elapsed, false);
