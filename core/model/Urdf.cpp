@@ -107,6 +107,7 @@ std::string resolveMesh(const std::string& uri, const fs::path& urdfDir, std::st
 }
 
 struct Importer {
+  Importer(const urdf::ModelInterface& model, std::string file) : u(model), origin(std::move(file)), dir(fs::path(origin).parent_path()) {}
   const urdf::ModelInterface& u;
   std::string origin;
   fs::path dir;
@@ -342,7 +343,7 @@ RobotModel importUrdfString(const std::string& xml, const std::string& origin) {
     u = urdf::parseURDF(xml);
     if (!u) throw ModelError(origin, "", "not a valid URDF: " + (log.messages.empty() ? std::string("urdfdom refused it") : log.messages));
   }
-  Importer imp{*u, origin, fs::path(origin).parent_path()};
+  Importer imp(*u, origin);
   return imp.run();
 }
 
