@@ -25,6 +25,9 @@ foreach(t test_main_window test_jog_panel test_camera_panel test_identification_
   add_dependencies(${t} camera_synthetic camera_file camera_v4l2)
 endforeach()
 target_compile_definitions(test_jog_panel PRIVATE WB_MELFA_SIM="$<TARGET_FILE:melfa-sim>")
+# Serial: these drive the engine in real time (the NMPC live within its cycle budget, jogs and
+# I/O behind melfa-sim over UDP); another test loading both cores at once starves them.
+set_tests_properties(test_jog_panel test_servo_io_panels PROPERTIES RUN_SERIAL TRUE)
 add_dependencies(test_jog_panel melfa-sim)
 target_compile_definitions(test_servo_io_panels PRIVATE WB_MELFA_SIM="$<TARGET_FILE:melfa-sim>")
 add_dependencies(test_servo_io_panels melfa-sim)
