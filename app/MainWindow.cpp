@@ -2,7 +2,6 @@
 
 #include <QAction>
 #include <QDateTime>
-#include <QShortcut>
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDockWidget>
@@ -42,76 +41,194 @@
 #include "IoPanel.hpp"
 #include "EncoderPanel.hpp"
 #include "util/SearchPath.hpp"
+#include "FileDialogs.hpp"
+#include "StopGuard.hpp"
+
+#include <QDesktopServices>
+#include <QPushButton>
+#include <QGuiApplication>
+#include <QScreen>
+#include <QToolButton>
+#include <QUrl>
+#include <opencv2/core/version.hpp>
+#include <qwt_global.h>
+#include <vtkVersion.h>
+#include <algorithm>
+#include <iterator>
 #include "kinematics/ForwardKinematics.hpp"
 #include "model/ModelError.hpp"
 #include "model/RobotLoader.hpp"
 
 namespace wb::app {
 
+namespace {
+// Every dock: object name (QSettings' layout and --panel use it), title, area.
+struct DockSpec {
+  const char* name;
+  const char* title;
+  Qt::DockWidgetArea area;
+};
+constexpr DockSpec kDocks[] = {
+    {"joints", QT_TRANSLATE_NOOP("MainWindow", "Joints"), Qt::LeftDockWidgetArea},
+    {"trajectory", QT_TRANSLATE_NOOP("MainWindow", "Trajectory"), Qt::LeftDockWidgetArea},
+    {"jog", QT_TRANSLATE_NOOP("MainWindow", "Jog"), Qt::LeftDockWidgetArea},
+    {"spline_errors", QT_TRANSLATE_NOOP("MainWindow", "Spline errors"), Qt::BottomDockWidgetArea},
+    {"jitter", QT_TRANSLATE_NOOP("MainWindow", "Jitter"), Qt::BottomDockWidgetArea},
+    {"controllers", QT_TRANSLATE_NOOP("MainWindow", "Controllers"), Qt::BottomDockWidgetArea},
+    {"cameras", QT_TRANSLATE_NOOP("MainWindow", "Cameras"), Qt::BottomDockWidgetArea},
+    {"identification", QT_TRANSLATE_NOOP("MainWindow", "Identification"), Qt::BottomDockWidgetArea},
+    {"servo", QT_TRANSLATE_NOOP("MainWindow", "Servo monitor"), Qt::BottomDockWidgetArea},
+    {"io", QT_TRANSLATE_NOOP("MainWindow", "I/O"), Qt::BottomDockWidgetArea},
+    {"encoders", QT_TRANSLATE_NOOP("MainWindow", "Encoders"), Qt::BottomDockWidgetArea},
+};
+}  // namespace
+
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("Tracking Workbench"));
   armView_ = new widgets::ArmView(this);
   setCentralWidget(armView_);
-
-  // A dock per panel; object names keep QSettings' saved layout stable.
-  auto dock = [this](QWidget* panel, const QString& title, const char* name, Qt::DockWidgetArea area, bool scrolled) {
-    QWidget* content = panel;
-    if (scrolled) {
-      auto* scroll = new QScrollArea;
-      scroll->setWidget(panel);
-      scroll->setWidgetResizable(true);
-      content = scroll;
-    }
-    auto* d = new QDockWidget(title, this);
-    d->setObjectName(QString::fromLatin1(name));
-    d->setWidget(content);
-    addDockWidget(area, d);
-    return d;
-  };
-  jointPanel_ = new widgets::JointPanel;
-  trajectoryPanel_ = new widgets::TrajectoryPanel;
-  splineErrorPanel_ = new widgets::SplineErrorPanel;
-  auto* jointDock = dock(jointPanel_, tr("Joints"), "dock_joints", Qt::LeftDockWidgetArea, true);
-  auto* trajDock = dock(trajectoryPanel_, tr("Trajectory"), "dock_trajectory", Qt::LeftDockWidgetArea, true);
-  auto* errDock = dock(splineErrorPanel_, tr("Spline errors"), "dock_spline_errors", Qt::BottomDockWidgetArea, false);
-  jogPanel_ = new widgets::JogPanel;
-  jitterPanel_ = new widgets::JitterPanel;
-  auto* jogDock = dock(jogPanel_, tr("Jog"), "dock_jog", Qt::LeftDockWidgetArea, true);
-  auto* jitterDock = dock(jitterPanel_, tr("Jitter"), "dock_jitter", Qt::BottomDockWidgetArea, false);
-  explorerPanel_ = new widgets::ControllerExplorerPanel;
-  auto* explorerDock = dock(explorerPanel_, tr("Controllers"), "dock_controllers", Qt::BottomDockWidgetArea, false);
-  cameraPanel_ = new widgets::CameraPanel;
-  auto* cameraDock = dock(cameraPanel_, tr("Cameras"), "dock_cameras", Qt::BottomDockWidgetArea, false);
-  identPanel_ = new widgets::IdentificationPanel;
-  auto* identDock = dock(identPanel_, tr("Identification"), "dock_identification", Qt::BottomDockWidgetArea, false);
-  servoPanel_ = new widgets::ServoMonitorPanel;
-  auto* servoDock = dock(servoPanel_, tr("Servo monitor"), "dock_servo", Qt::BottomDockWidgetArea, false);
-  ioPanel_ = new widgets::IoPanel;
-  auto* ioDock = dock(ioPanel_, tr("I/O"), "dock_io", Qt::BottomDockWidgetArea, false);
-  encoderPanel_ = new widgets::EncoderPanel;
-  auto* encoderDock = dock(encoderPanel_, tr("Encoders"), "dock_encoders", Qt::BottomDockWidgetArea, false);
-  tabifyDockWidget(jointDock, trajDock);
-  tabifyDockWidget(trajDock, jogDock);
-  tabifyDockWidget(errDock, jitterDock);
-  tabifyDockWidget(jitterDock, explorerDock);
-  tabifyDockWidget(explorerDock, cameraDock);
-  tabifyDockWidget(cameraDock, identDock);
-  tabifyDockWidget(identDock, servoDock);
-  tabifyDockWidget(servoDock, ioDock);
-  tabifyDockWidget(ioDock, encoderDock);
-  jointDock->raise();
-  errDock->raise();
-
+  buildDocks();
   vision_ = new VisionBridge(cameraPanel_, armView_, this);
   engine_ = new coreqt::EngineController(this);
+  buildMenus();
+  buildToolbar();
+  wireEngine();
+  wirePanels();
+  restoreLayout();
+}
+
+void MainWindow::buildDocks() {
+  jointPanel_ = new widgets::JointPanel;
+  trajectoryPanel_ = new widgets::TrajectoryPanel;
+  jogPanel_ = new widgets::JogPanel;
+  splineErrorPanel_ = new widgets::SplineErrorPanel;
+  jitterPanel_ = new widgets::JitterPanel;
+  explorerPanel_ = new widgets::ControllerExplorerPanel;
+  cameraPanel_ = new widgets::CameraPanel;
+  identPanel_ = new widgets::IdentificationPanel;
+  servoPanel_ = new widgets::ServoMonitorPanel;
+  ioPanel_ = new widgets::IoPanel;
+  encoderPanel_ = new widgets::EncoderPanel;
+  QWidget* panels[] = {jointPanel_, trajectoryPanel_, jogPanel_,     splineErrorPanel_, jitterPanel_, explorerPanel_,
+                       cameraPanel_, identPanel_,     servoPanel_,   ioPanel_,          encoderPanel_};
+  static_assert(std::size(kDocks) == 11, "a panel per dock");
+  // The left column runs the full height; the bottom docks share the width right of it.
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  QDockWidget* firstIn[2] = {nullptr, nullptr};
+  for (std::size_t k = 0; k < std::size(kDocks); ++k) {
+    const DockSpec& d = kDocks[k];
+    // Inside a scroll area every panel can be made small; the 3D view keeps the room.
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(panels[k]);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    auto* dock = new QDockWidget(tr(d.title), this);
+    dock->setObjectName(QStringLiteral("dock_") + QLatin1String(d.name));
+    dock->setWidget(scroll);
+    addDockWidget(d.area, dock);
+    QDockWidget*& first = firstIn[d.area == Qt::LeftDockWidgetArea ? 0 : 1];
+    if (first) tabifyDockWidget(first, dock);
+    else first = dock;
+    docks_.push_back(dock);
+  }
+  for (QDockWidget* first : firstIn)
+    if (first) first->raise();
+}
+
+QStringList MainWindow::dockNames() const {
+  QStringList out;
+  for (const auto* d : docks_) out << d->objectName();
+  return out;
+}
+
+void MainWindow::buildMenus() {
+  auto* fileMenu = menuBar()->addMenu(tr("&File"));
+  QAction* open = fileMenu->addAction(tr("&Open robot file..."), this, &MainWindow::openRobotFile);
+  open->setShortcut(QKeySequence::Open);
+  fileMenu->addSeparator();
+  QAction* quit = fileMenu->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+  viewMenu_ = menuBar()->addMenu(tr("&View"));
+  for (QDockWidget* d : docks_) viewMenu_->addAction(d->toggleViewAction());
+  viewMenu_->addSeparator();
+  viewMenu_->addAction(tr("&Reset 3D view"), armView_, &widgets::ArmView::resetView);
+  helpMenu_ = menuBar()->addMenu(tr("&Help"));
+  helpMenu_->addAction(tr("&User manual"), this, [this] {
+    const QString path = manualPath();
+    if (path.isEmpty() || !QDesktopServices::openUrl(QUrl::fromLocalFile(path)))
+      QMessageBox::information(this, tr("User manual"),
+                               path.isEmpty() ? tr("The user manual (README.md) was not found next to the program.")
+                                              : tr("No program is set up to open %1; open it by hand.").arg(path));
+  });
+  QAction* keys = helpMenu_->addAction(tr("&Keyboard shortcuts"), this,
+                                       [this] { QMessageBox::information(this, tr("Keyboard shortcuts"), shortcutsText()); });
+  keys->setShortcut(QKeySequence::HelpContents);
+  helpMenu_->addSeparator();
+  helpMenu_->addAction(tr("&About Tracking Workbench"), this,
+                       [this] { QMessageBox::about(this, tr("About Tracking Workbench"), aboutText()); });
+}
+
+void MainWindow::buildToolbar() {
+  auto* tools = addToolBar(tr("Robot"));
+  tools->setObjectName(QStringLiteral("toolbar_robot"));
+  tools->addWidget(new QLabel(tr(" Robot: ")));
+  robotSelector_ = new QComboBox;
+  robotSelector_->setObjectName(QStringLiteral("robotSelector"));
+  robotSelector_->setToolTip(tr("Shipped robots (resources/robots) and files you opened"));
+  robotSelector_->setMinimumContentsLength(18);
+  tools->addWidget(robotSelector_);
+  refreshRobotSelector();
+  connect(robotSelector_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
+    if (!requestRobot(robotSelector_->itemData(index).toString())) refreshRobotSelector();
+  });
+  tools->addSeparator();
+  estop_ = tools->addAction(tr("E-STOP"));
+  estop_->setObjectName(QStringLiteral("action_estop"));
+  estop_->setToolTip(tr("Stop commanding motion now (Esc, wherever the focus is)"));
+  connect(estop_, &QAction::triggered, this, [this] { eStopNow(tr("E-STOP")); });
+  if (auto* b = tools->widgetForAction(estop_)) {
+    b->setObjectName(QStringLiteral("toolbarEStop"));
+    b->setMinimumWidth(110);
+    b->setStyleSheet(QStringLiteral("background: #c62828; color: white; font-weight: bold; padding: 4px 14px; font-size: 14px"));
+  }
+  stopState_ = new QToolButton;
+  stopState_->setObjectName(QStringLiteral("stopState"));
+  stopState_->setStyleSheet(QStringLiteral("QToolButton { background: #ffb300; color: black; font-weight: bold; padding: 4px 12px; }"));
+  connect(stopState_, &QToolButton::clicked, this,
+          [this] { engine_->post(engine::EngineCommand::simple(engine::EngineCommand::Type::ResetStop)); });
+  stopStateAction_ = tools->addWidget(stopState_);
+  stopStateAction_->setVisible(false);
+  stopLabel_ = new QLabel;
+  stopLabel_->setObjectName(QStringLiteral("stopStatus"));
+  stopLabel_->setStyleSheet(QStringLiteral("color: white; background: #c62828; font-weight: bold; padding: 1px 8px"));
+  stopLabel_->hide();
+  statusBar()->addPermanentWidget(stopLabel_);
+  poseLabel_ = new QLabel;
+  poseLabel_->setObjectName(QStringLiteral("poseLabel"));
+  statusBar()->addPermanentWidget(poseLabel_);
+
+  stopGuard_ = new widgets::StopGuard(this);
+  stopGuard_->addStopButton(toolbarEStop());
+  stopGuard_->addStopButton(jogPanel_->eStopButton());
+  connect(stopGuard_, &widgets::StopGuard::stopRequested, this, &MainWindow::eStopNow);
+}
+
+QWidget* MainWindow::toolbarEStop() const { return findChild<QWidget*>(QStringLiteral("toolbarEStop")); }
+
+void MainWindow::wireEngine() {
   connect(engine_, &coreqt::EngineController::samplesArrived, jitterPanel_, &widgets::JitterPanel::addSamples);
   connect(engine_, &coreqt::EngineController::statusChanged, jogPanel_, &widgets::JogPanel::setStatus);
+  connect(engine_, &coreqt::EngineController::statusChanged, this, &MainWindow::showEngineStatus);
   connect(engine_, &coreqt::EngineController::samplesArrived, servoPanel_, &widgets::ServoMonitorPanel::addSamples);
   connect(engine_, &coreqt::EngineController::samplesArrived, ioPanel_, &widgets::IoPanel::addSamples);
   connect(engine_, &coreqt::EngineController::samplesArrived, encoderPanel_, &widgets::EncoderPanel::addSamples);
   connect(engine_, &coreqt::EngineController::connectionChanged, ioPanel_, &widgets::IoPanel::setConnected);
   connect(engine_, &coreqt::EngineController::connectionChanged, this, [this](bool on) {
-    if (!on) return;
+    jointPanel_->setLive(on);
+    if (!on) {
+      showStopped(QString(), false);
+      return;
+    }
     // A new link starts from the panels' choices.
     servoPanel_->clear();
     engine_->post(engine::EngineCommand::setMonitor(servoPanel_->monitorTypes()));
@@ -128,6 +245,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     QString err;
     if (ioPanel_->loadNames(QString::fromStdString(dir + "/melfa-sim.json"), err)) break;
   }
+}
+
+void MainWindow::wirePanels() {
   connect(jogPanel_, &widgets::JogPanel::connectRequested, this,
           [this](const QString& spec, double period) { connectEngine(spec, period); });
   connect(jogPanel_, &widgets::JogPanel::disconnectRequested, this, &MainWindow::disconnectEngine);
@@ -146,77 +266,32 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     const Eigen::VectorXd r = robot_->readyPose();
     moveTo(QVector<double>(r.data(), r.data() + r.size()));
   });
-  connect(jogPanel_, &widgets::JogPanel::eStop, this,
-          [this] { engine_->post(engine::EngineCommand::simple(engine::EngineCommand::Type::EStop)); });
+  connect(jogPanel_, &widgets::JogPanel::eStop, this, [this] { eStopNow(tr("E-STOP")); });
   connect(jogPanel_, &widgets::JogPanel::resetStop, this,
           [this] { engine_->post(engine::EngineCommand::simple(engine::EngineCommand::Type::ResetStop)); });
   connect(jogPanel_, &widgets::JogPanel::runTrajectoryRequested, this, &MainWindow::runTrajectory);
+  connect(jogPanel_, &widgets::JogPanel::recordToggled, this, &MainWindow::toggleRecording);
   connect(explorerPanel_, &widgets::ControllerExplorerPanel::runLiveRequested, this, &MainWindow::runNmpcLive);
   connect(identPanel_, &widgets::IdentificationPanel::applyRequested, this, &MainWindow::applyIdentifiedAxis);
   connect(explorerPanel_, &widgets::ControllerExplorerPanel::spheresChanged, armView_, &widgets::ArmView::setObstacles);
-  connect(jogPanel_, &widgets::JogPanel::recordToggled, this, &MainWindow::toggleRecording);
-  // Esc is the E-stop wherever the focus is.
-  auto* esc = new QShortcut(QKeySequence(Qt::Key_Escape), this);
-  esc->setContext(Qt::ApplicationShortcut);
-  connect(esc, &QShortcut::activated, jogPanel_, &widgets::JogPanel::eStop);
 
   connect(trajectoryPanel_, &widgets::TrajectoryPanel::studyChanged, this,
           [this](std::shared_ptr<const trajectory::StudyResult> s) {
             splineErrorPanel_->setStudy(s);
             armView_->setTrajectoryOverlay(s);
-            jogPanel_->setTrajectoryAvailable(s != nullptr);
+            updateRunAvailability();
           });
+  // Play is a preview: a ghost arm, never the live arm, the joint panel or the status bar.
+  ghostTimer_ = new QTimer(this);
+  ghostTimer_->setSingleShot(true);
+  ghostTimer_->setInterval(2500);
+  connect(ghostTimer_, &QTimer::timeout, this, [this] {
+    if (!trajectoryPanel_->playing()) armView_->clearGhost();
+  });
   connect(trajectoryPanel_, &widgets::TrajectoryPanel::animatedJoints, this, [this](const QVector<double>& q) {
-    if (engine_->connected()) {
-      // A preview: the 3D view shows it for a moment, then the live arm again.
-      previewUntilMs_ = QDateTime::currentMSecsSinceEpoch() + 500;
-      showArmState(q);
-      return;
-    }
-    jointPanel_->setJointValues(q);
-    publishJoints(q);
+    armView_->setGhost(q);
+    ghostTimer_->start();
   });
-
-  auto* fileMenu = menuBar()->addMenu(tr("&File"));
-  QAction* open = fileMenu->addAction(tr("&Open robot file..."), this, &MainWindow::openRobotFile);
-  open->setShortcut(QKeySequence::Open);
-  fileMenu->addSeparator();
-  QAction* quit = fileMenu->addAction(tr("&Quit"), this, &QWidget::close);
-  quit->setShortcut(QKeySequence::Quit);
-  auto* viewMenu = menuBar()->addMenu(tr("&View"));
-  viewMenu->addAction(jointDock->toggleViewAction());
-  viewMenu->addAction(trajDock->toggleViewAction());
-  viewMenu->addAction(errDock->toggleViewAction());
-  viewMenu->addAction(jogDock->toggleViewAction());
-  viewMenu->addAction(jitterDock->toggleViewAction());
-  viewMenu->addAction(explorerDock->toggleViewAction());
-  viewMenu->addAction(cameraDock->toggleViewAction());
-  viewMenu->addAction(identDock->toggleViewAction());
-  viewMenu->addAction(tr("&Reset 3D view"), armView_, &widgets::ArmView::resetView);
-
-  auto* tools = addToolBar(tr("Robot"));
-  tools->setObjectName(QStringLiteral("toolbar_robot"));
-  tools->addWidget(new QLabel(tr(" Robot: ")));
-  robotSelector_ = new QComboBox;
-  robotSelector_->setObjectName(QStringLiteral("robotSelector"));
-  robotSelector_->setToolTip(tr("Shipped robots (resources/robots) and files you opened"));
-  robotSelector_->setMinimumContentsLength(18);
-  tools->addWidget(robotSelector_);
-  refreshRobotSelector();
-  connect(robotSelector_, qOverload<int>(&QComboBox::activated), this, [this](int index) {
-    if (!loadRobot(robotSelector_->itemData(index).toString())) refreshRobotSelector();
-  });
-  tools->addSeparator();
-  QAction* estop = tools->addAction(tr("E-STOP"));
-  estop->setObjectName(QStringLiteral("action_estop"));
-  estop->setToolTip(tr("Stop commanding motion now (Esc)"));
-  connect(estop, &QAction::triggered, jogPanel_, &widgets::JogPanel::eStop);
-  if (auto* b = tools->widgetForAction(estop))
-    b->setStyleSheet(QStringLiteral("background: #c62828; color: white; font-weight: bold; padding: 3px 10px"));
-
-  poseLabel_ = new QLabel;
-  poseLabel_->setObjectName(QStringLiteral("poseLabel"));
-  statusBar()->addPermanentWidget(poseLabel_);
 
   armSource_ = new coreqt::ArmStateSource(armState_, 60.0, this);
   connect(armSource_, &coreqt::ArmStateSource::armStateChanged, this, &MainWindow::showArmState);
@@ -224,12 +299,93 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     if (engine_->connected()) moveTo(q);  // the real (or simulated) arm moves there
     else publishJoints(q);
   });
+}
 
+void MainWindow::restoreLayout() {
   QSettings settings;
-  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
-  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
-  if (!settings.contains(QStringLiteral("window/geometry"))) resize(1400, 900);
-  firstLayout_ = !settings.contains(QStringLiteral("window/state"));
+  const QRect saved = settings.value(QStringLiteral("window/rect")).toRect();
+  const QScreen* screen = QGuiApplication::primaryScreen();
+  const QRect available = screen ? screen->availableGeometry() : QRect(0, 0, 1280, 800);
+  intended_ = initialGeometry(available, saved);
+  setGeometry(intended_);
+  firstLayout_ = !restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+}
+
+QRect MainWindow::initialGeometry(const QRect& available, const QRect& saved) {
+  if (saved.isValid() && saved.width() >= 400 && saved.height() >= 300 && saved.width() <= available.width() &&
+      saved.height() <= available.height()) {
+    QRect r = saved;  // on this screen, wholly: moved in where it hangs over an edge
+    if (r.right() > available.right()) r.moveRight(available.right());
+    if (r.bottom() > available.bottom()) r.moveBottom(available.bottom());
+    if (r.left() < available.left()) r.moveLeft(available.left());
+    if (r.top() < available.top()) r.moveTop(available.top());
+    return r;
+  }
+  const QSize size(available.width() * 9 / 10, available.height() * 9 / 10);
+  QRect r(QPoint(0, 0), size);
+  r.moveCenter(available.center());
+  return r;
+}
+
+void MainWindow::setInitialSize(const QSize& size) {
+  QRect r(QPoint(0, 0), size);
+  r.moveCenter(geometry().center());
+  intended_ = r;
+  setGeometry(r);
+}
+
+void MainWindow::saveLayout() {
+  QSettings settings;
+  settings.setValue(QStringLiteral("window/rect"), isMaximized() || isFullScreen() ? normalGeometry() : geometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
+}
+
+void MainWindow::eStopNow(const QString& how) {
+  if (!engine_->connected()) {
+    statusBar()->showMessage(tr("%1: nothing to stop (not connected)").arg(how), 5000);
+    return;
+  }
+  engine_->eStop();  // the engine's next status (within 20 ms) shows the stop everywhere
+  statusBar()->showMessage(tr("%1: motion stopped").arg(how), 8000);
+}
+
+void MainWindow::showEngineStatus(const wb::engine::EngineStatus& s) {
+  if (s.stop == engine::StopReason::None) {
+    if (!stopReason_.isEmpty()) showStopped(QString(), false);
+    return;
+  }
+  showStopped(QString::fromLatin1(engine::stopReasonText(s.stop)), !s.linkLost);
+}
+
+void MainWindow::showStopped(const QString& reason, bool canReset) {
+  stopReason_ = reason;
+  const bool stopped = !reason.isEmpty();
+  stopStateAction_->setVisible(stopped);
+  stopState_->setText(canReset ? tr("STOPPED — Reset") : tr("STOPPED"));
+  stopState_->setEnabled(canReset);
+  stopState_->setToolTip(tr("%1%2").arg(reason, canReset ? tr("\nClick to acknowledge: the arm holds its position and "
+                                                                "accepts motion commands again")
+                                                          : QString()));
+  stopLabel_->setText(tr("STOPPED: %1").arg(reason));
+  stopLabel_->setVisible(stopped);
+  armView_->setStopBanner(stopped ? tr("STOPPED — %1").arg(reason) : QString());
+  applyMotionLock();
+}
+
+void MainWindow::applyMotionLock() {
+  const bool connected = engine_->connected();
+  const QString why = tr("Stopped (%1): Reset the stop before moving again").arg(stopReason_);
+  jointPanel_->setLocked(connected && !stopReason_.isEmpty() ? why : QString());
+  explorerPanel_->setLiveAvailable(connected && stopReason_.isEmpty());
+  updateRunAvailability();
+}
+
+void MainWindow::updateRunAvailability() {
+  const auto s = trajectoryPanel_->study();
+  if (!s) jogPanel_->setTrajectoryAvailable(false, tr("No trajectory: set one up in the Trajectory panel"));
+  else if (trajectoryPanel_->hasError())
+    jogPanel_->setTrajectoryAvailable(false, tr("The Trajectory panel shows an error: %1").arg(trajectoryPanel_->errorText()));
+  else jogPanel_->setTrajectoryAvailable(true);
 }
 
 MainWindow::~MainWindow() {
@@ -284,7 +440,7 @@ bool MainWindow::connectEngine(const QString& spec, double period) {
   liveSource_ = new coreqt::ArmStateSource(*engine_->armState(), 60.0, this);
   connect(liveSource_, &coreqt::ArmStateSource::armStateChanged, this, &MainWindow::showLiveState);
   jogPanel_->setConnected(true, engine_->linkName());
-  explorerPanel_->setLiveAvailable(true);
+  showStopped(QString(), false);
   jitterPanel_->clear();
   liveSource_->poll();
   statusBar()->showMessage(tr("Engine running on %1").arg(engine_->linkName()), 5000);
@@ -297,19 +453,18 @@ void MainWindow::disconnectEngine() {
   liveSource_ = nullptr;
   engine_->disconnectLink();
   jogPanel_->setConnected(false, QString());
-  explorerPanel_->setLiveAvailable(false);
+  showStopped(QString(), false);
   publishJoints(jointPanel_->jointValues());
 }
 
 void MainWindow::showLiveState(const QVector<double>& q) {
   jogPanel_->setJointValues(q);
   if (!jointPanel_->isEditing()) jointPanel_->setJointValues(q);
-  if (QDateTime::currentMSecsSinceEpoch() < previewUntilMs_) return;
   showArmState(q);
 }
 
 void MainWindow::moveTo(const QVector<double>& target) {
-  if (!robot_ || !engine_->connected()) return;
+  if (!robot_ || !engine_->connected() || !stopReason_.isEmpty()) return;
   try {
     const Eigen::VectorXd t = Eigen::Map<const Eigen::VectorXd>(target.constData(), target.size());
     engine_->post(engine::EngineCommand::run(std::make_shared<engine::MoveTo>(*robot_, t, jogPanel_->speedFraction())));
@@ -319,9 +474,17 @@ void MainWindow::moveTo(const QVector<double>& target) {
 }
 
 void MainWindow::runTrajectory() {
+  if (!robot_ || !engine_->connected()) return;
+  auto refuse = [this](const QString& why) {
+    jogPanel_->setError(tr("Run trajectory refused: %1").arg(why));
+    statusBar()->showMessage(tr("Run trajectory refused: %1").arg(why), 10000);
+  };
+  if (!stopReason_.isEmpty()) return refuse(tr("the engine is stopped (%1)").arg(stopReason_));
+  if (trajectoryPanel_->hasError())
+    return refuse(tr("the Trajectory panel shows an error (%1); the path drawn is the last valid one").arg(trajectoryPanel_->errorText()));
   const auto traj = trajectoryPanel_->currentTrajectory();
-  if (!traj || !robot_ || !engine_->connected()) return;
-  if (traj->dof() != robot_->dof()) return;
+  if (!traj) return refuse(tr("no trajectory for the chosen method"));
+  if (traj->dof() != robot_->dof()) return refuse(tr("the trajectory was computed for another robot"));
   Eigen::VectorXd first(traj->dof()), qd(traj->dof()), qdd(traj->dof());
   traj->evaluate(traj->startTime(), first, qd, qdd);
   try {
@@ -338,7 +501,7 @@ void MainWindow::runTrajectory() {
 }
 
 void MainWindow::runNmpcLive(const QString& solver, const QString& horizon, const QVector<QVector4D>& spheres) {
-  if (!robot_ || !engine_->connected()) return;
+  if (!robot_ || !engine_->connected() || !stopReason_.isEmpty()) return;
   try {
     const QVector<double> now = jogPanel_->jointValues();
     const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(now.constData(), now.size());
@@ -346,8 +509,10 @@ void MainWindow::runNmpcLive(const QString& solver, const QString& horizon, cons
         trajectory::jointMove(*robot_, q0, control::sweepTarget(*robot_, q0), 0.5);
     nmpc::NmpcControllerOptions o;  // servo plant, budget 15 % of the period
     o.feed = vision_->feed();       // the cameras' obstacles, when they run
-    nmpc::parseSolver(solver.toStdString(), o.nmpc.solver);
-    nmpc::Horizon::parsePreset(horizon.toStdString(), o.nmpc.horizon);
+    if (!nmpc::parseSolver(solver.toStdString(), o.nmpc.solver))
+      throw std::invalid_argument("unknown NMPC solver '" + solver.toStdString() + "'");
+    if (!nmpc::Horizon::parsePreset(horizon.toStdString(), o.nmpc.horizon))
+      throw std::invalid_argument("unknown horizon preset '" + horizon.toStdString() + "'");
     std::vector<nmpc::Sphere> obstacles;
     for (const auto& s : spheres) obstacles.push_back({Eigen::Vector3d(s.x(), s.y(), s.z()), s.w()});
     engine_->post(engine::EngineCommand::run(std::make_shared<nmpc::NmpcController>(robot_, ref,
@@ -369,9 +534,9 @@ void MainWindow::toggleRecording(bool on) {
     statusBar()->showMessage(tr("Recording stopped"), 5000);
     return;
   }
-  const QString path = QFileDialog::getSaveFileName(
-      this, tr("Record to"), QStringLiteral("run-%1.csv").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))),
-      tr("CSV (*.csv)"));
+  const QString path = widgets::saveFileName(
+      this, QStringLiteral("recording"), tr("Record to"),
+      QStringLiteral("run-%1.csv").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))), tr("CSV (*.csv)"));
   QString error;
   if (path.isEmpty() || !engine_->startRecording(path, error)) {
     if (!path.isEmpty()) jogPanel_->setError(error);
@@ -449,9 +614,24 @@ void MainWindow::refreshRobotSelector() {
 }
 
 void MainWindow::openRobotFile() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open robot file"), QString(),
-                                                    tr("Robot descriptions (*.json *.urdf);;All files (*)"));
-  if (!path.isEmpty()) loadRobot(path);
+  const QString path = widgets::openFileName(this, QStringLiteral("robot"), tr("Open robot file"),
+                                             tr("Robot descriptions (*.json *.urdf);;All files (*)"));
+  if (!path.isEmpty()) requestRobot(path);
+}
+
+bool MainWindow::requestRobot(const QString& nameOrPath) {
+  if (engine_->connected()) {
+    const bool sim = engine_->linkName().startsWith(QLatin1String("sim"));
+    QString text = engine_->moving() ? tr("The arm is moving. Switching the robot stops it first.\n\n") : QString();
+    text += sim ? tr("The simulated arm is reconnected with the new robot and starts again in its ready pose "
+                     "(the arm is re-homed).")
+                : tr("The engine disconnects from %1; connect again for the new robot.").arg(engine_->linkName());
+    const auto answer = QMessageBox::question(this, tr("Switch the robot?"), text, QMessageBox::Yes | QMessageBox::Cancel,
+                                              QMessageBox::Cancel);
+    if (answer != QMessageBox::Yes) return false;
+    if (engine_->moving()) engine_->eStop();
+  }
+  return loadRobot(nameOrPath);
 }
 
 void MainWindow::publishJoints(const QVector<double>& q) {
@@ -481,23 +661,74 @@ QString MainWindow::poseText() const { return poseLabel_->text(); }
 
 void MainWindow::showEvent(QShowEvent* e) {
   QMainWindow::showEvent(e);
-  if (!firstLayout_) return;
+  if (intended_.isNull()) return;
+  const QRect want = intended_;
+  intended_ = QRect();
+  const bool first = firstLayout_;
   firstLayout_ = false;
-  // First start: give the 3D view most of the height and the panels room for their fields.
-  QTimer::singleShot(50, this, [this] {
-    auto* err = findChild<QDockWidget*>(QStringLiteral("dock_spline_errors"));
-    auto* jitter = findChild<QDockWidget*>(QStringLiteral("dock_jitter"));
-    auto* joints = findChild<QDockWidget*>(QStringLiteral("dock_joints"));
-    if (err && jitter) resizeDocks({err, jitter}, {height() * 9 / 20, height() * 9 / 20}, Qt::Vertical);
-    if (joints) resizeDocks({joints}, {470}, Qt::Horizontal);
+  // Once mapped: the size asked for before show may have been stretched by layouts not yet
+  // settled; and on the first start the 3D view gets most of the room.
+  QTimer::singleShot(0, this, [this, want, first] {
+    if (!isMaximized() && !isFullScreen() && size() != want.size()) resize(want.size());
+    if (!first) return;
+    auto* bottom = findChild<QDockWidget*>(QStringLiteral("dock_spline_errors"));
+    auto* left = findChild<QDockWidget*>(QStringLiteral("dock_joints"));
+    if (bottom) resizeDocks({bottom}, {std::max(220, height() * 3 / 10)}, Qt::Vertical);
+    if (left) resizeDocks({left}, {std::clamp(width() / 4, 380, 520)}, Qt::Horizontal);
   });
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
-  QSettings settings;
-  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
-  settings.setValue(QStringLiteral("window/state"), saveState());
+  if (engine_->moving()) {
+    const auto answer = QMessageBox::question(this, tr("Quit while the arm moves?"),
+                                              tr("The engine is commanding motion. Quitting stops the arm first."),
+                                              QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel);
+    if (answer != QMessageBox::Yes) {
+      e->ignore();
+      return;
+    }
+    engine_->eStop();
+  }
+  saveLayout();
   QMainWindow::closeEvent(e);
+}
+
+QString MainWindow::shortcutsText() {
+  return tr("Esc\tE-STOP: stop commanding motion, wherever the focus is (also in dialogs and menus)\n"
+            "Ctrl+O\tOpen a robot file (JSON or URDF)\n"
+            "Ctrl+Q\tQuit (asks first while the arm moves)\n"
+            "F1\tThis list\n\n"
+            "3D view: left drag orbits, middle drag pans, right drag or the wheel zooms.\n"
+            "Joint sliders on a connected arm: drag the handle and let go to move; a spin box moves "
+            "on Enter or when you leave it. Clicks on the groove, arrow keys and the wheel do not move the arm.");
+}
+
+QString MainWindow::aboutText() {
+  return tr("<h3>Tracking Workbench %1</h3>"
+            "<p>High-accuracy trajectory tracking for industrial arms: the Mitsubishi MELFA RV-2F, the Stanford arm, "
+            "the IRp-6 and the Puma 560.</p>"
+            "<p>After W. Zwonarz's doctoral thesis at AGH University of Science and Technology, Kraków, on "
+            "high-accuracy trajectory tracking of industrial manipulators.</p>"
+            "<p>Licence: Apache-2.0.</p>"
+            "<p>Built with Qt %2 (running %3), VTK %4, Qwt %5, OpenCV %6, Eigen %7.%8.%9.</p>")
+      .arg(QStringLiteral(WB_VERSION), QStringLiteral(QT_VERSION_STR), QString::fromLatin1(qVersion()),
+           QString::fromLatin1(vtkVersion::GetVTKVersion()), QStringLiteral(QWT_VERSION_STR), QStringLiteral(CV_VERSION))
+      .arg(EIGEN_WORLD_VERSION)
+      .arg(EIGEN_MAJOR_VERSION)
+      .arg(EIGEN_MINOR_VERSION);
+}
+
+QString MainWindow::manualPath() {
+  QStringList candidates;
+  const QByteArray doc = qgetenv("WB_DOC_DIR");
+  if (!doc.isEmpty()) candidates << QString::fromLocal8Bit(doc) + QStringLiteral("/README.md");
+  const QString bin = QCoreApplication::applicationDirPath();
+  candidates << bin + QStringLiteral("/../share/doc/tracking-workbench/README.md");
+  for (const auto& dir : util::resourceSearchPath("WB_ROBOT_PATH", "robots"))
+    candidates << QString::fromStdString(dir) + QStringLiteral("/../../README.md");
+  for (const QString& c : candidates)
+    if (QFileInfo(c).isFile()) return QFileInfo(c).canonicalFilePath();
+  return QString();
 }
 
 }  // namespace wb::app

@@ -4,11 +4,17 @@
 #include <memory>
 
 #include "engine/ArmState.hpp"
+#include "engine/EngineCommand.hpp"
 #include "engine/LatestValue.hpp"
 #include "model/RobotModel.hpp"
 
+class QAction;
 class QComboBox;
+class QDockWidget;
 class QLabel;
+class QMenu;
+class QTimer;
+class QToolButton;
 
 namespace wb::coreqt {
 class ArmStateSource;
@@ -27,15 +33,18 @@ class JogPanel;
 class JointPanel;
 class SplineErrorPanel;
 class TrajectoryPanel;
+class StopGuard;
 }  // namespace wb::widgets
 
 namespace wb::app {
 
 class VisionBridge;
 
-/// The workbench window: the 3D arm view in the centre, panels in docks, a robot selector,
-/// File -> Open robot file, and the tool pose in the status bar. Dock layout, geometry and
-/// the last robot are remembered in QSettings.
+/// The workbench window: the 3D arm view in the centre, panels in docks (one table builds
+/// them and the View menu), a robot selector, the E-STOP that nothing blocks (StopGuard), the
+/// stop state shown on the toolbar, the 3D view, the status bar and every motion control, and
+/// the tool pose in the status bar. Layout, geometry and the last robot are remembered in
+/// QSettings; the first window fits the screen.
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
@@ -76,6 +85,30 @@ class MainWindow : public QMainWindow {
   /// Where the simulated arm starts at the next connect (empty: the robot's ready pose).
   void setSimulatedStart(const QVector<double>& q) { simStart_ = q; }
   QString poseText() const;
+  /// Where the window goes: the saved rectangle when it fits the available screen area (moved
+  /// inside it), else 90 % of that area, centred.
+  static QRect initialGeometry(const QRect& available, const QRect& saved);
+  /// Stop now, whatever has focus (the engine takes it within one cycle). `how` is shown.
+  void eStopNow(const QString& how);
+  widgets::StopGuard* stopGuard() const { return stopGuard_; }
+  QWidget* toolbarEStop() const;
+  QToolButton* stopStateButton() const { return stopState_; }
+  QLabel* stopStatusLabel() const { return stopLabel_; }
+  QMenu* viewMenu() const { return viewMenu_; }
+  QMenu* helpMenu() const { return helpMenu_; }
+  /// Every dock's object name, in the View menu's order.
+  QStringList dockNames() const;
+  /// Ask before switching the robot while connected (the arm is re-homed), then load it.
+  bool requestRobot(const QString& nameOrPath);
+  /// The About text: version, licence, build's library versions, the source thesis.
+  static QString aboutText();
+  static QString shortcutsText();
+  /// The user manual that ships with the program (empty when not found).
+  static QString manualPath();
+  /// Open at this size instead of the saved or fitted one (--size); before show().
+  void setInitialSize(const QSize& size);
+  /// Save geometry and dock layout (on close and when the application quits).
+  void saveLayout();
   /// Bring a dock ("joints", "trajectory", "jog", "spline_errors", "jitter", "controllers",
   /// "cameras") to the front of its tab group.
   void raisePanel(const QString& name);
@@ -90,6 +123,16 @@ class MainWindow : public QMainWindow {
   void showEvent(QShowEvent* e) override;
 
  private:
+  void buildDocks();
+  void buildMenus();
+  void buildToolbar();
+  void wirePanels();
+  void wireEngine();
+  void restoreLayout();
+  void showEngineStatus(const wb::engine::EngineStatus& s);
+  void showStopped(const QString& reason, bool canReset);
+  void applyMotionLock();
+  void updateRunAvailability();
   void showArmState(const QVector<double>& q);
   void showLiveState(const QVector<double>& q);
   void runTrajectory();
@@ -112,9 +155,18 @@ class MainWindow : public QMainWindow {
   widgets::IoPanel* ioPanel_ = nullptr;
   widgets::EncoderPanel* encoderPanel_ = nullptr;
   VisionBridge* vision_ = nullptr;
-  qint64 previewUntilMs_ = 0;
   bool reconnectSim_ = false;
-  QVector<double> simStart_;  // the trajectory preview owns the 3D view until then
+  QVector<double> simStart_;
+  widgets::StopGuard* stopGuard_ = nullptr;
+  QAction* estop_ = nullptr;
+  QToolButton* stopState_ = nullptr;
+  QAction* stopStateAction_ = nullptr;
+  QLabel* stopLabel_ = nullptr;
+  QMenu *viewMenu_ = nullptr, *helpMenu_ = nullptr;
+  QVector<QDockWidget*> docks_;
+  QString stopReason_;  // empty while the engine runs normally
+  QTimer* ghostTimer_ = nullptr;
+  QRect intended_;
   widgets::ArmView* armView_ = nullptr;
   widgets::JointPanel* jointPanel_ = nullptr;
   widgets::TrajectoryPanel* trajectoryPanel_ = nullptr;

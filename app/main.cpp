@@ -10,14 +10,17 @@
 #include "ArmView.hpp"
 #include "JointPanel.hpp"
 #include "MainWindow.hpp"
+#include "qt/EngineController.hpp"
 
 int main(int argc, char** argv) {
   // VTK's widget needs its OpenGL format set before the application exists.
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  // Qt's own dialogs, not the platform's: the E-STOP guard puts its button above them.
+  QApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("TrackingWorkbench"));
   QApplication::setApplicationName(QStringLiteral("workbench"));
-  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  QApplication::setApplicationVersion(QStringLiteral(WB_VERSION));
 
   QCommandLineParser cli;
   cli.setApplicationDescription(QStringLiteral(
@@ -52,7 +55,11 @@ int main(int argc, char** argv) {
                                 QStringLiteral("Start the cameras: synthetic (default, three rendered views of the cell) or none; "
                                                "other sources are chosen in the Cameras panel."),
                                 QStringLiteral("synthetic|none"), QStringLiteral("synthetic"));
-  cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt});
+  QCommandLineOption livenessOpt(QStringLiteral("liveness-ms"),
+                                 QStringLiteral("Stop motion the window started when the window stops answering for this "
+                                                "long, in ms (default 500; 0 turns the check off)."),
+                                 QStringLiteral("ms"), QStringLiteral("500"));
+  cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt, livenessOpt});
   cli.process(app);
 
   if (cli.isSet(resetOpt)) QSettings().remove(QStringLiteral("window"));
@@ -105,6 +112,14 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "workbench: --period-ms: '%s' is not a period between 0.2 and 100 ms\n", qPrintable(cli.value(periodOpt)));
     return 2;
   }
+  bool livenessOk = false;
+  const double livenessMs = cli.value(livenessOpt).toDouble(&livenessOk);
+  if (!livenessOk || !(livenessMs >= 0 && livenessMs <= 60000)) {
+    std::fprintf(stderr, "workbench: --liveness-ms: '%s' is not a time between 0 and 60000 ms\n",
+                 qPrintable(cli.value(livenessOpt)));
+    return 2;
+  }
+  window.engine()->setLivenessTimeout(livenessMs * 1e-3);
   const QString link = cli.value(linkOpt);
   if (link != QLatin1String("none") && !window.connectEngine(link, periodMs * 1e-3)) {
     std::fprintf(stderr, "workbench: --link %s: not connected (see the Jog panel)\n", qPrintable(link));
@@ -125,10 +140,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "workbench: --size: '%s' is not WxH in pixels (at least 400x300)\n", qPrintable(cli.value(sizeOpt)));
       return 2;
     }
-    // After show: before it, the main window's layout counts tabbed docks side by side.
-    window.show();
-    window.resize(w, h);
+    window.setInitialSize(QSize(w, h));
   }
+  QObject::connect(&app, &QApplication::aboutToQuit, &window, &wb::app::MainWindow::saveLayout);
   window.show();
 
   if (cli.isSet(shotOpt)) {

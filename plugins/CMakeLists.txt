@@ -1,4 +1,4 @@
-# Camera sources as Qt plugins (DESIGN.md): each a static *_impl library of plain core
+# Camera sources as Qt plugins (docs/ARCHITECTURE.md): each a static *_impl library of plain core
 # sources, tested directly, and a thin module holding the factory that QPluginLoader finds
 # in ${CMAKE_BINARY_DIR}/plugins (next to app/: the workbench looks in ../plugins).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)

@@ -1,5 +1,7 @@
 #include "ArmView.hpp"
 
+#include <QLabel>
+#include <QResizeEvent>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
@@ -74,7 +76,20 @@ ArmView::ArmView(QWidget* parent) : QWidget(parent) {
   reset->move(6, 6);
   reset->raise();
   connect(reset, &QToolButton::clicked, this, &ArmView::resetView);
-  setMinimumSize(320, 240);
+
+  ghostLabel_ = new QLabel(tr("PREVIEW — the arm does not move"), this);
+  ghostLabel_->setObjectName(QStringLiteral("previewLabel"));
+  ghostLabel_->setStyleSheet(QStringLiteral("background: rgba(30, 90, 160, 200); color: white; font-weight: bold; padding: 4px 10px"));
+  ghostLabel_->adjustSize();
+  ghostLabel_->hide();
+  stopLabel_ = new QLabel(this);
+  stopLabel_->setObjectName(QStringLiteral("stopBanner"));
+  stopLabel_->setAlignment(Qt::AlignCenter);
+  stopLabel_->setWordWrap(true);
+  stopLabel_->setStyleSheet(QStringLiteral("background: rgba(198, 40, 40, 230); color: white; font-weight: bold; font-size: 15px; padding: 6px"));
+  stopLabel_->hide();
+  setAutoFillBackground(true);
+  setMinimumSize(240, 180);
 }
 
 ArmView::~ArmView() = default;
@@ -82,7 +97,9 @@ ArmView::~ArmView() = default;
 void ArmView::setRobot(const model::RobotModel& m) {
   model_ = std::make_unique<model::RobotModel>(m);
   ws_ = std::make_unique<kinematics::KinematicsWorkspace>(*model_);
+  ghostWs_ = std::make_unique<kinematics::KinematicsWorkspace>(*model_);
   q_ = model_->homeConfiguration();
+  ghostQ_ = q_;
   rebuildScene();
   updatePose();
   resetView();
@@ -277,6 +294,96 @@ void ArmView::rebuildScene() {
   addVisualActors();
   addObstacleActors();
   addFrustumActors();
+  addGhostActor();
+}
+
+void ArmView::addGhostActor() {
+  const int n = model_->dof();
+  ghostPoints_ = vtkSmartPointer<vtkPoints>::New();
+  ghostPoints_->SetNumberOfPoints(2 * n + 2);
+  auto line = vtkSmartPointer<vtkPolyLine>::New();
+  line->GetPointIds()->SetNumberOfIds(2 * n + 2);
+  for (int k = 0; k < 2 * n + 2; ++k) line->GetPointIds()->SetId(k, k);
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->InsertNextCell(line);
+  ghost_ = vtkSmartPointer<vtkPolyData>::New();
+  ghost_->SetPoints(ghostPoints_);
+  ghost_->SetLines(cells);
+  auto tube = vtkSmartPointer<vtkTubeFilter>::New();
+  tube->SetInputData(ghost_);
+  tube->SetRadius(0.026 * scale_);
+  tube->SetNumberOfSides(16);
+  tube->CappingOn();
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(tube->GetOutputPort());
+  ghostActor_ = vtkSmartPointer<vtkActor>::New();
+  ghostActor_->SetMapper(mapper);
+  ghostActor_->GetProperty()->SetColor(0.55, 0.8, 1.0);
+  ghostActor_->GetProperty()->SetOpacity(0.4);
+  ghostActor_->SetVisibility(false);
+  ghostLabel_->hide();
+  renderer_->AddActor(ghostActor_);
+  updateGhost();
+}
+
+void ArmView::updateGhost() {
+  if (!model_ || !ghostPoints_) return;
+  kinematics::forwardKinematics(*model_, ghostQ_, *ghostWs_);
+  const int n = model_->dof();
+  auto set = [&](int k, const Eigen::Vector3d& p) { ghostPoints_->SetPoint(k, p.x(), p.y(), p.z()); };
+  set(0, ghostWs_->frames[0].p);
+  for (int i = 0; i < n; ++i) {
+    set(1 + 2 * i, ghostWs_->axisPoint[i]);
+    set(2 + 2 * i, ghostWs_->frames[i + 1].p);
+  }
+  set(2 * n + 1, ghostWs_->tool.p);
+  ghostPoints_->Modified();
+  ghost_->Modified();
+}
+
+void ArmView::setGhost(const QVector<double>& q) {
+  if (!model_ || q.size() != model_->dof()) return;
+  for (int i = 0; i < q.size(); ++i) ghostQ_[i] = q[i];
+  updateGhost();
+  ghostActor_->SetVisibility(true);
+  ghostLabel_->move(width() - ghostLabel_->width() - 8, 8);
+  ghostLabel_->show();
+  ghostLabel_->raise();
+  render();
+}
+
+void ArmView::clearGhost() {
+  if (!ghostActor_ || !ghostActor_->GetVisibility()) return;
+  ghostActor_->SetVisibility(false);
+  ghostLabel_->hide();
+  render();
+}
+
+bool ArmView::ghostShown() const { return ghostActor_ && ghostActor_->GetVisibility(); }
+
+void ArmView::setStopBanner(const QString& text) {
+  if (text == stopLabel_->text() && stopLabel_->isVisible() == !text.isEmpty()) return;
+  stopLabel_->setText(text);
+  QPalette pal = palette();
+  pal.setColor(QPalette::Window, text.isEmpty() ? palette().color(QPalette::Base) : QColor(198, 40, 40));
+  setPalette(pal);
+  layout()->setContentsMargins(text.isEmpty() ? QMargins() : QMargins(5, 5, 5, 5));
+  if (text.isEmpty()) {
+    stopLabel_->hide();
+    return;
+  }
+  stopLabel_->setGeometry(width() / 6, 40, width() * 2 / 3, stopLabel_->heightForWidth(width() * 2 / 3));
+  stopLabel_->show();
+  stopLabel_->raise();
+}
+
+QString ArmView::stopBanner() const { return stopLabel_->isHidden() ? QString() : stopLabel_->text(); }
+
+void ArmView::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  ghostLabel_->move(width() - ghostLabel_->width() - 8, 8);
+  if (!stopLabel_->isHidden())
+    stopLabel_->setGeometry(width() / 6, 40, width() * 2 / 3, stopLabel_->heightForWidth(width() * 2 / 3));
 }
 
 void ArmView::addVisualActors() {

@@ -12,6 +12,8 @@
 #include "model/RobotModel.hpp"
 #include "trajectory/Study.hpp"
 
+class QLabel;
+class QResizeEvent;
 class QVTKOpenGLNativeWidget;
 class vtkActor;
 class vtkAxesActor;
@@ -49,6 +51,14 @@ class ArmView : public QWidget {
   /// Link visuals drawn (meshes and shapes from the robot file); 0 = the stick figure.
   int visualCount() const { return static_cast<int>(visualActors_.size()); }
   bool stickFigureShown() const;
+  /// A translucent second arm labelled PREVIEW at q (a trajectory played without moving the
+  /// real arm); the live arm stays drawn as it is.
+  void setGhost(const QVector<double>& q);
+  void clearGhost();
+  bool ghostShown() const;
+  /// A banner over the view and a red frame around it while the engine is stopped; empty hides.
+  void setStopBanner(const QString& text);
+  QString stopBanner() const;
   /// The rendered 3D image (renders first).
   QImage grabView();
   QVTKOpenGLNativeWidget* vtkWidget() const { return vtk_; }
@@ -56,13 +66,24 @@ class ArmView : public QWidget {
  public slots:
   void resetView();
 
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
+
  private:
   void rebuildScene();
   void updatePose();
   void render();
 
   std::unique_ptr<model::RobotModel> model_;
-  std::unique_ptr<kinematics::KinematicsWorkspace> ws_;
+  std::unique_ptr<kinematics::KinematicsWorkspace> ws_, ghostWs_;
+  Eigen::VectorXd ghostQ_;
+  vtkSmartPointer<vtkPoints> ghostPoints_;
+  vtkSmartPointer<vtkPolyData> ghost_;
+  vtkSmartPointer<vtkActor> ghostActor_;
+  QLabel* ghostLabel_ = nullptr;
+  QLabel* stopLabel_ = nullptr;
+  void addGhostActor();
+  void updateGhost();
   Eigen::VectorXd q_;
   QVTKOpenGLNativeWidget* vtk_ = nullptr;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;

@@ -22,6 +22,10 @@ add_library(wb_widgets STATIC
   IoNames.cpp IoNames.hpp
   IoPanel.cpp IoPanel.hpp
   EncoderPanel.cpp EncoderPanel.hpp
+  FileDialogs.cpp FileDialogs.hpp
+  Units.cpp Units.hpp
+  RangeGuard.cpp RangeGuard.hpp
+  StopGuard.cpp StopGuard.hpp
 )
 set_target_properties(wb_widgets PROPERTIES AUTOMOC ON)
 target_include_directories(wb_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

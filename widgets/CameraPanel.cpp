@@ -13,6 +13,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
+#include "Units.hpp"
 
 namespace wb::widgets {
 
@@ -145,7 +146,7 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
   auto* fu = new QVBoxLayout(fuBox);
   fusedTable_ = new QTableWidget(0, 6);
   fusedTable_->setObjectName(QStringLiteral("fusedTable"));
-  fusedTable_->setHorizontalHeaderLabels({tr("x [m]"), tr("y [m]"), tr("z [m]"), tr("r [m]"), tr("cams"), tr("resid. [px]")});
+  fusedTable_->setHorizontalHeaderLabels({tr("x [mm]"), tr("y [mm]"), tr("z [mm]"), tr("r [mm]"), tr("cams"), tr("resid. [px]")});
   fusedTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   fusedTable_->verticalHeader()->hide();
   fusedTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -302,9 +303,9 @@ void CameraPanel::setFused(const QVector<FusedObstacleData>& fused, const QStrin
   for (int r = 0; r < fused.size(); ++r) {
     const auto& f = fused[r];
     const double vals[4] = {f.sphere.x(), f.sphere.y(), f.sphere.z(), f.sphere.w()};
-    for (int c = 0; c < 4; ++c) fusedTable_->setItem(r, c, new QTableWidgetItem(QString::number(vals[c], 'f', 3)));
+    for (int c = 0; c < 4; ++c) fusedTable_->setItem(r, c, new QTableWidgetItem(fixed(vals[c] * 1e3, 1)));  // m -> mm
     fusedTable_->setItem(r, 4, new QTableWidgetItem(f.stale ? tr("%1 (stale)").arg(f.cameras) : QString::number(f.cameras)));
-    fusedTable_->setItem(r, 5, new QTableWidgetItem(QString::number(f.residualPx, 'f', 2)));
+    fusedTable_->setItem(r, 5, new QTableWidgetItem(fixed(f.residualPx, 2)));
   }
   fusionStats_->setText(fusionStats);
 }

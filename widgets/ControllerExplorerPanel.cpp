@@ -3,7 +3,6 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
-#include <QFileDialog>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QGroupBox>
@@ -20,6 +19,7 @@
 #include <QThread>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <qwt_legend.h>
 #include <qwt_plot.h>
@@ -28,8 +28,12 @@
 
 #include "PlotExport.hpp"
 #include "PlotKit.hpp"
+#include "RangeGuard.hpp"
+#include "Units.hpp"
 #include "control/Gains.hpp"
 #include "model/RobotLoader.hpp"
+
+#include "FileDialogs.hpp"
 
 namespace wb::widgets {
 
@@ -63,6 +67,7 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
   bandwidth_->setSuffix(tr(" rad/s"));
   bandwidth_->setToolTip(tr("Closed-loop natural frequency wn: kp = wn² m, kd = 2 wn m per joint (ζ = 1)"));
   periodMs_ = new QDoubleSpinBox(this);
+  periodMs_->setObjectName(QStringLiteral("explorerPeriod"));
   periodMs_->setRange(0.1, 20);
   periodMs_->setDecimals(2);
   periodMs_->setValue(1.0);
@@ -125,6 +130,9 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
   message_->setObjectName(QStringLiteral("explorerMessage"));
   message_->setWordWrap(true);
   side->addWidget(message_);
+  RangeGuard::attach(bandwidth_, tr("Bandwidth"), message_);
+  RangeGuard::attach(periodMs_, tr("Control period"), message_);
+  RangeGuard::attach(joint_, tr("Plot"), message_);
   auto* exportRow = new QHBoxLayout;
   auto* png = new QPushButton(tr("Export plots..."), this);
   auto* csv = new QPushButton(tr("Export CSV..."), this);
@@ -144,8 +152,8 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
   outer->addWidget(scroll);
 
   auto* grid = new QGridLayout;
-  qPlot_ = makePlot(this, QStringLiteral("explorerJointPlot"), tr("joint [rad]"));
-  errPlot_ = makePlot(this, QStringLiteral("explorerErrorPlot"), tr("max |e| [rad]"));
+  qPlot_ = makePlot(this, QStringLiteral("explorerJointPlot"), tr("joint [°]"));
+  errPlot_ = makePlot(this, QStringLiteral("explorerErrorPlot"), tr("max |e| [°]"));
   tauPlot_ = makePlot(this, QStringLiteral("explorerTorquePlot"), tr("torque [N m]"));
   stepPlot_ = makePlot(this, QStringLiteral("explorerStepPlot"), tr("step time [µs]"));
   errPlot_->enableAxis(QwtPlot::yRight);
@@ -188,12 +196,12 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
   connect(bandwidth_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double) { updateHint(); });
   connect(periodMs_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double) { updateHint(); });
   connect(png, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Export plots"), QStringLiteral("controller.png"),
+    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export plots"), QStringLiteral("controller.png"),
                                                    tr("Images (*.png *.svg *.pdf)"));
     if (!f.isEmpty() && !exportPlot(f)) message_->setText(tr("Could not write %1 (png, svg or pdf)").arg(f));
   });
   connect(csv, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Export data"), QStringLiteral("controller.csv"), tr("CSV (*.csv)"));
+    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export data"), QStringLiteral("controller.csv"), tr("CSV (*.csv)"));
     if (!f.isEmpty() && !exportCsv(f)) message_->setText(tr("Could not write %1 (is there a run?)").arg(f));
   });
   updateHint();
@@ -211,6 +219,7 @@ ControllerExplorerPanel::~ControllerExplorerPanel() {
 void ControllerExplorerPanel::setRobot(const QString& name) { robot_->setCurrentText(name); }
 void ControllerExplorerPanel::setController(const QString& name) { controller_->setCurrentText(name); }
 void ControllerExplorerPanel::setBandwidth(double wn) { bandwidth_->setValue(wn); }
+void ControllerExplorerPanel::setPeriodMs(double ms) { periodMs_->setValue(ms); }
 void ControllerExplorerPanel::setHorizon(const QString& preset) {
   const int i = horizon_->findData(preset);
   if (i >= 0) horizon_->setCurrentIndex(i);
@@ -342,14 +351,21 @@ void ControllerExplorerPanel::finish() {
     if (last_) previous_ = std::move(last_);
     last_ = std::move(*pending_);
     const auto& r = last_->result;
-    QString m = tr("%1 on %2 (%3): max error %4 rad, RMS %5 rad, final %6 rad, RMS torque %7 N m")
-                    .arg(QString::fromStdString(last_->controller), QString::fromStdString(last_->robot),
-                         QString::fromStdString(last_->plant))
-                    .arg(r.maxError, 0, 'g', 3).arg(r.rmsError, 0, 'g', 3).arg(r.finalError, 0, 'g', 3)
-                    .arg(r.rmsTorque, 0, 'g', 3);
-    if (!last_->clearance.empty())
-      m += tr(", least clearance %1 m").arg(*std::min_element(last_->clearance.begin(), last_->clearance.end()), 0, 'f', 4);
-    if (!r.healthy) m += tr(" — the plant failed (unstable loop)");
+    const double k = angleScale(*last_);
+    auto angle = [k](double v) { return k == 1 ? fixed(v, 4) + tr(" rad|m") : fixed(v * k, 3) + QStringLiteral("°"); };
+    QString m = tr("%1 on %2 (%3): ").arg(QString::fromStdString(last_->controller), QString::fromStdString(last_->robot),
+                                         QString::fromStdString(last_->plant));
+    if (r.diverged) {
+      // No final error: there is no end state to speak of, only when it blew up.
+      m += tr("diverged at t = %1 s: the loop is unstable (max error before that %2); the plots stop there, clipped.")
+               .arg(fixed(r.divergedAt, 3), angle(r.maxError));
+    } else {
+      m += tr("max error %1, RMS %2, final %3, RMS torque %4 N m")
+               .arg(angle(r.maxError), angle(r.rmsError), angle(r.finalError), fixed(r.rmsTorque, 2));
+      if (!last_->clearance.empty())
+        m += tr(", least clearance %1").arg(mm(*std::min_element(last_->clearance.begin(), last_->clearance.end())));
+      if (!r.healthy) m += tr(" — the plant failed (unstable loop)");
+    }
     message_->setText(m);
     progress_->setValue(100);
     ok = true;
@@ -360,35 +376,70 @@ void ControllerExplorerPanel::finish() {
   emit runFinished(ok);
 }
 
+double ControllerExplorerPanel::angleScale(const nmpc::ControllerRun& run) const {
+  try {
+    const model::RobotModel m = model::loadRobot(run.robot);
+    for (const auto& j : m.joints)
+      if (j.type != model::JointType::Revolute) return 1.0;
+    return 180.0 / M_PI;
+  } catch (const std::exception&) {
+    return 1.0;
+  }
+}
+
 void ControllerExplorerPanel::redraw() {
   for (auto* p : plots()) clearCurves(p);
   const int j = joint_->value() - 1;
+  // What a diverged run may draw: beyond these no arm goes (joint 720°, error 360°, 10 kN m),
+  // and the painter stays clear of 1e+33.
+  constexpr double kJointBound = 4 * M_PI, kErrorBound = 2 * M_PI, kTorqueBound = 1e4, kCostBound = 1e6;
+  const bool anyHealthy = (last_ && !last_->result.diverged) || (previous_ && !previous_->result.diverged);
   auto draw = [&](const nmpc::ControllerRun& run, bool dashed) {
     const auto& r = run.result;
     if (j >= run.start.size()) return;
+    const double k = angleScale(run);
     const QString tag = dashed ? tr(" (previous: %1)").arg(QString::fromStdString(run.controller)) : QString();
-    std::vector<double> q, qr, e, tau, step;
-    for (std::size_t k = 0; k < r.t.size(); ++k) {
-      q.push_back(r.q[k][j]);
-      qr.push_back(r.qRef[k][j]);
-      e.push_back((r.qRef[k] - r.q[k]).cwiseAbs().maxCoeff());
-      tau.push_back(r.tau[k][j]);
+    std::vector<double> q, qr, e, tau, step, cost = run.cost;
+    for (std::size_t i = 0; i < r.t.size(); ++i) {
+      q.push_back(r.q[i][j]);
+      qr.push_back(r.qRef[i][j]);
+      e.push_back((r.qRef[i] - r.q[i]).cwiseAbs().maxCoeff());
+      tau.push_back(r.tau[i][j]);
     }
+    if (r.diverged) {
+      auto clip = [](std::vector<double>& v, double bound) {
+        for (double& x : v) x = std::isfinite(x) ? std::clamp(x, -bound, bound) : bound;
+      };
+      clip(q, kJointBound);
+      clip(e, kErrorBound);
+      clip(tau, kTorqueBound);
+      clip(cost, kCostBound);
+    }
+    for (auto* v : {&q, &qr, &e})
+      for (double& x : *v) x *= k;
     for (double s : run.stepSeconds) step.push_back(s * 1e6);
     const QColor main = dashed ? QColor(120, 120, 120) : QColor(21, 101, 192);
-    addCurve(qPlot_, tr("q") + tag, r.t, q, main, dashed);
+    std::vector<QwtPlotCurve*> added;
+    added.push_back(addCurve(qPlot_, tr("q") + tag, r.t, q, main, dashed));
     if (!dashed) addCurve(qPlot_, tr("reference"), r.t, qr, QColor(0, 0, 0), true);
-    addCurve(errPlot_, tr("error") + tag, r.t, e, dashed ? main : QColor(198, 40, 40), dashed);
-    addCurve(tauPlot_, tr("torque") + tag, r.t, tau, dashed ? main : QColor(46, 125, 50), dashed);
+    added.push_back(addCurve(errPlot_, tr("error") + tag, r.t, e, dashed ? main : QColor(198, 40, 40), dashed));
+    added.push_back(addCurve(tauPlot_, tr("torque") + tag, r.t, tau, dashed ? main : QColor(46, 125, 50), dashed));
     addCurve(stepPlot_, tr("step time") + tag, r.t, step, dashed ? main : QColor(239, 108, 0), dashed);
-    if (!run.cost.empty())
-      addCurve(errPlot_, tr("NMPC cost") + tag, r.t, run.cost, dashed ? main : QColor(0, 121, 107), dashed, QwtPlot::yRight);
+    if (!cost.empty())
+      added.push_back(
+          addCurve(errPlot_, tr("NMPC cost") + tag, r.t, cost, dashed ? main : QColor(0, 121, 107), dashed, QwtPlot::yRight));
     if (!run.clearance.empty())
       addCurve(stepPlot_, tr("clearance") + tag, r.t, run.clearance, dashed ? main : QColor(106, 27, 154), dashed,
                QwtPlot::yRight);
+    // A diverged run does not set the scales while a sound run is there to read.
+    if (r.diverged && anyHealthy)
+      for (auto* c : added) c->setItemAttribute(QwtPlotItem::AutoScale, false);
   };
   if (previous_) draw(*previous_, true);
   if (last_) draw(*last_, false);
+  const bool degrees = (last_ ? angleScale(*last_) : 1.0) != 1.0;
+  qPlot_->setAxisTitle(QwtPlot::yLeft, degrees ? tr("joint [°]") : tr("joint [rad | m]"));
+  errPlot_->setAxisTitle(QwtPlot::yLeft, degrees ? tr("max |e| [°]") : tr("max |e| [rad | m]"));
   qPlot_->setTitle(tr("joint %1 and its reference").arg(j + 1));
   for (auto* p : plots()) p->replot();
 }

@@ -4,7 +4,10 @@
 // sweep in virtual time on a worker thread (progress, cancel); plots of q and its reference,
 // the tracking error with the NMPC's cost, the torque, and the step time with the obstacle
 // clearance; the previous run stays overlaid (dashed) for comparison; export PNG/SVG/PDF
-// and CSV. The NMPC can also be handed to the engine live (runLiveRequested).
+// and CSV. The NMPC can also be handed to the engine live (runLiveRequested). A run whose
+// loop diverged says when, reports no final error, and is plotted clipped and without
+// rescaling the axes, so the run before it stays readable. Typed values outside a box's
+// range are announced, not clamped (RangeGuard).
 #include <QVector4D>
 #include <QVector>
 #include <QWidget>
@@ -37,6 +40,7 @@ class ControllerExplorerPanel : public QWidget {
   void setRobot(const QString& name);
   void setController(const QString& name);
   void setBandwidth(double radPerSecond);
+  void setPeriodMs(double ms);
   void setHorizon(const QString& preset);  ///< "20ms" or "90ms"
   void addSphere(double x, double y, double z, double radius);
   /// The spheres typed in the table; on a bad cell, empty with `error` naming row and field.
@@ -72,6 +76,8 @@ class ControllerExplorerPanel : public QWidget {
   void updateHint();
   void finish();
   void redraw();
+  /// Degrees per plotted joint unit: 180/pi for an arm of revolute joints, 1 when one slides.
+  double angleScale(const nmpc::ControllerRun& run) const;
 
   QComboBox *robot_ = nullptr, *controller_ = nullptr, *horizon_ = nullptr;
   QDoubleSpinBox *bandwidth_ = nullptr, *periodMs_ = nullptr;

@@ -3,7 +3,6 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -19,6 +18,9 @@
 
 #include "PlotKit.hpp"
 #include "encoder/Capture.hpp"
+
+#include "FileDialogs.hpp"
+#include "Units.hpp"
 
 namespace wb::widgets {
 
@@ -42,7 +44,7 @@ EncoderPanel::EncoderPanel(QWidget* parent) : QWidget(parent), monitor_(std::mak
   auto* browse = new QPushButton(tr("…"), this);
   browse->setToolTip(tr("Choose a capture file"));
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Encoder capture"), QString(), tr("Captures (*.txt *.cap);;All files (*)"));
+    const QString f = openFileName(this, QStringLiteral("capture"), tr("Encoder capture"), tr("Captures (*.txt *.cap);;All files (*)"));
     if (!f.isEmpty()) {
       what_->setText(f);
       kind_->setCurrentIndex(1);
@@ -246,12 +248,12 @@ void EncoderPanel::refresh() {
     set(i, kId, a.haveId ? QStringLiteral("0x%1").arg(a.id, 4, 16, QLatin1Char('0')) : QStringLiteral("–"));
     set(i, kCount, a.valid ? QString::number(a.count) : QStringLiteral("–"));
     set(i, kAbsolute, a.valid ? QString::number(a.absolute) : QStringLiteral("–"));
-    set(i, kAngle, a.valid ? QString::number((a.angle + offset_[static_cast<std::size_t>(i)]) * kDeg, 'f', 3) : QStringLiteral("–"));
-    set(i, kRate, a.valid ? QString::number(a.rate * kDeg, 'f', 2) : QStringLiteral("–"));
+    set(i, kAngle, a.valid ? fixed((a.angle + offset_[static_cast<std::size_t>(i)]) * kDeg, 3) : QStringLiteral("–"));
+    set(i, kRate, a.valid ? fixed(a.rate * kDeg, 2) : QStringLiteral("–"));
     const bool ctrl = haveSample_ && i < lastSample_.dof;
-    set(i, kController, ctrl ? QString::number(lastSample_.q[static_cast<std::size_t>(i)] * kDeg, 'f', 3) : QStringLiteral("–"));
+    set(i, kController, ctrl ? fixed(lastSample_.q[static_cast<std::size_t>(i)] * kDeg, 3) : QStringLiteral("–"));
     const double d = difference(i);
-    set(i, kDiff, std::isnan(d) ? QStringLiteral("–") : QString::number(d * kDeg, 'f', 3));
+    set(i, kDiff, std::isnan(d) ? QStringLiteral("–") : fixed(d * kDeg, 3));
     set(i, kGood, QString::number(a.counters.good));
     set(i, kBadCheck, QString::number(a.counters.badChecksum));
     set(i, kBadFrame, QString::number(a.counters.badFrame));
@@ -273,7 +275,7 @@ void EncoderPanel::refresh() {
                : s.finished ? tr("replay finished")
                : monitor_->running() ? tr("reading")
                                      : tr("stopped");
-  if (s.axes > 0) st += tr(" · %1 s · %2 frames, %3 refused, %4 timed out").arg(s.time, 0, 'f', 2).arg(good).arg(bad).arg(lost);
+  if (s.axes > 0) st += tr(" · %1 s · %2 frames, %3 refused, %4 timed out").arg(fixed(s.time, 2)).arg(good).arg(bad).arg(lost);
   status_->setText(st);
 }
 

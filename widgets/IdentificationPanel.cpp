@@ -4,7 +4,6 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QFileInfo>
-#include <QFileDialog>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -25,13 +24,18 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <qwt_plot.h>
+#include <qwt_plot_curve.h>
 #include <qwt_scale_engine.h>
 
 #include "PlotKit.hpp"
+#include "RangeGuard.hpp"
+#include "Units.hpp"
 #include "ident/Estimation.hpp"
 #include "ident/Excitation.hpp"
 #include "ident/Polynomial.hpp"
 #include "model/RobotLoader.hpp"
+
+#include "FileDialogs.hpp"
 
 namespace wb::widgets {
 
@@ -131,7 +135,7 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent) {
   connect(source_, qOverload<int>(&QComboBox::currentIndexChanged), sourceStack_, &QStackedWidget::setCurrentIndex);
   connect(excite_, &QPushButton::clicked, this, &IdentificationPanel::runExcitation);
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString p = QFileDialog::getOpenFileName(this, tr("Identification data"), QString(), tr("CSV (*.csv);;All files (*)"));
+    const QString p = openFileName(this, QStringLiteral("ident-data"), tr("Identification data"), tr("CSV (*.csv);;All files (*)"));
     if (p.isEmpty()) return;
     file_->setText(p);
     const QStringList cols = csvHeader(p);
@@ -206,6 +210,10 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent) {
   message_->setWordWrap(true);
   message_->setMinimumWidth(320);
   side->addWidget(message_);
+  RangeGuard::attach(amplitude_, tr("Amplitude"), message_);
+  RangeGuard::attach(duration_, tr("Duration"), message_);
+  RangeGuard::attach(periodMs_, tr("Period"), message_);
+  RangeGuard::attach(split_, tr("Training share"), message_);
   auto* actions = new QHBoxLayout;
   save_ = new QPushButton(tr("Save model..."));
   save_->setObjectName(QStringLiteral("identSave"));
@@ -219,7 +227,7 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent) {
   side->addLayout(actions);
   side->addStretch(1);
   connect(save_, &QPushButton::clicked, this, [this] {
-    const QString p = QFileDialog::getSaveFileName(this, tr("Save model"), QStringLiteral("axis-model.json"), tr("JSON (*.json)"));
+    const QString p = saveFileName(this, QStringLiteral("model"), tr("Save model"), QStringLiteral("axis-model.json"), tr("JSON (*.json)"));
     if (!p.isEmpty()) saveModel(p);
   });
   connect(apply_, &QPushButton::clicked, this, [this] {
@@ -327,15 +335,14 @@ bool IdentificationPanel::runExcitation() {
     check_.y.array() -= y0_;
     tTrain_ = train.t;
     tCheck_ = check.t;
-    dataLabel_ = tr("%1 axis %2, %3 %4 rad").arg(robot_).arg(axis_->value()).arg(signal_->currentText()).arg(o.amplitude);
+    dataLabel_ = tr("%1 axis %2, %3 %4").arg(robot_).arg(axis_->value()).arg(signal_->currentText(), degrees(o.amplitude, 2));
     QString w;
     for (const auto& s : train.warnings) w += QStringLiteral(" ") + QString::fromStdString(s);
     message_->setText(tr("Excited %1: %2 training and %3 validation samples at %4 ms.%5")
                           .arg(dataLabel_)
                           .arg(train_.y.size())
                           .arg(check_.y.size())
-                          .arg(periodMs_->value())
-                          .arg(w));
+                          .arg(fixed(periodMs_->value(), 2), w));
   } catch (const std::exception& e) {
     message_->setText(tr("Not excited: %1").arg(QString::fromStdString(e.what())));
     return false;
@@ -377,7 +384,7 @@ bool IdentificationPanel::loadFiles(const QString& data, const QString& validati
                           .arg(dataLabel_)
                           .arg(train_.y.size())
                           .arg(check_.y.size())
-                          .arg(train_.dt * 1e3, 0, 'g', 4)
+                          .arg(fixed(train_.dt * 1e3, 3))
                           .arg(warnings.isEmpty() ? QString() : tr(" Warning: ") + warnings.join(QStringLiteral(" "))));
   } catch (const std::exception& e) {
     message_->setText(tr("Not loaded: %1").arg(QString::fromStdString(e.what())));
@@ -493,12 +500,11 @@ void IdentificationPanel::finish() {
       validation_.correlations = ident::residualCorrelations(check_.u, check_.y - nn_->predict(check_.u, check_.y));
     }
     const double trainFit = ident::fitPercent(train_.y, simTrain_);
-    message_->setText(tr("%1: fit %2 %%, validation fit %3 %%, one-step %4 %%%5")
-                          .arg(structure_->currentText())
-                          .arg(trainFit, 0, 'f', 2)
-                          .arg(validation_.fitPercent, 0, 'f', 2)
-                          .arg(validation_.oneStepFitPercent, 0, 'f', 2)
-                          .arg(cancelFlag_.load() ? tr(" (cancelled: the best epoch so far)") : QString()));
+    // QString::arg takes "%" literally: one is one.
+    message_->setText(tr("%1: fit %2 %, validation fit %3 %, one-step %4 %")
+                          .arg(structure_->currentText(), fixed(trainFit, 2), fixed(validation_.fitPercent, 2),
+                               fixed(validation_.oneStepFitPercent, 2)) +
+                      (cancelFlag_.load() ? tr(" (cancelled: the best epoch so far)") : QString()));
     progress_->setValue(100);
     addModelRow();
     ok = true;
@@ -526,8 +532,7 @@ void IdentificationPanel::addModelRow() {
   const double trainFit = ident::fitPercent(train_.y, simTrain_);
   const auto& c = validation_.correlations;
   const QStringList cells{structure_->currentText() + QStringLiteral(" (") + dataLabel_ + QStringLiteral(")"), orders,
-                          QString::number(trainFit, 'f', 2), QString::number(validation_.fitPercent, 'f', 2),
-                          QString::number(validation_.oneStepFitPercent, 'f', 2),
+                          fixed(trainFit, 2), fixed(validation_.fitPercent, 2), fixed(validation_.oneStepFitPercent, 2),
                           tr("%1 % of lags outside").arg(100 * c.autoOutside(), 0, 'f', 0)};
   for (int k = 0; k < cells.size(); ++k) models_->setItem(r, k, new QTableWidgetItem(cells[k]));
 }
@@ -545,8 +550,8 @@ bool IdentificationPanel::orderScan() {
       const ident::PolyModel m = ident::fitArx(train_, row.na, row.nb, row.nk);
       const bool stable = ident::isStable(m.A);
       const QStringList cells{QString::number(row.na), QString::number(row.nb), QString::number(row.parameters),
-                              QString::number(row.aic, 'f', 1), QString::number(row.fpe, 'e', 3),
-                              stable ? QString::number(ident::fitPercent(check_.y, m.simulate(check_.u, check_.y)), 'f', 2) : tr("unstable")};
+                              fixed(row.aic, 1), QString::number(row.fpe, 'e', 3),
+                              stable ? fixed(ident::fitPercent(check_.y, m.simulate(check_.u, check_.y)), 2) : tr("unstable")};
       for (int k = 0; k < cells.size(); ++k) scan_->setItem(r, k, new QTableWidgetItem(cells[k]));
     }
     message_->setText(tr("Order scan: the least AIC is na %1, nb %2").arg(rows[0].na).arg(rows[0].nb));
@@ -603,7 +608,8 @@ void IdentificationPanel::redraw() {
     addCurve(corrPlot_, tr("residual autocorrelation"), lag, c.auto_, QColor(30, 90, 200), false);
     addCurve(corrPlot_, tr("input-residual cross-correlation"), lagC, c.cross, QColor(200, 120, 20), false);
     addCurve(corrPlot_, tr("99 % bound"), {-double(c.maxLag), double(c.maxLag)}, {c.bound, c.bound}, Qt::gray, true);
-    addCurve(corrPlot_, QString(), {-double(c.maxLag), double(c.maxLag)}, {-c.bound, -c.bound}, Qt::gray, true);
+    auto* lower = addCurve(corrPlot_, tr("-99 % bound"), {-double(c.maxLag), double(c.maxLag)}, {-c.bound, -c.bound}, Qt::gray, true);
+    lower->setItemAttribute(QwtPlotItem::Legend, false);  // "99 % bound" names the pair
   }
   if (nn_) {
     std::vector<double> ep;

@@ -1,7 +1,6 @@
 #include "IoPanel.hpp"
 
 #include <QCheckBox>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -11,6 +10,8 @@
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QVBoxLayout>
+
+#include "FileDialogs.hpp"
 
 namespace wb::widgets {
 
@@ -37,7 +38,7 @@ IoPanel::IoPanel(QWidget* parent) : QWidget(parent) {
   row->addWidget(namesLabel_, 1);
   load_ = new QPushButton(tr("Load names…"), this);
   connect(load_, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, tr("I/O names"), QString(), tr("JSON (*.json)"));
+    const QString f = openFileName(this, QStringLiteral("io-names"), tr("I/O names"), tr("JSON (*.json)"));
     if (f.isEmpty()) return;
     QString err;
     if (!loadNames(f, err)) status_->setText(err);

@@ -4,7 +4,6 @@
 
 #include <QDoubleSpinBox>
 #include <QFile>
-#include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -19,6 +18,9 @@
 #include <qwt_plot_grid.h>
 #include <qwt_plot_histogram.h>
 #include <qwt_scale_engine.h>
+
+#include "FileDialogs.hpp"
+#include "Units.hpp"
 
 namespace wb::widgets {
 
@@ -95,12 +97,12 @@ JitterPanel::JitterPanel(QWidget* parent) : QWidget(parent) {
   connect(reset, &QPushButton::clicked, this, &JitterPanel::clear);
   connect(window_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double) { redraw(); });
   connect(png, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("jitter.png"),
+    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export plot"), QStringLiteral("jitter.png"),
                                                    tr("Images (*.png *.svg *.pdf)"));
     if (!f.isEmpty()) exportPlot(f);
   });
   connect(csv, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Export data"), QStringLiteral("jitter.csv"), tr("CSV (*.csv)"));
+    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export data"), QStringLiteral("jitter.csv"), tr("CSV (*.csv)"));
     if (!f.isEmpty()) exportCsv(f);
   });
   fillTable();
@@ -191,7 +193,7 @@ void JitterPanel::fillTable() {
     const auto s = stats[r]->summary();
     const double v[6] = {s.min, s.mean, s.p50, s.p99, s.p999, s.max};
     for (int c = 0; c < 6; ++c) {
-      auto* item = new QTableWidgetItem(s.count ? QString::number(v[c] * 1e6, 'f', 0) : QStringLiteral("-"));
+      auto* item = new QTableWidgetItem(s.count ? fixed(v[c] * 1e6, 0) : QStringLiteral("-"));
       item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
       table_->setItem(c, r, item);
     }

@@ -1,4 +1,5 @@
 #include "JogPanel.hpp"
+#include "Units.hpp"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -160,7 +161,10 @@ JogPanel::JogPanel(QWidget* parent) : QWidget(parent) {
   connect(reset_, &QPushButton::clicked, this, &JogPanel::resetStop);
   connect(home_, &QPushButton::clicked, this, &JogPanel::homeRequested);
   connect(run_, &QPushButton::clicked, this, &JogPanel::runTrajectoryRequested);
-  connect(record_, &QPushButton::toggled, this, &JogPanel::recordToggled);
+  connect(record_, &QPushButton::toggled, this, [this](bool on) {
+    record_->setText(on ? tr("Stop recording") : tr("Record..."));
+    emit recordToggled(on);
+  });
   repeat_ = new QTimer(this);
   repeat_->setInterval(100);  // refresh well inside the engine's 0.3 s deadman
   connect(repeat_, &QTimer::timeout, this, &JogPanel::repeat);
@@ -218,7 +222,7 @@ QPushButton* JogPanel::cartesianButton(int c, bool plus) const {
 QString JogPanel::stopText() const { return stop_->text(); }
 
 void JogPanel::pressJoint(int axis, int dir) {
-  if (!robot_ || !connected_) return;
+  if (!robot_ || !connected_ || stopped_) return;
   const auto& j = robot_->joints[static_cast<std::size_t>(axis)];
   if (stepMode()) {
     QVector<double> target = q_;
@@ -235,7 +239,7 @@ void JogPanel::pressJoint(int axis, int dir) {
 }
 
 void JogPanel::pressCartesian(int c, int dir) {
-  if (!robot_ || !connected_) return;
+  if (!robot_ || !connected_ || stopped_) return;
   heldCartesian_ = c;
   heldJoint_ = -1;
   heldDir_ = dir;
@@ -269,21 +273,11 @@ void JogPanel::setConnected(bool connected, const QString& link) {
   link_->setEnabled(!connected);
   period_->setEnabled(!connected);
   address_->setEnabled(!connected && link_->currentData().toString() == QLatin1String("melfa"));
-  for (auto& r : joints_) {
-    r.minus->setEnabled(connected);
-    r.plus->setEnabled(connected);
-  }
-  for (auto& [m, p] : cartesian_) {
-    m->setEnabled(connected);
-    p->setEnabled(connected);
-  }
-  home_->setEnabled(connected);
-  record_->setEnabled(connected);
-  run_->setEnabled(connected && trajectoryAvailable_);
+  if (!connected) stopped_ = false;
+  applyEnabled();
   if (!connected) {
     release();
-    const QSignalBlocker block(record_);
-    record_->setChecked(false);
+    setRecording(false);
     state_->setText(tr("not connected"));
     stop_->clear();
     reset_->setEnabled(false);
@@ -295,7 +289,7 @@ void JogPanel::setConnected(bool connected, const QString& link) {
 
 void JogPanel::setStatus(const wb::engine::EngineStatus& s) {
   if (!connected_) return;
-  QString text = tr("cycle %1 · %2 s · controller %3\nlosses %4 · malformed %5 · stale %6 · rejected %7 · overruns %8")
+  QString text = tr("cycle %1 · t %2 s · controller %3\nlosses %4 · malformed %5 · stale %6 · rejected %7 · overruns %8")
                      .arg(s.cycles)
                      .arg(s.t, 0, 'f', 1)
                      .arg(QString::fromLatin1(s.controller))
@@ -307,27 +301,68 @@ void JogPanel::setStatus(const wb::engine::EngineStatus& s) {
   if (s.linkLost) text += tr("\nlink lost");
   state_->setText(text);
   const bool stopped = s.stop != engine::StopReason::None;
-  stop_->setText(stopped ? tr("STOPPED: %1").arg(QString::fromLatin1(engine::stopReasonText(s.stop))) : QString());
+  const QString why = stopped ? QString::fromLatin1(engine::stopReasonText(s.stop)) : QString();
+  stop_->setText(stopped ? tr("STOPPED: %1").arg(why) : QString());
   reset_->setEnabled(stopped && !s.linkLost);
+  if (stopped != stopped_ || why != stopWhy_) {
+    stopped_ = stopped;
+    stopWhy_ = why;
+    if (stopped) release();
+    applyEnabled();
+  }
+}
+
+void JogPanel::applyEnabled() {
+  const bool motion = connected_ && !stopped_;
+  const QString why = !connected_ ? tr("Connect first: nothing to move")
+                                  : tr("Stopped (%1): press Reset stop before moving again").arg(stopWhy_);
+  for (std::size_t i = 0; i < joints_.size(); ++i) {
+    auto& r = joints_[i];
+    const auto& j = robot_->joints[i];
+    const QString tip = tr("Hold to move %1 (%2 %3/s at 100 %)")
+                            .arg(QString::fromStdString(j.name))
+                            .arg(j.limits.velocity * r.toDisplay, 0, 'f', 0)
+                            .arg(j.revolute() ? tr("°") : tr("mm"));
+    for (QPushButton* b : {r.minus, r.plus}) {
+      b->setEnabled(motion);
+      b->setToolTip(motion ? tip : why);
+    }
+  }
+  for (auto& [m, p] : cartesian_) {
+    for (QPushButton* b : {m, p}) {
+      b->setEnabled(motion);
+      b->setToolTip(motion ? tr("Hold to move the tool") : why);
+    }
+  }
+  home_->setEnabled(motion);
+  home_->setToolTip(motion ? tr("Move to the robot's ready pose") : why);
+  record_->setEnabled(connected_);
+  const bool run = motion && trajectoryAvailable_;
+  run_->setEnabled(run);
+  run_->setToolTip(run ? tr("Move to the start of the Trajectory panel's current approximation, then follow it")
+                       : !motion ? why
+                                 : trajectoryWhy_);
 }
 
 void JogPanel::setJointValues(const QVector<double>& q) {
   q_ = q;
   for (int i = 0; i < q.size() && i < static_cast<int>(joints_.size()); ++i) {
     const auto& r = joints_[static_cast<std::size_t>(i)];
-    r.value->setText(QStringLiteral("%1 %2").arg(q[i] * r.toDisplay, 0, 'f', 2).arg(r.toDisplay == 1000.0 ? tr("mm") : tr("°")));
+    r.value->setText(QStringLiteral("%1 %2").arg(fixed(q[i] * r.toDisplay, 2), r.toDisplay == 1000.0 ? tr("mm") : tr("°")));
   }
 }
 
 void JogPanel::setRecording(bool on) {
   const QSignalBlocker block(record_);
   record_->setChecked(on);
+  record_->setText(on ? tr("Stop recording") : tr("Record..."));
 }
 
 void JogPanel::setError(const QString& message) { error_->setText(message); }
-void JogPanel::setTrajectoryAvailable(bool available) {
+void JogPanel::setTrajectoryAvailable(bool available, const QString& why) {
   trajectoryAvailable_ = available;
-  run_->setEnabled(connected_ && trajectoryAvailable_);
+  trajectoryWhy_ = available ? QString() : why.isEmpty() ? tr("No trajectory: set one up in the Trajectory panel") : why;
+  applyEnabled();
 }
 
 }  // namespace wb::widgets

@@ -38,6 +38,7 @@ class JogPanel : public QWidget {
   QPushButton* runButton() const { return run_; }
   QLabel* stateLabel() const { return state_; }
   QString stopText() const;
+  bool stopped() const { return stopped_; }
   /// The live joint values last shown (SI).
   QVector<double> jointValues() const { return q_; }
 
@@ -49,7 +50,8 @@ class JogPanel : public QWidget {
   void setStatus(const wb::engine::EngineStatus& s);
   void setJointValues(const QVector<double>& q);
   void setError(const QString& message);
-  void setTrajectoryAvailable(bool available);
+  /// Whether Run trajectory can run; `why` is its tooltip when not.
+  void setTrajectoryAvailable(bool available, const QString& why = QString());
   /// Show the record button's state without emitting recordToggled.
   void setRecording(bool on);
 
@@ -71,6 +73,8 @@ class JogPanel : public QWidget {
   void pressCartesian(int component, int dir);
   void release();
   void repeat();
+  /// Motion controls follow the connection and the stop state; each disabled one says why.
+  void applyEnabled();
 
   const model::RobotModel* robot_ = nullptr;
   QComboBox *link_ = nullptr, *period_ = nullptr, *speed_ = nullptr, *frame_ = nullptr;
@@ -92,7 +96,8 @@ class JogPanel : public QWidget {
   QTimer* repeat_ = nullptr;
   // The jog being held: axis (joint) or component (Cartesian), and direction.
   int heldJoint_ = -1, heldCartesian_ = -1, heldDir_ = 0;
-  bool connected_ = false, trajectoryAvailable_ = false;
+  bool connected_ = false, trajectoryAvailable_ = false, stopped_ = false;
+  QString trajectoryWhy_, stopWhy_;
 };
 
 }  // namespace wb::widgets

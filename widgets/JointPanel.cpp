@@ -7,6 +7,7 @@
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QVBoxLayout>
+#include <QWheelEvent>
 #include <cmath>
 
 namespace wb::widgets {
@@ -22,6 +23,15 @@ JointPanel::JointPanel(QWidget* parent) : QWidget(parent) {
   connect(home_, &QPushButton::clicked, this, &JointPanel::home);
 }
 
+JointPanel::~JointPanel() {
+  // The boxes outlive our members (QWidget deletes children last) and a box losing the focus
+  // as it goes emits editingFinished.
+  for (auto& r : rows_) {
+    r.spin->disconnect(this);
+    r.slider->disconnect(this);
+  }
+}
+
 bool JointPanel::isEditing() const {
   for (const auto& r : rows_)
     if (r.slider->isSliderDown() || r.spin->hasFocus()) return true;
@@ -34,6 +44,7 @@ void JointPanel::setRobot(const model::RobotModel& m) {
     delete item;
   }
   rows_.clear();
+  tips_.clear();
   const Eigen::VectorXd h = m.homeConfiguration();
   home_q_ = QVector<double>(h.data(), h.data() + h.size());
   q_ = home_q_;
@@ -62,6 +73,9 @@ void JointPanel::setRobot(const model::RobotModel& m) {
                                                      j.revolute() ? tr("revolute") : tr("prismatic"), range->text());
     row.slider->setToolTip(tip);
     row.spin->setToolTip(tip);
+    tips_.push_back(tip);
+    row.slider->installEventFilter(this);
+    row.spin->installEventFilter(this);
     grid_->addWidget(name, i, 0);
     grid_->addWidget(row.slider, i, 1);
     grid_->addWidget(row.spin, i, 2);
@@ -69,10 +83,64 @@ void JointPanel::setRobot(const model::RobotModel& m) {
     rows_.push_back(row);
 
     connect(row.slider, &QSlider::valueChanged, this, [this, i](int v) { setFromDisplay(i, v / kSliderSteps, true); });
+    connect(row.slider, &QSlider::sliderReleased, this, [this, i] {
+      if (!live_ || !lockReason_.isEmpty()) return;
+      Row& r = rows_[i];
+      {
+        const QSignalBlocker b(r.spin);
+        r.spin->setValue(r.slider->value() / kSliderSteps);
+      }
+      q_[i] = r.spin->value() / r.toDisplay;  // the let-go handle is the target
+      emit jointsChanged(q_);
+    });
     connect(row.spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
             [this, i](double v) { setFromDisplay(i, v, false); });
+    connect(row.spin, &QDoubleSpinBox::editingFinished, this, [this, i] { commitSpin(i); });
   }
   setJointValues(q_);
+  applyLock();
+}
+
+void JointPanel::setLive(bool live) {
+  live_ = live;
+  setJointValues(q_);  // drop anything half-edited
+}
+
+void JointPanel::setLocked(const QString& reason) {
+  if (reason == lockReason_) return;
+  lockReason_ = reason;
+  if (!reason.isEmpty()) setJointValues(q_);
+  applyLock();
+}
+
+void JointPanel::applyLock() {
+  const bool locked = !lockReason_.isEmpty();
+  for (std::size_t i = 0; i < rows_.size(); ++i) {
+    rows_[i].slider->setEnabled(!locked);
+    rows_[i].spin->setEnabled(!locked);
+    rows_[i].slider->setToolTip(locked ? lockReason_ : tips_[i]);
+    rows_[i].spin->setToolTip(locked ? lockReason_ : tips_[i]);
+  }
+  home_->setEnabled(!locked);
+  home_->setToolTip(locked ? lockReason_ : tr("Move every joint to the robot's home configuration"));
+}
+
+bool JointPanel::eventFilter(QObject* o, QEvent* e) {
+  // Live, the wheel over a slider or a spin box would command a move nobody meant.
+  if (live_ && e->type() == QEvent::Wheel) {
+    e->ignore();
+    return true;
+  }
+  return QWidget::eventFilter(o, e);
+}
+
+void JointPanel::commitSpin(int i) {
+  if (!live_ || !lockReason_.isEmpty()) return;
+  Row& r = rows_[i];
+  const double target = r.spin->value() / r.toDisplay;
+  if (std::abs(target - q_[i]) < 1e-12) return;
+  q_[i] = target;
+  emit jointsChanged(q_);
 }
 
 void JointPanel::setJointValues(const QVector<double>& q) {
@@ -86,6 +154,21 @@ void JointPanel::setJointValues(const QVector<double>& q) {
 
 void JointPanel::setFromDisplay(int i, double shown, bool fromSlider) {
   Row& r = rows_[i];
+  if (!lockReason_.isEmpty()) {
+    setJointValues(q_);
+    return;
+  }
+  if (live_) {
+    const QSignalBlocker b1(r.slider), b2(r.spin);
+    if (fromSlider && !r.slider->isSliderDown()) {
+      // A groove click or an arrow key: back to where the arm is, nothing sent.
+      r.slider->setValue(static_cast<int>(std::lround(q_[i] * r.toDisplay * kSliderSteps)));
+      return;
+    }
+    if (fromSlider) r.spin->setValue(shown);  // the target shown while the handle is dragged
+    else r.slider->setValue(static_cast<int>(std::lround(shown * kSliderSteps)));
+    return;  // a spin box sends on Enter or when left (commitSpin)
+  }
   {
     const QSignalBlocker b1(r.slider), b2(r.spin);
     if (fromSlider) r.spin->setValue(shown);
@@ -96,6 +179,7 @@ void JointPanel::setFromDisplay(int i, double shown, bool fromSlider) {
 }
 
 void JointPanel::home() {
+  if (!lockReason_.isEmpty()) return;
   setJointValues(home_q_);
   emit jointsChanged(q_);
 }

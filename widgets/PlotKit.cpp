@@ -21,14 +21,16 @@ QwtPlot* makePlot(QWidget* parent, const QString& name, const QString& yTitle, c
   return p;
 }
 
-void addCurve(QwtPlot* plot, const QString& title, const std::vector<double>& x, const std::vector<double>& y, const QColor& colour,
+QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, const std::vector<double>& x, const std::vector<double>& y, const QColor& colour,
               bool dashed, QwtPlot::Axis axis) {
   auto* c = new QwtPlotCurve(title);
   c->setPen(colour, dashed ? 1.0 : 1.4, dashed ? Qt::DashLine : Qt::SolidLine);
   c->setRenderHint(QwtPlotItem::RenderAntialiased);
   c->setSamples(x.data(), y.data(), static_cast<int>(std::min(x.size(), y.size())));
   c->setYAxis(axis);
+  if (title.isEmpty()) c->setItemAttribute(QwtPlotItem::Legend, false);
   c->attach(plot);
+  return c;
 }
 
 void clearCurves(QwtPlot* p) { p->detachItems(QwtPlotItem::Rtti_PlotCurve, true); }

@@ -6,11 +6,14 @@
 #include <qwt_plot.h>
 #include <vector>
 
+class QwtPlotCurve;
+
 namespace wb::widgets {
 
 QwtPlot* makePlot(QWidget* parent, const QString& name, const QString& yTitle, const QString& xTitle = QString());
-void addCurve(QwtPlot* plot, const QString& title, const std::vector<double>& x, const std::vector<double>& y, const QColor& colour,
-              bool dashed, QwtPlot::Axis axis = QwtPlot::yLeft);
+/// A curve with an empty title stays out of the legend (a legend entry always has a name).
+QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, const std::vector<double>& x, const std::vector<double>& y,
+                       const QColor& colour, bool dashed, QwtPlot::Axis axis = QwtPlot::yLeft);
 void clearCurves(QwtPlot* p);
 
 }  // namespace wb::widgets

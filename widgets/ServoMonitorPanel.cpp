@@ -4,7 +4,6 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFile>
-#include <QFileDialog>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -23,9 +22,23 @@
 #include "PlotExport.hpp"
 #include "PlotKit.hpp"
 
+#include "FileDialogs.hpp"
+#include "Units.hpp"
+
 namespace wb::widgets {
 
 namespace {
+/// A monitor value as a person reads it: joints in degrees, pose positions in mm and its
+/// angles in degrees, currents in % (the scope itself plots the controller's units).
+QString withUnit(std::uint16_t type, int axis, double v) {
+  const QString unit = QString::fromLatin1(link::monitorUnit(type));
+  if (unit == QLatin1String("rad")) return degrees(v, 3);
+  if (unit == QLatin1String("mm, rad")) return axis < 3 ? fixed(v, 2) + QStringLiteral(" mm") : degrees(v, 3);
+  if (unit == QLatin1String("%")) return fixed(v, 1) + QStringLiteral(" %");
+  if (unit == QLatin1String("pulse")) return fixed(v, 0) + QStringLiteral(" pulse");
+  return fixed(v, 3);
+}
+
 QColor axisColour(int slot, int axis) {
   static const QColor base[8] = {QColor(21, 101, 192), QColor(239, 108, 0), QColor(46, 125, 50), QColor(198, 40, 40),
                                  QColor(106, 27, 154), QColor(0, 131, 143), QColor(93, 64, 55), QColor(120, 120, 120)};
@@ -139,13 +152,13 @@ ServoMonitorPanel::ServoMonitorPanel(QWidget* parent) : QWidget(parent) {
   connect(arm_, &QPushButton::clicked, this, &ServoMonitorPanel::clear);
   auto* png = new QPushButton(tr("Export plot…"), this);
   connect(png, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Export the scope"), QStringLiteral("servo-monitor.png"),
+    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export the scope"), QStringLiteral("servo-monitor.png"),
                                                    tr("Images (*.png *.svg *.pdf)"));
     if (!f.isEmpty() && !exportPlot(f)) state_->setText(tr("Cannot write %1 (png, svg or pdf)").arg(f));
   });
   auto* csv = new QPushButton(tr("Export CSV…"), this);
   connect(csv, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Export the frame"), QStringLiteral("servo-monitor.csv"), tr("CSV (*.csv)"));
+    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export the frame"), QStringLiteral("servo-monitor.csv"), tr("CSV (*.csv)"));
     if (!f.isEmpty() && !exportCsv(f)) state_->setText(tr("Cannot write %1").arg(f));
   });
   for (auto* b : {freeze_, arm_, png, csv}) buttons->addWidget(b);
@@ -319,12 +332,13 @@ void ServoMonitorPanel::updateCursorText() {
     for (int k = 0; k < link::kMonitorSlots; ++k)
       for (int a = 0; a < axes_; ++a)
         if (show_[static_cast<std::size_t>(k)][static_cast<std::size_t>(a)]->isChecked() && scope_.types()[static_cast<std::size_t>(k)])
-          vals << QStringLiteral("%1 = %2").arg(channelName(k, a)).arg(f[at[static_cast<std::size_t>(c)]].v[static_cast<std::size_t>(k)][static_cast<std::size_t>(a)], 0, 'g', 6);
-    parts << tr("cursor %1 at %2 s: %3").arg(c + 1).arg(f[at[static_cast<std::size_t>(c)]].t, 0, 'f', 4).arg(vals.join(QStringLiteral(", ")));
+          vals << QStringLiteral("%1 = %2").arg(channelName(k, a), withUnit(scope_.types()[static_cast<std::size_t>(k)], a,
+                                                                             f[at[static_cast<std::size_t>(c)]].v[static_cast<std::size_t>(k)][static_cast<std::size_t>(a)]));
+    parts << tr("cursor %1 at %2 s: %3").arg(c + 1).arg(fixed(f[at[static_cast<std::size_t>(c)]].t, 4), vals.join(QStringLiteral(", ")));
   }
   if (cursorSet_[0] && cursorSet_[1]) {
     const double dt = f[at[1]].t - f[at[0]].t;
-    parts << tr("Δt = %1 ms").arg(dt * 1e3, 0, 'f', 2) + (std::abs(dt) > 1e-9 ? tr(" (%1 Hz)").arg(1.0 / std::abs(dt), 0, 'f', 2) : QString());
+    parts << tr("Δt = %1 ms").arg(fixed(dt * 1e3, 2)) + (std::abs(dt) > 1e-9 ? tr(" (%1 Hz)").arg(fixed(1.0 / std::abs(dt), 2)) : QString());
   }
   cursorLabel_->setText(parts.join(QStringLiteral("\n")));
 }

@@ -3,7 +3,6 @@
 #include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
-#include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QPushButton>
@@ -19,6 +18,9 @@
 #include <qwt_plot_renderer.h>
 
 #include "MethodStyle.hpp"
+
+#include "FileDialogs.hpp"
+#include "Units.hpp"
 
 namespace wb::widgets {
 
@@ -64,12 +66,12 @@ SplineErrorPanel::SplineErrorPanel(QWidget* parent) : QWidget(parent) {
   connect(quantity_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { rebuild(); });
   connect(joint_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { rebuild(); });
   connect(png, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("spline-errors.png"),
+    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export plot"), QStringLiteral("spline-errors.png"),
                                                    tr("PNG (*.png);;SVG (*.svg);;PDF (*.pdf)"));
     if (!f.isEmpty()) exportPlot(f);
   });
   connect(csv, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Export data"), QStringLiteral("spline-errors.csv"), tr("CSV (*.csv)"));
+    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export data"), QStringLiteral("spline-errors.csv"), tr("CSV (*.csv)"));
     if (!f.isEmpty()) exportCsv(f);
   });
 }
@@ -122,8 +124,8 @@ void SplineErrorPanel::rebuild() {
     table_->insertRow(row);
     QString viol;
     for (const auto& v : s.violations) viol += QStringLiteral("%1 %2; ").arg(QString::fromStdString(v.jointName), QString::fromStdString(v.kind));
-    const QStringList cells{QString::fromLatin1(trajectory::methodName(e.method)), QString::number(1e3 * s.maxError, 'g', 4),
-                            QString::number(1e3 * s.rmsError, 'g', 4), QString::number(s.timeOfMax, 'f', 3),
+    const QStringList cells{QString::fromLatin1(trajectory::methodName(e.method)), fixed(1e3 * s.maxError, 3),
+                            fixed(1e3 * s.rmsError, 3), fixed(s.timeOfMax, 3),
                             viol.isEmpty() ? tr("none") : viol};
     for (int col = 0; col < cells.size(); ++col) {
       auto* item = new QTableWidgetItem(cells[col]);

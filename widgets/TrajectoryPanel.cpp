@@ -68,6 +68,8 @@ TrajectoryPanel::TrajectoryPanel(QWidget* parent) : QWidget(parent) {
   animMethod_->setCurrentIndex(3);
   play_ = new QPushButton(tr("Play"), this);
   play_->setCheckable(true);
+  play_->setObjectName(QStringLiteral("play"));
+  play_->setToolTip(tr("Preview: a translucent arm plays the path once; the real arm does not move"));
   scrub_ = new QSlider(Qt::Horizontal, this);
   scrub_->setRange(0, 1000);
   speed_ = new QDoubleSpinBox(this);
@@ -99,10 +101,17 @@ TrajectoryPanel::TrajectoryPanel(QWidget* parent) : QWidget(parent) {
   connect(&timer_, &QTimer::timeout, this, [this] {
     if (!study_) return;
     animTime_ += 0.030 * speed_->value();
-    if (animTime_ > study_->path->duration()) animTime_ = 0;
-    const QSignalBlocker block(scrub_);
-    scrub_->setValue(static_cast<int>(1000 * animTime_ / study_->path->duration()));
+    const bool end = animTime_ >= study_->path->duration();
+    if (end) animTime_ = study_->path->duration();
+    {
+      const QSignalBlocker block(scrub_);
+      scrub_->setValue(static_cast<int>(1000 * animTime_ / study_->path->duration()));
+    }
     showFrame(animTime_);
+    if (end) {
+      play_->setChecked(false);  // once through, then it rests at the end
+      emit playbackEnded();
+    }
   });
   showFieldsFor(QStringLiteral("line"));
 }
@@ -220,8 +229,11 @@ void TrajectoryPanel::recompute() {
                                             .arg(type_->currentText())
                                             .arg(req.methods.size())
                                       : tr("<span style='color:#a60'>%1</span>").arg(notes.join(QStringLiteral("<br>"))));
+    error_.clear();
     emit studyChanged(study_);
   } catch (const std::exception& e) {
+    error_ = QString::fromStdString(e.what());
+    emit studyChanged(study_);  // the same study: listeners re-read hasError()
     message_->setText(tr("<span style='color:#c00'>Not updated: %1. %2</span>")
                           .arg(QString::fromStdString(e.what()).toHtmlEscaped(),
                                study_ ? tr("Showing the last valid trajectory.") : QString()));
@@ -231,10 +243,20 @@ void TrajectoryPanel::recompute() {
 QString TrajectoryPanel::message() const { return message_->text(); }
 
 void TrajectoryPanel::setPlaying(bool on) {
+  if (play_->isChecked() != on) {
+    play_->setChecked(on);  // toggled() comes back here
+    return;
+  }
   play_->setText(on ? tr("Pause") : tr("Play"));
-  if (on) timer_.start();
-  else timer_.stop();
+  if (on) {
+    if (study_ && animTime_ >= study_->path->duration()) animTime_ = 0;  // played to the end: again from the start
+    timer_.start();
+  } else {
+    timer_.stop();
+  }
 }
+
+bool TrajectoryPanel::playing() const { return timer_.isActive(); }
 
 std::shared_ptr<const trajectory::JointTrajectory> TrajectoryPanel::currentTrajectory() const {
   if (!study_) return nullptr;

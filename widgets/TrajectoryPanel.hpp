@@ -29,6 +29,11 @@ class TrajectoryPanel : public QWidget {
   void setRobot(const model::RobotModel& m);
   std::shared_ptr<const trajectory::StudyResult> study() const { return study_; }
   QString message() const;
+  /// The fields hold a path that does not compute: the message says why, and what is drawn
+  /// (and what currentTrajectory() returns) is the last valid one.
+  bool hasError() const { return !error_.isEmpty(); }
+  QString errorText() const { return error_; }
+  bool playing() const;
   /// The approximation the panel animates (the one the jog panel's Run follows), or null.
   std::shared_ptr<const trajectory::JointTrajectory> currentTrajectory() const;
   QString currentMethodName() const;
@@ -48,8 +53,10 @@ class TrajectoryPanel : public QWidget {
 
  signals:
   void studyChanged(std::shared_ptr<const trajectory::StudyResult> study);
-  /// The arm pose along the animated approximation (SI joint values).
+  /// The arm pose along the animated approximation (SI joint values): a preview, not motion.
   void animatedJoints(const QVector<double>& q);
+  /// Playback reached the end of the path and stopped there.
+  void playbackEnded();
 
  private:
   QDoubleSpinBox* addField(QFormLayout* form, const QString& key, const QString& label, double lo, double hi,
@@ -73,6 +80,7 @@ class TrajectoryPanel : public QWidget {
   QTimer timer_;
   double animTime_ = 0;
   bool loading_ = false;
+  QString error_;
 };
 
 }  // namespace wb::widgets

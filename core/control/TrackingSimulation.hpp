@@ -25,11 +25,19 @@ struct TrackingResult {
   std::vector<Eigen::VectorXd> q, qRef, tau;
   double maxError = 0;     ///< max over time of max |q_ref - q| over joints [rad]
   double rmsError = 0;     ///< RMS over time and joints [rad]
-  double finalError = 0;   ///< max |q_ref - q| at the end [rad]
+  double finalError = 0;   ///< max |q_ref - q| at the end [rad]; NaN after a divergence (there is no end)
   double rmsTorque = 0;    ///< RMS torque over time and joints [N m]
   bool healthy = true;     ///< the plant stayed finite and well-posed
   bool cancelled = false;  ///< stopped by TrackingOptions::cancel
+  /// The loop blew up: the state or the torque went non-finite or beyond kDivergedError /
+  /// kDivergedVelocity (no stable arm gets there). The run stops at divergedAt [s].
+  bool diverged = false;
+  double divergedAt = 0;
 };
+
+/// A tracking error [rad or m] and a joint speed [rad/s or m/s] that only an unstable loop reaches.
+inline constexpr double kDivergedError = 100.0;
+inline constexpr double kDivergedVelocity = 1e4;
 
 /// Run `duration` seconds; the plant starts at q0 (default: the reference's start), at rest.
 TrackingResult simulateTracking(const model::RobotModel& m, TorqueController& c, const trajectory::JointTrajectory& ref,

@@ -5,6 +5,7 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -47,7 +48,7 @@ Engine::Engine(std::shared_ptr<const model::RobotModel> model, std::unique_ptr<l
       hold_(n_), jog_(*model_), samples_(cfg.sampleCapacity) {
   if (cfg_.virtualTime) clock_ = std::make_unique<VirtualClock>();
   else clock_ = std::make_unique<MonotonicClock>();
-  q_ = qIn_ = qPrev_ = qd_ = qRef_ = desired_ = cmd_ = Eigen::VectorXd::Zero(n_);
+  q_ = qIn_ = qPrev_ = qd_ = qRef_ = desired_ = cmd_ = cmdPrev_ = Eigen::VectorXd::Zero(n_);
   active_ = &hold_;
 }
 
@@ -68,6 +69,7 @@ bool Engine::open(std::string& error) {
   qd_.setZero();
   safety_.reset(q_);
   cmd_ = safety_.lastCommand();
+  cmdPrev_ = cmd_;
   qRef_ = cmd_;
   const ControlInput in{0, dt_, &q_, &qd_, &safety_.lastCommand()};
   hold_.start(in);
@@ -129,6 +131,11 @@ void Engine::loop(std::uint64_t maxCycles, bool untilTaskDone) {
     }
     if (untilTaskDone && taskDone_) break;
   }
+}
+
+void Engine::watchHeartbeat(double timeout) noexcept {
+  const std::int64_t cycles = timeout > 0 && dt_ > 0 ? static_cast<std::int64_t>(std::ceil(timeout / dt_)) : 0;
+  heartbeatCycles_.store(cycles, std::memory_order_relaxed);
 }
 
 void Engine::enterStop(StopReason r) noexcept {
@@ -232,7 +239,8 @@ void Engine::cycle(std::int64_t scheduled, std::int64_t woke) noexcept {
   }
   prevOk_ = ok;
   const ControlInput in{t, dt_, &q_, &qd_, &safety_.lastCommand()};
-  // 2. commands
+  // 2. commands (the out-of-band E-stop first: a reset queued after it then applies)
+  if (estopRequested_.exchange(false, std::memory_order_acq_rel)) enterStop(StopReason::EStop);
   drainCommands(in);
   // 3. safety checks on what the robot reports
   if (stop_ == StopReason::None) {
@@ -241,6 +249,17 @@ void Engine::cycle(std::int64_t scheduled, std::int64_t woke) noexcept {
     else if (ok && (q_ - safety_.lastCommand()).cwiseAbs().maxCoeff() > safety_.limits().followingError)
       enterStop(StopReason::FollowingError);
   }
+  // Liveness: the watcher's beats stop while the command still moves the arm.
+  const std::int64_t allowed = heartbeatCycles_.load(std::memory_order_relaxed);
+  const std::uint64_t beats = beats_.load(std::memory_order_relaxed);
+  if (beats != seenBeats_ || allowed == 0) {
+    seenBeats_ = beats;
+    silentCycles_ = 0;
+  } else {
+    ++silentCycles_;
+  }
+  if (stop_ == StopReason::None && allowed > 0 && moving_ && silentCycles_ > allowed)
+    enterStop(StopReason::GuiUnresponsive);
   // 4. controller
   if (stop_ == StopReason::None) {
     const ControlStatus cs = active_->step(in, qRef_, desired_);
@@ -261,6 +280,8 @@ void Engine::cycle(std::int64_t scheduled, std::int64_t woke) noexcept {
   } else {
     s.flags |= safety_.apply(desired_, cmd_);
   }
+  moving_ = stop_ == StopReason::None && (cmd_ - cmdPrev_).cwiseAbs().maxCoeff() > 0;
+  cmdPrev_ = cmd_;
   // 6. send (also when stopped: the controller expects an exchange every period)
   if (!lost_) {
     for (int i = 0; i < n_; ++i) out_.q[static_cast<std::size_t>(i)] = cmd_[i];
@@ -310,6 +331,7 @@ void Engine::publish(const CycleSample& s) noexcept {
   st.stop = stop_;
   st.linkLost = lost_;
   st.feedbackOk = (s.flags & kFeedbackOk) != 0;
+  st.moving = moving_;
   const auto& c = link_->counters();
   st.timeouts = c.timeouts;
   st.malformed = c.malformed;

@@ -64,6 +64,14 @@ class Engine {
   // --- any one other thread (the GUI) ---
   /// Queue a command; false when the queue is full. Frees released controllers first.
   bool post(EngineCommand c);
+  /// E-stop without the queue: never lost to a full queue, taken at the start of the next
+  /// cycle. Safe from any thread, any number of times.
+  void requestEStop() noexcept { estopRequested_.store(true, std::memory_order_release); }
+  /// Liveness: while the engine commands motion, stop (GuiUnresponsive) when heartbeat() has not
+  /// been called for longer than `timeout` s of engine time. 0 (the default, the CLI's) turns it off.
+  void watchHeartbeat(double timeout) noexcept;
+  /// The watching thread is alive (call it from that thread's event loop).
+  void heartbeat() noexcept { beats_.fetch_add(1, std::memory_order_relaxed); }
   /// Free what the engine released (post() does this too).
   void collectReleased();
   SpscRing<CycleSample>& samples() { return samples_; }
@@ -127,8 +135,16 @@ class Engine {
   TimingStats wake_, compute_, periodStats_;
   CycleSample sample_;
 
+  Eigen::VectorXd cmdPrev_;
+  std::uint64_t seenBeats_ = 0;
+  std::int64_t silentCycles_ = 0;
+  bool moving_ = false;
+
   std::thread thread_;
   std::atomic<bool> stopRequested_{false};
+  std::atomic<bool> estopRequested_{false};
+  std::atomic<std::uint64_t> beats_{0};
+  std::atomic<std::int64_t> heartbeatCycles_{0};  // cycles of silence allowed; 0: not watched
   std::string realtimeNote_;
 };
 

@@ -51,6 +51,7 @@ struct EngineStatus {
   StopReason stop = StopReason::None;
   bool linkLost = false;
   bool feedbackOk = false;           ///< feedback arrived in the last cycle
+  bool moving = false;               ///< the last cycle's command differed from the one before
   std::uint64_t timeouts = 0, malformed = 0, foreign = 0, stale = 0, rejected = 0;
   std::uint16_t lastTargetStatus = 0;///< the robot controller's verdict on the last target
   std::uint64_t overruns = 0;

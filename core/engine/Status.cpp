@@ -12,6 +12,7 @@ const char* stopReasonName(StopReason r) noexcept {
     case StopReason::FeedbackLimit: return "feedback_limit";
     case StopReason::FollowingError: return "following_error";
     case StopReason::ControllerFault: return "controller_fault";
+    case StopReason::GuiUnresponsive: return "gui_unresponsive";
   }
   return "unknown";
 }
@@ -26,6 +27,7 @@ const char* stopReasonText(StopReason r) noexcept {
     case StopReason::FeedbackLimit: return "the measured joint position is outside the hard limits";
     case StopReason::FollowingError: return "following error: the arm is too far from the commanded position";
     case StopReason::ControllerFault: return "the controller reported a fault (see the log)";
+    case StopReason::GuiUnresponsive: return "the window stopped answering while the arm moved: motion stopped, holding position";
   }
   return "unknown";
 }

@@ -14,7 +14,10 @@ enum class StopReason : std::uint8_t {
   FeedbackLimit,     ///< the measured position is outside the hard joint limits
   FollowingError,    ///< measured and commanded positions too far apart
   ControllerFault,   ///< the controller reported a fault (e.g. a trajectory not starting at the arm)
+  GuiUnresponsive,   ///< the window that started the motion stopped answering (liveness heartbeat)
 };
+/// The last reason, for tables indexed by reason.
+constexpr StopReason kLastStopReason = StopReason::GuiUnresponsive;
 const char* stopReasonName(StopReason r) noexcept;
 /// A sentence for the user.
 const char* stopReasonText(StopReason r) noexcept;

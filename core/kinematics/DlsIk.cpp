@@ -85,8 +85,7 @@ IkResult solveDls(const model::RobotModel& m, const math::Transform& target, con
   res.reachable = converged(best);
   res.solutions.push_back(s);
   if (!res.reachable)
-    res.message = "pose not reached within the joint limits: closest has position error " + std::to_string(best.pos) +
-                  " m, orientation error " + std::to_string(best.rot) + " rad";
+    res.message = "pose not reached within the joint limits: the closest misses it by " + missText(best.pos, best.rot);
   return res;
 }
 

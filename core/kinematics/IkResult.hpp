@@ -24,4 +24,7 @@ struct IkResult {
   std::string message;                ///< why not, or notes (singular, limits)
 };
 
+/// "12.3 mm and 4.5°": how far a pose is missed, for messages a person reads.
+std::string missText(double positionError, double orientationError);
+
 }  // namespace wb::kinematics

@@ -1,9 +1,18 @@
 #include "kinematics/InverseKinematics.hpp"
 
+#include <cmath>
+#include <cstdio>
+
 #include "kinematics/DlsIk.hpp"
 #include "kinematics/SphericalWristIk.hpp"
 
 namespace wb::kinematics {
+
+std::string missText(double positionError, double orientationError) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.1f mm and %.1f\u00b0", positionError * 1e3, orientationError * 180 / M_PI);
+  return b;
+}
 
 IkResult solveIk(const model::RobotModel& m, const math::Transform& target, const Eigen::VectorXd& seed,
                  bool flange) {
@@ -17,7 +26,10 @@ IkResult solveIk(const model::RobotModel& m, const math::Transform& target, cons
       closest.message = "analytic solver found none; numeric solution used";
       return closest;
     }
-    r.message += "; closest reachable pose has residual " + std::to_string(closest.residual);
+    // Position and orientation apart, each in its unit (the residual mixes m and rad).
+    if (!closest.solutions.empty())
+      r.message += "; the closest reachable pose misses it by " +
+                   missText(closest.solutions.front().positionError, closest.solutions.front().orientationError);
     r.solutions = closest.solutions;  // the best effort, flagged by reachable = false
     return r;
   }

@@ -8,6 +8,20 @@ EngineController::EngineController(QObject* parent) : QObject(parent) {
   timer_.setInterval(20);
   connect(&timer_, &QTimer::timeout, this, &EngineController::poll);
   batch_.reserve(1024);
+  // The heartbeat comes from this thread's event loop: a blocked GUI thread stops beating.
+  heartbeat_.setInterval(50);
+  connect(&heartbeat_, &QTimer::timeout, this, [this] {
+    if (engine_) engine_->heartbeat();
+  });
+}
+
+void EngineController::eStop() {
+  if (engine_) engine_->requestEStop();
+}
+
+void EngineController::setLivenessTimeout(double seconds) {
+  liveness_ = seconds > 0 ? seconds : 0;
+  if (engine_) engine_->watchHeartbeat(liveness_);
 }
 
 EngineController::~EngineController() { disconnectLink(); }
@@ -46,7 +60,10 @@ bool EngineController::connectLink(const QString& spec, std::shared_ptr<const mo
   forward_ = std::make_unique<engine::SpscRing<engine::CycleSample>>(1 << 15);
   drain_ = std::make_unique<record::SampleDrain>(engine_->samples(), forward_.get());
   drain_->start();
+  engine_->heartbeat();
+  engine_->watchHeartbeat(liveness_);
   engine_->start();
+  heartbeat_.start();
   linkName_ = name;
   status_ = {};
   timer_.start();
@@ -57,6 +74,7 @@ bool EngineController::connectLink(const QString& spec, std::shared_ptr<const mo
 void EngineController::disconnectLink() {
   if (!engine_) return;
   timer_.stop();
+  heartbeat_.stop();
   engine_->stop();
   drain_->stop();
   poll();
@@ -75,7 +93,7 @@ bool EngineController::startRecording(const QString& path, QString& error) {
     error = tr("not connected");
     return false;
   }
-  record::RunInfo info{model_->name, linkName_.toStdString(), "interactive", engine_->period(), model_->dof()};
+  record::RunInfo info{model_->name, linkName_.toStdString(), "interactive", engine_->period(), model_->dof(), model_};
   std::string err;
   if (!drain_->startRecording(path.toStdString(), info, err)) {
     error = QString::fromStdString(err);

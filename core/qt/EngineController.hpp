@@ -39,6 +39,15 @@ class EngineController : public QObject {
 
   /// Queue a command; false (and a status message) when not connected or the queue is full.
   bool post(engine::EngineCommand c);
+  /// E-stop now, past the queue (the engine takes it at its next cycle). No-op when not connected.
+  void eStop();
+  /// Liveness: motion stops when this (GUI) thread does not answer for `seconds` (0: off).
+  /// Applies now and to the next connections. Default 0.5 s, like the jog dead-man.
+  void setLivenessTimeout(double seconds);
+  double livenessTimeout() const { return liveness_; }
+  /// True while the engine's last status says it commands motion.
+  bool moving() const { return engine_ && status_.moving && status_.stop == engine::StopReason::None; }
+  bool stopped() const { return engine_ && status_.stop != engine::StopReason::None; }
   engine::LatestValue<engine::ArmState>* armState() { return engine_ ? &engine_->armState() : nullptr; }
   const engine::EngineStatus& lastStatus() const { return status_; }
 
@@ -63,6 +72,8 @@ class EngineController : public QObject {
   QString linkName_;
   std::vector<link::AxisResponse> simAxes_;
   QTimer timer_;
+  QTimer heartbeat_;
+  double liveness_ = 0.5;
 };
 
 }  // namespace wb::coreqt

@@ -29,7 +29,7 @@ void SampleDrain::stop() {
   stop_ = true;
   if (thread_.joinable()) thread_.join();
   drainOnce();
-  stopRecording();
+  stopRecording("the run ended");
 }
 
 void SampleDrain::drainOnce() {
@@ -52,9 +52,9 @@ bool SampleDrain::startRecording(const std::string& path, const RunInfo& info, s
   return recorder_.open(path, info, error);
 }
 
-void SampleDrain::stopRecording() {
+void SampleDrain::stopRecording(const std::string& reason) {
   std::lock_guard<std::mutex> lock(mutex_);
-  recorder_.close();
+  recorder_.close(reason);
 }
 
 bool SampleDrain::recording() const {

@@ -31,7 +31,8 @@ class SampleDrain {
 
   /// Start (or switch) recording to `path`; thread-safe. False with `error`.
   bool startRecording(const std::string& path, const RunInfo& info, std::string& error);
-  void stopRecording();
+  /// Close the recording; `reason` goes into its sidecar.
+  void stopRecording(const std::string& reason = "stopped by the user");
   bool recording() const;
   std::uint64_t forwardDropped() const { return forwardDropped_.load(); }
 

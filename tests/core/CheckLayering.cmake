@@ -1,4 +1,4 @@
-# Layer rule of DESIGN.md: core/ (outside core/qt) includes no Qt, VTK or Qwt header;
+# Layer rule of docs/ARCHITECTURE.md: core/ (outside core/qt) includes no Qt, VTK or Qwt header;
 # only core/vision includes OpenCV; widgets/ includes no OpenCV header; a camera plugin's
 # sources (all but its *Plugin.cpp module) include no Qt header.
 # Run as: cmake -DSOURCE_DIR=... -P CheckLayering.cmake

@@ -3,6 +3,8 @@
 // joint move in virtual time, asserting the physical claims (not exact numbers).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <Eigen/Eigenvalues>
 #include <random>
 
@@ -13,6 +15,7 @@
 #include "control/TrackingSimulation.hpp"
 #include "dynamics/MassMatrix.hpp"
 #include "model/RobotLoader.hpp"
+#include "nmpc/ControllerRun.hpp"
 #include "trajectory/JointMove.hpp"
 
 using namespace wb;
@@ -156,4 +159,31 @@ TEST(Controllers, LqrOnTheLinearisedErrorSystemIsStableAndTracks) {
   EXPECT_LT(res.finalError, 1e-3);
   EXPECT_THROW(control::Lqr(r.m, r.q0, -Q, R), control::GainError);
   EXPECT_THROW(control::Lqr(r.m, r.q0, Q, Eigen::MatrixXd::Zero(6, 6)), control::GainError);
+}
+
+TEST(Tracking, ADivergedLoopStopsAndSaysWhen) {
+  // PD at wn = 500 rad/s sampled every 20 ms (wn dt = 10): far outside the stable range.
+  nmpc::ControllerRunRequest req;
+  req.robot = "puma560";
+  req.controller = "pd";
+  req.bandwidth = 500;
+  req.dt = 0.02;
+  const auto run = nmpc::runController(req);
+  const auto& r = run.result;
+  ASSERT_TRUE(r.diverged);
+  EXPECT_FALSE(r.healthy);
+  EXPECT_GT(r.divergedAt, 0.0);
+  EXPECT_LT(r.divergedAt, 2.0);
+  EXPECT_TRUE(std::isnan(r.finalError)) << "no final error for a run that blew up";
+  EXPECT_TRUE(std::isfinite(r.maxError) && r.maxError <= control::kDivergedError);
+  EXPECT_TRUE(std::isfinite(r.rmsError) && std::isfinite(r.rmsTorque));
+  ASSERT_FALSE(r.t.empty());
+  EXPECT_LE(r.t.back(), r.divergedAt);
+  for (const auto& q : r.q) EXPECT_TRUE(q.allFinite());
+  // The same controller at a sane bandwidth does not.
+  req.bandwidth = 25;
+  req.dt = 1e-3;
+  const auto sane = nmpc::runController(req);
+  EXPECT_FALSE(sane.result.diverged);
+  EXPECT_TRUE(std::isfinite(sane.result.finalError));
 }

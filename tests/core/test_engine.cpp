@@ -258,3 +258,70 @@ TEST(Engine, MoveToAndSequenceStartFromTheCommandAndEndAtTheTarget) {
   out[2] = 3.5;
   EXPECT_THROW(engine::MoveTo(m, out), std::invalid_argument);
 }
+
+TEST(Engine, OutOfBandEStopIsTakenInTheNextCycleEvenWithAFullQueue) {
+  auto e = test::virtualEngine();
+  Eigen::VectorXd target = test::rv2fStart();
+  target[0] += 2.0;
+  ASSERT_TRUE(e->post(EngineCommand::run(moveTo(test::rv2fStart(), target, 1.0))));
+  e->runCycles(150);
+  int queued = 0;
+  while (e->post(EngineCommand::simple(EngineCommand::Type::JogStop))) ++queued;  // fill the queue
+  ASSERT_GT(queued, 8);
+  EXPECT_FALSE(e->post(EngineCommand::simple(EngineCommand::Type::EStop))) << "the queue is full";
+  e->requestEStop();
+  e->runCycles(1);
+  EXPECT_EQ(e->summary().stop, engine::StopReason::EStop);
+  const auto s = test::drain(*e);
+  EXPECT_EQ(s.back().stop, engine::StopReason::EStop);
+  EXPECT_TRUE(s.back().flags & engine::kStopped);
+}
+
+TEST(Engine, HeartbeatSilenceStopsMotionButNotAnIdleArm) {
+  const double period = test::virtualEngine()->period();
+  // Idle: no heartbeat for 2 s, nothing moves, nothing stops.
+  {
+    auto e = test::virtualEngine();
+    e->watchHeartbeat(0.5);
+    e->runCycles(static_cast<std::uint64_t>(2.0 / period));
+    EXPECT_EQ(e->summary().stop, engine::StopReason::None);
+  }
+  Eigen::VectorXd target = test::rv2fStart();
+  target[0] += 2.0;
+  // Moving, with beats every cycle: the move runs to its end.
+  {
+    auto e = test::virtualEngine();
+    e->watchHeartbeat(0.5);
+    ASSERT_TRUE(e->post(EngineCommand::run(moveTo(test::rv2fStart(), target, 0.5))));
+    for (int k = 0; k < 4000 && e->summary().tasksFinished == 0; ++k) {
+      e->heartbeat();
+      e->runCycles(1);
+    }
+    EXPECT_EQ(e->summary().stop, engine::StopReason::None);
+    EXPECT_EQ(e->summary().tasksFinished, 1u);
+  }
+  // Moving, beats stop after 0.2 s: stopped 0.5 s later (within a cycle), not before.
+  {
+    auto e = test::virtualEngine();
+    e->watchHeartbeat(0.5);
+    ASSERT_TRUE(e->post(EngineCommand::run(moveTo(test::rv2fStart(), target, 0.5))));
+    const int beating = static_cast<int>(0.2 / period);
+    for (int k = 0; k < beating; ++k) {
+      e->heartbeat();
+      e->runCycles(1);
+    }
+    e->runCycles(static_cast<std::uint64_t>(0.5 / period) - 2);
+    EXPECT_EQ(e->summary().stop, engine::StopReason::None) << "not before the timeout";
+    e->runCycles(4);
+    EXPECT_EQ(e->summary().stop, engine::StopReason::GuiUnresponsive);
+    EXPECT_EQ(e->summary().tasksFinished, 0u);
+  }
+  // Not watched (the CLI): no beats at all and the move finishes.
+  {
+    auto e = test::virtualEngine();
+    ASSERT_TRUE(e->post(EngineCommand::run(moveTo(test::rv2fStart(), target, 0.5))));
+    e->runCycles(4000, true);
+    EXPECT_EQ(e->summary().stop, engine::StopReason::None);
+    EXPECT_EQ(e->summary().tasksFinished, 1u);
+  }
+}

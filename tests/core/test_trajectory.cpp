@@ -8,6 +8,7 @@
 #include "trajectory/ErrorAnalysis.hpp"
 #include "trajectory/JointTrajectory.hpp"
 #include "trajectory/Knots.hpp"
+#include "trajectory/Preset.hpp"
 
 using namespace wb;
 using namespace wb::trajectory;
@@ -45,6 +46,32 @@ TEST(Paths, EllipseIsOrthonormalisedWithAWarning) {
   EXPECT_NE(e.warnings()[0].find("Gram-Schmidt"), std::string::npos);
   EllipsePath clean({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0.2, 0.1, 1.0);
   EXPECT_TRUE(clean.warnings().empty());
+}
+
+TEST(Presets, ShippedRv2fPresetsLoadCleanAndTheThesisEllipseStillWarns) {
+  const auto m = model::loadRobot("rv2f");
+  int rv2f = 0;
+  for (const auto& name : listPresets()) {
+    if (name.rfind("rv2f-", 0) != 0) continue;
+    ++rv2f;
+    const Preset p = loadPreset(name, "rv2f");
+    const auto path = makePath(p.path);
+    EXPECT_TRUE(path->warnings().empty()) << name << ": " << path->warnings().front();
+    const Knots k = solveKnots(m, *path, m.presetOrientation, p.knots, p.placement, m.readyPose());
+    for (const auto& w : k.warnings) ADD_FAILURE() << name << ": " << w;
+  }
+  EXPECT_GE(rv2f, 3) << "line, helix and ellipse ship for the RV-2F";
+  // The RV-2F ellipse is the thesis one, scaled: same plane, axes and a = 3 b.
+  const auto e = std::dynamic_pointer_cast<EllipsePath>(makePath(loadPreset("rv2f-ellipse", "rv2f").path));
+  ASSERT_TRUE(e);
+  EXPECT_TRUE(e->u().isApprox(Eigen::Vector3d(1, 1, 1).normalized(), 1e-12));
+  EXPECT_TRUE(e->v().isApprox(Eigen::Vector3d(1, -1, 0).normalized(), 1e-12));
+  EXPECT_NEAR((e->position(0) - e->position(0.5)).norm(), 2 * 0.12, 1e-12);  // across the major axis
+  EXPECT_NEAR((e->position(0.25) - e->position(0.75)).norm(), 2 * 0.04, 1e-12);
+  // The thesis's own numbers are neither unit nor orthogonal: its preset keeps saying so.
+  const auto thesis = makePath(loadPreset("irp6-ellipse", "irp6").path);
+  ASSERT_EQ(thesis->warnings().size(), 1u);
+  EXPECT_NE(thesis->warnings()[0].find("U has length"), std::string::npos) << thesis->warnings()[0];
 }
 
 TEST(Paths, DerivativesMatchFiniteDifferences) {
@@ -90,6 +117,9 @@ TEST(Knots, UnreachableKnotIsNamed) {
   } catch (const TrajectoryError& e) {
     EXPECT_NE(std::string(e.what()).find("knot 5 of 11"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("out of reach of rv2f"), std::string::npos);
+    // How far off, in units a person reads (not a bare residual mixing m and rad).
+    EXPECT_EQ(std::string(e.what()).find("residual"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(" mm and "), std::string::npos) << e.what();
   }
 }
 

@@ -307,9 +307,13 @@ TEST(Cli, TrajectoryCompareRunsEveryMethodOnBothRobots) {
           EXPECT_GT(m["max_error"].get<double>(), 0.0);
           EXPECT_TRUE(m["violations"].is_array());
         }
-        if (std::string(preset) == "ellipse") {  // the thesis's U, V are orthonormalised, and that is said
-          ASSERT_FALSE(j["warnings"].empty());
+        if (std::string(preset) == "ellipse" && std::string(robot) == "irp6") {
+          // The thesis's U, V are orthonormalised, and that is said.
+          ASSERT_FALSE(j["warnings"].empty()) << robot << " " << placement << ": " << r.out;
           EXPECT_NE(j["warnings"][0].get<std::string>().find("Gram-Schmidt"), std::string::npos);
+        } else if (std::string(robot) == "rv2f" && std::string(placement) == "time") {
+          // The RV-2F presets as shipped (time placement) start clean.
+          for (const auto& w : j["warnings"]) ADD_FAILURE() << robot << " " << preset << ": " << w;
         }
       }
 }
@@ -376,13 +380,40 @@ TEST(CliRun, VirtualTimePresetRunRecordsCsvAndSidecar) {
   std::ifstream f(csv);
   std::string header, line;
   std::getline(f, header);
-  EXPECT_EQ(header.rfind("t_s,q1_rad,", 0), 0u) << header;
+  EXPECT_EQ(header.rfind("t_s,engine_t_s,q1_rad,", 0), 0u) << header;
   EXPECT_NE(header.find("wake_latency_us,compute_us"), std::string::npos);
+  EXPECT_NE(header.find(",x_cmd_m,y_cmd_m,z_cmd_m,roll_cmd_rad,pitch_cmd_rad,yaw_cmd_rad,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,"),
+            std::string::npos) << header;
+  std::vector<std::string> names;
+  {
+    std::stringstream hs(header);
+    for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  }
+  auto col = [&](const std::string& n) { return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin()); };
+  const auto m = wb::model::loadRobot("rv2f");
   int rows = 0, columns = 0;
+  double maxPoseGap = 0;
   while (std::getline(f, line)) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) v.push_back(std::stod(c));
+    if (rows == 0) {
+      EXPECT_EQ(v[col("t_s")], 0.0) << "t_s starts with the recording";
+    }
+    EXPECT_LE(v[col("t_s")], v[col("engine_t_s")] + 1e-12);
+    if (rows % 50 == 0) {
+      // The pose columns are the tool's forward kinematics of the measured joints.
+      Eigen::VectorXd q(6);
+      for (int i = 0; i < 6; ++i) q[i] = v[col("q" + std::to_string(i + 1) + "_rad")];
+      const auto T = wb::kinematics::toolPose(m, q);
+      const Eigen::Vector3d rpy = wb::math::rotationToRpy(T.R);
+      maxPoseGap = std::max({maxPoseGap, (T.p - Eigen::Vector3d(v[col("x_m")], v[col("y_m")], v[col("z_m")])).norm(),
+                             (rpy - Eigen::Vector3d(v[col("roll_rad")], v[col("pitch_rad")], v[col("yaw_rad")])).norm()});
+    }
     ++rows;
     columns = 1 + static_cast<int>(std::count(line.begin(), line.end(), ','));
   }
+  EXPECT_LT(maxPoseGap, 1e-9);
   EXPECT_EQ(rows, j["cycles"].get<int>());
   EXPECT_EQ(columns, 1 + std::count(header.begin(), header.end(), ','));
   std::ifstream side(csv + ".json");
@@ -392,6 +423,14 @@ TEST(CliRun, VirtualTimePresetRunRecordsCsvAndSidecar) {
   EXPECT_DOUBLE_EQ(meta["period_s"].get<double>(), 3.5e-3);
   EXPECT_TRUE(meta.contains("start_time_utc"));
   EXPECT_TRUE(meta.contains("version"));
+  // Finalised when the run ended.
+  EXPECT_EQ(meta["finished"], true);
+  EXPECT_TRUE(meta.contains("end_time_utc"));
+  EXPECT_EQ(meta["cycles"], j["cycles"]);
+  EXPECT_EQ(meta["samples"], j["cycles"]);
+  EXPECT_EQ(meta["samples_dropped"], 0);
+  EXPECT_EQ(meta["stop_reason"], "none");
+  EXPECT_EQ(meta["tool_pose"], true);
   std::remove(csv.c_str());
   std::remove((csv + ".json").c_str());
 }

@@ -20,14 +20,25 @@ wb_widget_test(test_camera_panel xcb)
 wb_widget_test(test_identification_panel xcb)
 wb_widget_test(test_servo_io_panels xcb)
 wb_widget_test(test_encoder_panel xcb)
+wb_widget_test(test_operator_safety xcb)
+target_compile_definitions(test_main_window PRIVATE WB_VERSION="${PROJECT_VERSION}")
+# Units and RangeGuard need only the widgets library (not the window).
+add_executable(test_units test_units.cpp)
+set_target_properties(test_units PROPERTIES AUTOMOC ON)
+target_link_libraries(test_units PRIVATE wb_widgets Qt::Test)
+target_include_directories(test_units PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+wb_warnings(test_units)
+add_test(NAME test_units COMMAND test_units)
+set_tests_properties(test_units PROPERTIES LABELS "widgets;offscreen" SKIP_RETURN_CODE 77
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;WB_TEST_PLATFORM=offscreen" TIMEOUT 60)
 # Widget tests that open the window load the camera plugin modules.
-foreach(t test_main_window test_jog_panel test_camera_panel test_identification_panel test_servo_io_panels test_encoder_panel)
+foreach(t test_main_window test_operator_safety test_jog_panel test_camera_panel test_identification_panel test_servo_io_panels test_encoder_panel)
   add_dependencies(${t} camera_synthetic camera_file camera_v4l2)
 endforeach()
 target_compile_definitions(test_jog_panel PRIVATE WB_MELFA_SIM="$<TARGET_FILE:melfa-sim>")
 # Serial: these drive the engine in real time (the NMPC live within its cycle budget, jogs and
 # I/O behind melfa-sim over UDP); another test loading both cores at once starves them.
-set_tests_properties(test_jog_panel test_servo_io_panels PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(test_jog_panel test_servo_io_panels test_operator_safety PROPERTIES RUN_SERIAL TRUE)
 add_dependencies(test_jog_panel melfa-sim)
 target_compile_definitions(test_servo_io_panels PRIVATE WB_MELFA_SIM="$<TARGET_FILE:melfa-sim>")
 add_dependencies(test_servo_io_panels melfa-sim)
@@ -43,3 +54,9 @@ add_test(NAME workbench_rejects_bad_robot_argument
 set_tests_properties(workbench_rejects_bad_robot_argument PROPERTIES LABELS "widgets;offscreen"
   PASS_REGULAR_EXPRESSION "cannot load robot '/nonexistent/robot.json'"
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config" TIMEOUT 60)
+
+# The first window on 1920x1080 and 1366x768 X screens with fresh settings, and a restart.
+add_test(NAME workbench_first_window
+  COMMAND ${CMAKE_COMMAND} -DWORKBENCH=$<TARGET_FILE:workbench> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/first-window
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/FirstWindow.cmake)
+set_tests_properties(workbench_first_window PROPERTIES LABELS "widgets;xcb" TIMEOUT 300)

@@ -2,6 +2,7 @@
 // the previous run, the stability hint, the NMPC with a sphere, bad input refused, cancel,
 // export. WB_SCREENSHOT_DIR, when set, receives a PNG of the panel after the NMPC run.
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QLabel>
 #include <QPushButton>
@@ -11,6 +12,7 @@
 #include <QTest>
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
+#include <qwt_scale_div.h>
 
 #include "ControllerExplorerPanel.hpp"
 #include "WidgetTestMain.hpp"
@@ -108,6 +110,63 @@ class TestControllerExplorer : public QObject {
     QVERIFY(panel.message().startsWith(QStringLiteral("Not run: sphere 1")));
     QVERIFY(!panel.lastRun().has_value());
     QVERIFY(!panel.isRunning());
+  }
+
+  void aDivergedRunSaysWhenAndKeepsThePreviousReadable() {
+    ControllerExplorerPanel panel;
+    panel.resize(1300, 600);
+    panel.show();
+    panel.setRobot(QStringLiteral("puma560"));
+    panel.setController(QStringLiteral("pd"));
+    QVERIFY(runAndWait(panel));
+    const double pdErrorDeg = panel.lastRun()->result.maxError * 180 / M_PI;
+    QVERIFY(!panel.lastRun()->result.diverged);
+    // wn dt = 10: the sampled loop is far outside its stable range.
+    panel.setBandwidth(500);
+    panel.setPeriodMs(20);
+    QVERIFY(runAndWait(panel));
+    const auto& r = panel.lastRun()->result;
+    QVERIFY(r.diverged);
+    QVERIFY(r.divergedAt > 0 && r.divergedAt < 5);
+    const QString m = panel.message();
+    QVERIFY2(m.contains(QStringLiteral("diverged at t = ")) && m.contains(QStringLiteral(" s: the loop is unstable")), qPrintable(m));
+    QVERIFY2(!m.contains(QStringLiteral("final")), qPrintable(m));
+    // The scales follow the previous, sound run, not the blow-up.
+    auto top = [](QwtPlot* p) { return p->axisScaleDiv(QwtPlot::yLeft).upperBound(); };
+    QVERIFY2(top(panel.plots()[1]) < 5 * pdErrorDeg, qPrintable(QString::number(top(panel.plots()[1]))));
+    QVERIFY2(std::abs(top(panel.plots()[0])) < 1000, qPrintable(QString::number(top(panel.plots()[0]))));
+    QVERIFY2(top(panel.plots()[2]) < 1e4, qPrintable(QString::number(top(panel.plots()[2]))));
+    // Alone, it is plotted clipped to what an arm could do.
+    ControllerExplorerPanel alone;
+    alone.show();
+    alone.setController(QStringLiteral("pd"));
+    alone.setBandwidth(500);
+    alone.setPeriodMs(20);
+    QVERIFY(runAndWait(alone));
+    for (auto* p : alone.plots())
+      QVERIFY2(std::abs(top(p)) <= 1.1e4, qPrintable(p->objectName() + QStringLiteral(": ") + QString::number(top(p))));
+  }
+
+  void aTypedValueOutsideTheRangeIsAnnouncedNotClamped() {
+    ControllerExplorerPanel panel;
+    panel.show();
+    auto* box = panel.findChild<QDoubleSpinBox*>(QStringLiteral("explorerBandwidth"));
+    QVERIFY(box);
+    const QString hint = panel.stabilityHint();
+    box->selectAll();
+    QTest::keyClicks(box, QStringLiteral("100000"));
+    QTest::keyClick(box, Qt::Key_Return);
+    QCOMPARE(box->value(), 25.0);
+    QVERIFY2(panel.message().contains(QStringLiteral("Bandwidth: 100000 rad/s is outside 0.50 rad/s … 500.00 rad/s; kept 25.00 rad/s")),
+             qPrintable(panel.message()));
+    QCOMPARE(panel.stabilityHint(), hint);
+    auto* period = panel.findChild<QDoubleSpinBox*>(QStringLiteral("explorerPeriod"));
+    QVERIFY(period);
+    period->selectAll();
+    QTest::keyClicks(period, QStringLiteral("50"));
+    QTest::keyClick(period, Qt::Key_Return);
+    QCOMPARE(period->value(), 1.0);
+    QVERIFY2(panel.message().contains(QStringLiteral("Control period: 50 ms")), qPrintable(panel.message()));
   }
 
   void cancelStopsALongRunAndKeepsTheLastOne() {

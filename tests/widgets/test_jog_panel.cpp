@@ -181,7 +181,10 @@ class TestJogPanel : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     QVERIFY(w.connectEngine(QStringLiteral("sim")));
     QTRY_VERIFY(w.engine()->lastStatus().cycles > 10);
-    w.jointPanel()->slider(0)->setValue(-300);  // J1 to -30 deg: a move, not a jump
+    QSlider* s = w.jointPanel()->slider(0);
+    s->setSliderDown(true);  // the handle dragged to J1 = -30 deg and let go: a move, not a jump
+    s->setValue(-300);
+    s->setSliderDown(false);
     QTRY_VERIFY_WITH_TIMEOUT(std::abs(joint(w, 0) + 30.0 * M_PI / 180) < 2e-3, 5000);
     QCOMPARE(w.engine()->lastStatus().stop, wb::engine::StopReason::None);
   }

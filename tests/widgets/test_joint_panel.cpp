@@ -1,4 +1,6 @@
+#include <QApplication>
 #include <QDoubleSpinBox>
+#include <QWheelEvent>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
@@ -71,6 +73,80 @@ class TestJointPanel : public QObject {
     const auto q = p.jointValues();
     const Eigen::VectorXd h = m.homeConfiguration();
     for (int i = 0; i < 6; ++i) QCOMPARE(q[i], h[i]);
+  }
+
+  // Live (a connected arm): only a let-go handle or a confirmed value sends a target.
+  void liveSendsOnlyOnExplicitActs() {
+    JointPanel p;
+    p.setRobot(wb::model::loadRobot("rv2f"));
+    p.resize(600, 300);
+    p.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&p));
+    p.setLive(true);
+    QSignalSpy spy(&p, &JointPanel::jointsChanged);
+    QSlider* s = p.slider(0);
+    const int start = s->value();
+    QTest::mouseClick(s, Qt::LeftButton, {}, QPoint(s->width() - 3, s->height() / 2));  // the groove
+    s->setFocus();
+    QTest::keyClick(s, Qt::Key_PageUp);
+    QTest::keyClick(s, Qt::Key_Right);
+    QTest::keyClick(s, Qt::Key_End);
+    QWheelEvent wheel(QPointF(5, 5), s->mapToGlobal(QPoint(5, 5)), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                      Qt::NoScrollPhase, false);
+    QApplication::sendEvent(s, &wheel);
+    QWheelEvent wheel2(QPointF(5, 5), p.spinBox(0)->mapToGlobal(QPoint(5, 5)), QPoint(), QPoint(0, 120), Qt::NoButton,
+                       Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(p.spinBox(0), &wheel2);
+    QCOMPARE(spy.count(), 0);
+    QCOMPARE(s->value(), start);  // back where the arm is
+    QCOMPARE(p.spinBox(0)->value(), 0.0);
+    // The same keys off line do move the model: the check above can see a change.
+    p.setLive(false);
+    QTest::keyClick(s, Qt::Key_PageUp);
+    QCOMPARE(spy.count(), 1);
+    p.setJointValues(QVector<double>(6, 0.0));
+    p.setLive(true);
+    spy.clear();
+    // A drag: nothing while held, the target when let go.
+    s->setSliderDown(true);
+    s->setValue(250);
+    QCOMPARE(spy.count(), 0);
+    QVERIFY(std::abs(p.spinBox(0)->value() - 25.0) < 1e-9);  // the target is shown
+    s->setSliderDown(false);
+    QCOMPARE(spy.count(), 1);
+    QVERIFY(std::abs(spy.takeFirst().at(0).value<QVector<double>>()[0] - 25.0 * M_PI / 180) < 1e-12);
+    // A typed value: sent on Enter, not per keystroke or arrow step.
+    QDoubleSpinBox* spin = p.spinBox(1);
+    spin->setFocus();
+    spin->selectAll();
+    QTest::keyClicks(spin, QStringLiteral("30"));
+    QCOMPARE(spy.count(), 0);
+    QTest::keyClick(spin, Qt::Key_Return);
+    QCOMPARE(spy.count(), 1);
+    QVERIFY(std::abs(spy.takeFirst().at(0).value<QVector<double>>()[1] - 30.0 * M_PI / 180) < 1e-12);
+    QTest::keyClick(spin, Qt::Key_Up);  // an arrow step is shown, sent only when confirmed
+    QCOMPARE(spy.count(), 0);
+    QTest::keyClick(spin, Qt::Key_Return);
+    QCOMPARE(spy.count(), 1);
+  }
+
+  void lockedRefusesEveryChangeAndSaysWhy() {
+    JointPanel p;
+    p.setRobot(wb::model::loadRobot("rv2f"));
+    p.setLive(true);
+    p.setLocked(QStringLiteral("Stopped (E-stop): Reset first"));
+    QSignalSpy spy(&p, &JointPanel::jointsChanged);
+    for (int i = 0; i < 6; ++i) {
+      QVERIFY(!p.slider(i)->isEnabled());
+      QVERIFY(!p.spinBox(i)->isEnabled());
+      QCOMPARE(p.spinBox(i)->toolTip(), QStringLiteral("Stopped (E-stop): Reset first"));
+    }
+    QVERIFY(!p.homeButton()->isEnabled());
+    p.home();
+    QCOMPARE(spy.count(), 0);
+    p.setLocked(QString());
+    QVERIFY(p.slider(0)->isEnabled());
+    QVERIFY(p.spinBox(0)->toolTip().contains(QStringLiteral("range")));
   }
 };
 

@@ -1,4 +1,12 @@
+#include <QAction>
 #include <QComboBox>
+#include <QDockWidget>
+#include <QFileInfo>
+#include <QGuiApplication>
+#include <QLabel>
+#include <QMenu>
+#include <QPushButton>
+#include <QScreen>
 #include <QFile>
 #include <QMessageBox>
 #include <QSettings>
@@ -11,6 +19,7 @@
 
 #include "ArmView.hpp"
 #include "JointPanel.hpp"
+#include "JogPanel.hpp"
 #include "MainWindow.hpp"
 #include "PoseText.hpp"
 #include "WidgetTestMain.hpp"
@@ -194,6 +203,92 @@ class TestMainWindow : public QObject {
     QCOMPARE(w.jointPanel()->jointValues().size(), 2);
     QTRY_VERIFY(w.poseText().contains(QStringLiteral("x 2000.0")));
     QCOMPARE(QSettings().value(QStringLiteral("robot/last")).toString(), QStringLiteral("twolink"));
+  }
+
+  void theFirstWindowFitsTheScreenAndASavedOneIsKept() {
+    for (const QRect screen : {QRect(0, 0, 1920, 1080 - 40), QRect(0, 0, 1366, 768 - 32)}) {
+      const QRect r = MainWindow::initialGeometry(screen, QRect());
+      QVERIFY(screen.contains(r));
+      QCOMPARE(r.width(), screen.width() * 9 / 10);
+      QCOMPARE(r.height(), screen.height() * 9 / 10);
+      QVERIFY(std::abs(r.center().x() - screen.center().x()) <= 1 && std::abs(r.center().y() - screen.center().y()) <= 1);
+      // A saved window that fits is kept; one hanging over an edge is moved in; one larger
+      // than this screen (saved on a bigger one, or the 5490 px of old) is fitted again.
+      QCOMPARE(MainWindow::initialGeometry(screen, QRect(100, 80, 1000, 640)), QRect(100, 80, 1000, 640));
+      const QRect moved = MainWindow::initialGeometry(screen, QRect(screen.width() - 300, 50, 1000, 640));
+      QVERIFY(screen.contains(moved));
+      QCOMPARE(moved.size(), QSize(1000, 640));
+      QCOMPARE(MainWindow::initialGeometry(screen, QRect(0, 0, 5490, 965)), r);
+    }
+  }
+
+  void theWindowOpensOnScreenAndReopensAtItsSavedSize() {
+    const QRect available = QGuiApplication::primaryScreen()->availableGeometry();
+    {
+      MainWindow w;
+      QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      QTest::qWait(100);
+      QVERIFY2(available.contains(w.geometry()), qPrintable(QStringLiteral("%1x%2 on %3x%4").arg(w.width()).arg(w.height())
+                                                             .arg(available.width()).arg(available.height())));
+      QVERIFY(w.width() <= available.width() * 9 / 10 + 1);
+      w.resize(1000, 700);
+      QTest::qWait(100);
+      w.close();
+    }
+    MainWindow again;
+    QVERIFY(again.loadRobot(QStringLiteral("rv2f")));
+    again.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&again));
+    QTest::qWait(100);
+    QCOMPARE(again.size(), QSize(1000, 700));
+  }
+
+  void theJogDocksEssentialsShowWithoutScrollingAt1920x1080() {
+    QSettings().remove(QStringLiteral("window"));
+    MainWindow w;
+    QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+    w.setInitialSize(QSize(1728, 934));  // 90 % of a 1920x1080 screen's available area
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    w.raisePanel(QStringLiteral("jog"));
+    QTest::qWait(200);
+    auto* jog = w.jogPanel();
+    for (QWidget* c : std::initializer_list<QWidget*>{jog->eStopButton(), jog->stateLabel(), jog->homeButton(), jog->runButton(),
+                                                      jog->jogButton(5, true), jog->cartesianButton(5, true)}) {
+      const QRegion seen = c->visibleRegion();
+      QVERIFY2(!seen.isEmpty() && seen.boundingRect().height() == c->height(), qPrintable(c->objectName()));
+    }
+    // The 3D view is the centre and gets most of the window.
+    QVERIFY2(w.armView()->width() * w.armView()->height() > w.width() * w.height() * 2 / 5,
+             qPrintable(QStringLiteral("%1x%2").arg(w.armView()->width()).arg(w.armView()->height())));
+    // Every panel can be made small (nothing pins the docks open).
+    for (const QString& name : w.dockNames()) {
+      auto* dock = w.findChild<QDockWidget*>(name);
+      QVERIFY2(dock->minimumSizeHint().height() < 200 && dock->minimumSizeHint().width() < 320,
+               qPrintable(QStringLiteral("%1: %2x%3").arg(name).arg(dock->minimumSizeHint().width()).arg(dock->minimumSizeHint().height())));
+    }
+  }
+
+  void theViewMenuListsEveryDockAndHelpSaysWhatThisIs() {
+    MainWindow w;
+    QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+    const auto docks = w.findChildren<QDockWidget*>();
+    QCOMPARE(docks.size(), 11);
+    QCOMPARE(w.dockNames().size(), 11);
+    for (QDockWidget* d : docks) QVERIFY2(w.viewMenu()->actions().contains(d->toggleViewAction()), qPrintable(d->objectName()));
+    for (const char* n : {"dock_servo", "dock_io", "dock_encoders"}) QVERIFY(w.dockNames().contains(QLatin1String(n)));
+    QStringList help;
+    for (QAction* a : w.helpMenu()->actions()) help << a->text();
+    const QString all = help.join(QLatin1Char('|'));
+    QVERIFY2(all.contains(QStringLiteral("About")) && all.contains(QStringLiteral("shortcuts")) && all.contains(QStringLiteral("manual")),
+             qPrintable(all));
+    const QString about = MainWindow::aboutText();
+    for (const char* must : {WB_VERSION, "Qt 5", "VTK 9", "Qwt 6", "OpenCV 4", "Zwonarz", "AGH", "Licence"})
+      QVERIFY2(about.contains(QLatin1String(must)), must);
+    QVERIFY(MainWindow::shortcutsText().contains(QStringLiteral("Esc")));
+    QVERIFY2(QFileInfo(MainWindow::manualPath()).fileName() == QStringLiteral("README.md"), qPrintable(MainWindow::manualPath()));
   }
 };
 

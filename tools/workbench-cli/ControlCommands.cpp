@@ -60,11 +60,18 @@ void runControllers(const Output& out, const ExperimentArgs& a) {
     << "RMS err [rad]" << std::setw(17) << "final err [rad]" << std::setw(17) << "RMS torque [Nm]" << "\n";
   for (const auto& e : c.entries) {
     const auto& r = e.result;
+    // A diverged run has no final error: null in JSON, the time it blew up instead.
     rows.push_back({{"name", e.name}, {"max_error_rad", r.maxError}, {"rms_error_rad", r.rmsError},
-                    {"final_error_rad", r.finalError}, {"rms_torque_nm", r.rmsTorque}, {"healthy", r.healthy}});
+                    {"final_error_rad", r.diverged ? json(nullptr) : json(r.finalError)}, {"rms_torque_nm", r.rmsTorque},
+                    {"healthy", r.healthy}, {"diverged_at_s", r.diverged ? json(r.divergedAt) : json(nullptr)}});
     t << std::left << std::setw(22) << e.name << std::right << std::scientific << std::setprecision(2) << std::setw(14)
-      << r.maxError << std::setw(14) << r.rmsError << std::setw(17) << r.finalError << std::setw(17) << r.rmsTorque
-      << (r.healthy ? "" : "  (plant failed)") << "\n";
+      << r.maxError << std::setw(14) << r.rmsError << std::setw(17);
+    if (r.diverged) t << "-";
+    else t << r.finalError;
+    t << std::setw(17) << r.rmsTorque;
+    if (r.diverged) t << std::fixed << std::setprecision(3) << "  (diverged at t = " << r.divergedAt << " s: unstable loop)";
+    else if (!r.healthy) t << "  (plant failed)";
+    t << "\n";
   }
   json j = {{"experiment", "controllers"}, {"robot", m.name}, {"plant", c.plant}, {"duration_s", c.duration},
             {"bandwidth_rad_s", a.bandwidth}, {"dt_s", a.dt}, {"start", vectorToJson(c.start)},
@@ -175,7 +182,8 @@ void runNmpcHorizons(const Output& out, const ExperimentArgs& a) {
   for (const auto& r : runs) {
     rows.push_back({{"robot", r.robot}, {"horizon", r.preset}, {"horizon_s", r.horizon.length}, {"step_s", r.horizon.step},
                     {"max_error_rad", r.result.maxError}, {"rms_error_rad", r.result.rmsError},
-                    {"final_error_rad", r.result.finalError}, {"early_max_error_rad", r.earlyMaxError},
+                    {"final_error_rad", r.result.diverged ? json(nullptr) : json(r.result.finalError)},
+                    {"early_max_error_rad", r.earlyMaxError},
                     {"max_tool_error_m", r.maxToolError}, {"rms_tool_error_m", r.rmsToolError},
                     {"mean_tool_error_m", {r.meanToolError.x(), r.meanToolError.y(), r.meanToolError.z()}},
                     {"max_evaluations_per_step", r.evaluationsMax}, {"step_time_us", stepTimesJson(r.stepTimes)},

@@ -115,7 +115,8 @@ void runEngine(const Output& out, const RunArgs& a) {
     for (int i = 0; i < s.dof; ++i) maxErr = std::max(maxErr, std::abs(s.qRef[static_cast<std::size_t>(i)] - s.q[static_cast<std::size_t>(i)]));
   });
   if (!a.record.empty()) {
-    record::RunInfo info{model->name, linkName, task ? std::string("trajectory") : std::string("hold"), eng.period(), model->dof()};
+    record::RunInfo info{model->name, linkName, task ? std::string("trajectory") : std::string("hold"), eng.period(), model->dof(),
+                         model};
     if (!drain.startRecording(a.record, info, err)) throw UsageError("--record: " + err);
   }
   drain.start();
