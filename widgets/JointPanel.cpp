@@ -1,7 +1,9 @@
 #include "JointPanel.hpp"
+#include "RangeGuard.hpp"
 
 #include <QDoubleSpinBox>
 #include <QGridLayout>
+#include <QLabel>
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalBlocker>
@@ -16,6 +18,11 @@ JointPanel::JointPanel(QWidget* parent) : QWidget(parent) {
   auto* outer = new QVBoxLayout(this);
   grid_ = new QGridLayout;
   outer->addLayout(grid_);
+  message_ = new QLabel(this);
+  message_->setObjectName(QStringLiteral("jointMessage"));
+  message_->setWordWrap(true);
+  message_->setStyleSheet(QStringLiteral("color: #b71c1c"));
+  outer->addWidget(message_);
   home_ = new QPushButton(tr("Home"), this);
   home_->setToolTip(tr("Move every joint to the robot's home configuration"));
   outer->addWidget(home_);
@@ -74,6 +81,8 @@ void JointPanel::setRobot(const model::RobotModel& m) {
     row.slider->setToolTip(tip);
     row.spin->setToolTip(tip);
     tips_.push_back(tip);
+    // A typed value beyond the limits is refused by name, not clamped into a move to the limit.
+    RangeGuard::attach(row.spin, QString::fromStdString(j.name), message_);
     row.slider->installEventFilter(this);
     row.spin->installEventFilter(this);
     grid_->addWidget(name, i, 0);
@@ -100,6 +109,8 @@ void JointPanel::setRobot(const model::RobotModel& m) {
   setJointValues(q_);
   applyLock();
 }
+
+QString JointPanel::message() const { return message_->text(); }
 
 void JointPanel::setLive(bool live) {
   live_ = live;

@@ -9,6 +9,7 @@ class QSlider;
 class QDoubleSpinBox;
 class QPushButton;
 class QGridLayout;
+class QLabel;
 
 namespace wb::widgets {
 
@@ -30,6 +31,8 @@ class JointPanel : public QWidget {
   QSlider* slider(int i) const { return rows_.at(i).slider; }
   QDoubleSpinBox* spinBox(int i) const { return rows_.at(i).spin; }
   QPushButton* homeButton() const { return home_; }
+  /// The last refusal of a typed value outside a joint's range (empty when none).
+  QString message() const;
   /// True while the user drags a slider or edits a value (live values must not fight the hand).
   bool isEditing() const;
   /// Drive a connected arm (explicit acts only) or the model (every change at once).
@@ -61,6 +64,7 @@ class JointPanel : public QWidget {
   QVector<double> q_, home_q_;
   QGridLayout* grid_ = nullptr;
   QPushButton* home_ = nullptr;
+  QLabel* message_ = nullptr;
   bool live_ = false;
   QString lockReason_;
   std::vector<QString> tips_;

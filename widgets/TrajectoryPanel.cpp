@@ -5,6 +5,7 @@
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -47,12 +48,14 @@ TrajectoryPanel::TrajectoryPanel(QWidget* parent) : QWidget(parent) {
   placement_ = new QComboBox(this);
   placement_->addItems({QStringLiteral("time"), QStringLiteral("curvature")});
   form_->addRow(tr("Knot placement"), placement_);
-  auto* methodRow = new QHBoxLayout;
+  auto* methodRow = new QGridLayout;  // three a row: the dock stays narrow
+  int methodIndex = 0;
   for (trajectory::Method m : trajectory::allMethods()) {
     auto* box = new QCheckBox(QString::fromLatin1(trajectory::methodName(m)), this);
     box->setChecked(true);
     box->setStyleSheet(QStringLiteral("color: %1").arg(methodColor(m).name()));
-    methodRow->addWidget(box);
+    methodRow->addWidget(box, methodIndex / 3, methodIndex % 3);
+    ++methodIndex;
     methods_.insert(static_cast<int>(m), box);
     connect(box, &QCheckBox::toggled, this, &TrajectoryPanel::recompute);
   }

@@ -1,5 +1,5 @@
 #pragma once
-// The RV-2F's servo-encoder frames on its RS-485 bus (thesis appendix B; PROTOCOLS.md):
+// The RV-2F's servo-encoder frames on its RS-485 bus (thesis appendix B):
 // the master sends one command byte, the encoder answers starting with the same byte.
 //   0x92 "send ID":        92 01 D0 D1                                   (4 bytes)
 //   0x1A "send pulse sum": 1A 01 D0 D1 D2 D3 D4 00 Timer Counter+4 CS     (11 bytes)

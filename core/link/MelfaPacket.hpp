@@ -1,6 +1,6 @@
 #pragma once
 // The MELFA real-time external control packet (Mxt): 196 bytes, little-endian, IEEE-754
-// floats, the same layout both ways (PROTOCOLS.md). Encoded and decoded field by field; the
+// floats, the same layout both ways (docs/MELFA-PROTOCOL.md). Encoded and decoded field by field; the
 // 40-byte data blocks are kept raw and read through the typed accessors.
 #include <array>
 #include <cstddef>

@@ -130,6 +130,24 @@ class TestJointPanel : public QObject {
     QCOMPARE(spy.count(), 1);
   }
 
+  void aTypedValueBeyondTheLimitsIsRefusedByName() {
+    JointPanel p;
+    p.setRobot(wb::model::loadRobot("rv2f"));
+    p.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&p));
+    p.setLive(true);
+    QSignalSpy spy(&p, &JointPanel::jointsChanged);
+    QDoubleSpinBox* j3 = p.spinBox(2);
+    const double before = j3->value();
+    j3->setFocus();
+    j3->selectAll();
+    QTest::keyClicks(j3, QStringLiteral("500"));
+    QTest::keyClick(j3, Qt::Key_Return);
+    QCOMPARE(spy.count(), 0);  // no move to the 160 deg limit
+    QVERIFY2(p.message().contains(QStringLiteral("500")) && p.message().contains(QStringLiteral("160")), qPrintable(p.message()));
+    QCOMPARE(j3->value(), before);  // the value from before stays
+  }
+
   void lockedRefusesEveryChangeAndSaysWhy() {
     JointPanel p;
     p.setRobot(wb::model::loadRobot("rv2f"));

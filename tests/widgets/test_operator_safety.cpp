@@ -25,6 +25,7 @@
 
 #include "ArmView.hpp"
 #include "ControllerExplorerPanel.hpp"
+#include "SplineErrorPanel.hpp"
 #include "IoPanel.hpp"
 #include "JogPanel.hpp"
 #include "JointPanel.hpp"
@@ -178,6 +179,12 @@ class TestOperatorSafety : public QObject {
       w.ioPanel()->stageOutput(w.ioPanel()->window() + 1, true);
       QVERIFY(!w.ioPanel()->writeOutputs());
     });
+    // A panel's export dialog (every panel's file dialogs go through the same helper).
+    QPushButton* exportPlot = nullptr;
+    for (auto* b : w.splineErrorPanel()->findChildren<QPushButton*>())
+      if (b->text().startsWith(QStringLiteral("Export plot"))) exportPlot = b;
+    QVERIFY(exportPlot);
+    stopUnder("export plot (file dialog in a panel)", [exportPlot] { exportPlot->click(); });
     for (QAction* a : w.helpMenu()->actions()) {
       if (a->isSeparator()) continue;
       if (a->text().contains(QStringLiteral("manual"))) continue;  // may open a browser instead

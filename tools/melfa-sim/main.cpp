@@ -37,7 +37,7 @@ struct Counters {
 
 const char* kHelp = R"(Emulates a Mitsubishi MELFA CR750/CR800 controller running real-time external
 control (Mxt, joint mode) on a UDP port, so the workbench's MELFA link can be used and
-tested without hardware. Protocol: 196-byte little-endian packets (PROTOCOLS.md); the reply
+tested without hardware. Protocol: 196-byte little-endian packets (docs/MELFA-PROTOCOL.md); the reply
 to each packet carries the arm's joints (SendType JOINT), the request's CCount, and TCount =
 exchanges the PC missed (gaps in its CCount).
 
