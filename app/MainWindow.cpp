@@ -673,7 +673,7 @@ void MainWindow::showEvent(QShowEvent* e) {
     if (!first) return;
     auto* bottom = findChild<QDockWidget*>(QStringLiteral("dock_spline_errors"));
     auto* left = findChild<QDockWidget*>(QStringLiteral("dock_joints"));
-    if (bottom) resizeDocks({bottom}, {std::max(220, height() * 19 / 50)}, Qt::Vertical);
+    if (bottom) resizeDocks({bottom}, {std::max(220, height() / 3)}, Qt::Vertical);
     if (left) resizeDocks({left}, {std::clamp(width() / 4, 400, 520)}, Qt::Horizontal);
   });
 }
