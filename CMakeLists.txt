@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 cmake_minimum_required(VERSION 3.25)
 # C as well as C++: VTK's exported targets reference MPI::MPI_C.
 project(TrackingWorkbench VERSION 0.1.0 LANGUAGES C CXX)
@@ -29,6 +30,12 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 set(WB_RESOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/resources)
+# An installed workbench finds its camera plugins here, relative to its prefix.
+if(CMAKE_LIBRARY_ARCHITECTURE)
+  set(WB_PLUGIN_INSTALL_SUBDIR lib/${CMAKE_LIBRARY_ARCHITECTURE}/tracking-workbench/plugins)
+else()
+  set(WB_PLUGIN_INSTALL_SUBDIR lib/tracking-workbench/plugins)
+endif()
 
 enable_testing()
 add_subdirectory(core)
@@ -48,3 +55,10 @@ if(WB_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 add_subdirectory(tests)
+
+# Installed layout and man pages (cmake/WbInstall.cmake).
+set(CMAKE_INSTALL_DOCDIR share/doc/tracking-workbench CACHE PATH "README, docs and licences")
+set(WB_MAN_NAME_workbench "desktop workbench for trajectory tracking on industrial robot arms")
+set(WB_MAN_NAME_workbench-cli "headless commands of the Tracking Workbench")
+set(WB_MAN_NAME_melfa-sim "emulator of a Mitsubishi MELFA controller's real-time UDP interface")
+include(WbInstall)

@@ -1,8 +1,10 @@
+# SPDX-License-Identifier: Apache-2.0
 add_library(wb_app STATIC MainWindow.cpp MainWindow.hpp CameraPlugins.cpp CameraPlugins.hpp VisionBridge.cpp VisionBridge.hpp)
 set_target_properties(wb_app PROPERTIES AUTOMOC ON)
 target_include_directories(wb_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wb_app PUBLIC wb_widgets wb_core_qt wb_vision)
-target_compile_definitions(wb_app PRIVATE WB_PLUGIN_BUILD_DIR="${WB_PLUGIN_DIR}" WB_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(wb_app PRIVATE WB_PLUGIN_BUILD_DIR="${WB_PLUGIN_DIR}" WB_VERSION="${PROJECT_VERSION}"
+  WB_PLUGIN_INSTALL_SUBDIR="${WB_PLUGIN_INSTALL_SUBDIR}")
 wb_warnings(wb_app)
 
 add_executable(workbench main.cpp)

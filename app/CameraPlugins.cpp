@@ -1,8 +1,11 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "CameraPlugins.hpp"
 
 #include <QCoreApplication>
 #include <QDir>
 #include <QPluginLoader>
+
+#include "qt/Logging.hpp"
 
 namespace wb::app {
 
@@ -10,7 +13,13 @@ QStringList CameraPlugins::searchPath() const {
   QStringList dirs;
   const QString env = qEnvironmentVariable("WB_PLUGIN_PATH");
   if (!env.isEmpty()) dirs += env.split(QLatin1Char(':'), Qt::SkipEmptyParts);
-  dirs << QCoreApplication::applicationDirPath() + QStringLiteral("/../plugins");
+  // Installed: <prefix>/bin/workbench and <prefix>/lib/<arch>/tracking-workbench/plugins.
+  const QString installed = QCoreApplication::applicationDirPath() + QStringLiteral("/../" WB_PLUGIN_INSTALL_SUBDIR);
+  if (QDir(installed).exists()) {
+    dirs << installed;
+    return dirs;
+  }
+  dirs << QCoreApplication::applicationDirPath() + QStringLiteral("/../plugins");  // the build tree
   dirs << QStringLiteral(WB_PLUGIN_BUILD_DIR);
   return dirs;
 }
@@ -25,6 +34,7 @@ void CameraPlugins::load() {
       QObject* obj = loader.instance();
       auto* f = obj ? qobject_cast<coreqt::CameraSourceFactory*>(obj) : nullptr;
       if (!f) {
+        qCWarning(coreqt::lcPlugins).noquote() << dir.absoluteFilePath(file) << (obj ? "is not a camera source plugin" : qPrintable(loader.errorString()));
         errors_ << QStringLiteral("%1: %2").arg(dir.absoluteFilePath(file),
                                                 obj ? QStringLiteral("not a camera source plugin") : loader.errorString());
         continue;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Finds the camera plugin modules (QPluginLoader) in $WB_PLUGIN_PATH, next to the
 // executable (../plugins) and in the build tree, and keeps one factory per source kind.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "MainWindow.hpp"
 
 #include <QAction>
@@ -18,6 +19,7 @@
 
 #include "qt/ArmStateSource.hpp"
 #include "qt/EngineController.hpp"
+#include "qt/Logging.hpp"
 #include "CameraPanel.hpp"
 #include "IdentificationPanel.hpp"
 #include "ident/PolyModel.hpp"
@@ -354,7 +356,9 @@ void MainWindow::showEngineStatus(const wb::engine::EngineStatus& s) {
     if (!stopReason_.isEmpty()) showStopped(QString(), false);
     return;
   }
-  showStopped(QString::fromLatin1(engine::stopReasonText(s.stop)), !s.linkLost);
+  const QString reason = QString::fromLatin1(engine::stopReasonText(s.stop));
+  if (reason == stopReason_ && stopState_->isEnabled() == !s.linkLost) return;  // 50 Hz: only changes
+  showStopped(reason, !s.linkLost);
 }
 
 void MainWindow::showStopped(const QString& reason, bool canReset) {
@@ -423,6 +427,8 @@ bool MainWindow::applyIdentifiedAxis(int axis, const QString& modelJson) {
 bool MainWindow::startVision() {
   QString error;
   const bool ok = vision_->start({}, error);
+  if (ok) qCInfo(coreqt::lcVision).noquote() << "synthetic cameras running";
+  else qCWarning(coreqt::lcVision).noquote() << "cameras not running:" << error;
   if (!ok) statusBar()->showMessage(tr("Cameras not running: %1").arg(error), 10000);
   return ok;
 }
@@ -587,6 +593,7 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
   armSource_->poll();  // show the new robot at once, not at the next tick
   if (reconnectSim_) connectEngine(QStringLiteral("sim"));
   reconnectSim_ = false;
+  qCInfo(coreqt::lcUi).noquote() << "robot" << QString::fromStdString(robot_->name) << "from" << QString::fromStdString(robot_->filePath);
   QString notes;
   for (const auto& n : robot_->importNotes) notes += QStringLiteral("; ") + QString::fromStdString(n);
   statusBar()->showMessage(tr("Loaded %1 (%2 joints) from %3%4")

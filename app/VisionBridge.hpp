@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The cameras in the GUI: runs the vision rig (a thread per camera and the fusion) with the
 // sources the operator picked, converts its results to QImage and plain data for the camera

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Tracking Workbench GUI.
 #include <QApplication>
 #include <QCommandLineParser>
@@ -11,12 +12,16 @@
 #include "JointPanel.hpp"
 #include "MainWindow.hpp"
 #include "qt/EngineController.hpp"
+#include "qt/Logging.hpp"
 
 int main(int argc, char** argv) {
   // VTK's widget needs its OpenGL format set before the application exists.
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   // Qt's own dialogs, not the platform's: the E-STOP guard puts its button above them.
   QApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
+  // Scale with the screen (150 %, 200 %): sizes in the code are device-independent pixels.
+  QApplication::setAttribute(Qt::AA_EnableHighDpiScaling);
+  QApplication::setAttribute(Qt::AA_UseHighDpiPixmaps);
   QApplication app(argc, argv);
   QApplication::setOrganizationName(QStringLiteral("TrackingWorkbench"));
   QApplication::setApplicationName(QStringLiteral("workbench"));
@@ -59,8 +64,11 @@ int main(int argc, char** argv) {
                                  QStringLiteral("Stop motion the window started when the window stops answering for this "
                                                 "long, in ms (default 500; 0 turns the check off)."),
                                  QStringLiteral("ms"), QStringLiteral("500"));
-  cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt, livenessOpt});
+  QCommandLineOption verboseOpt(QStringLiteral("verbose"),
+                                QStringLiteral("Log what the engine, links, cameras and plugins do (wb.* categories) on stderr."));
+  cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt, livenessOpt, verboseOpt});
   cli.process(app);
+  if (cli.isSet(verboseOpt)) wb::coreqt::enableVerboseLogging();
 
   if (cli.isSet(resetOpt)) QSettings().remove(QStringLiteral("window"));
   wb::app::MainWindow window;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Benchmarks against Orocos KDL, measured in the same run. Not part of ctest (timing is never
 # asserted); run build/bench/bench_vs_kdl and build/bench/bench_nmpc.
 find_package(orocos_kdl QUIET)

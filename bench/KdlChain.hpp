@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The same robot as an Orocos KDL chain: the peer the benchmarks measure against and a second,
 // independent implementation the tests compare with. Joint i becomes one KDL segment whose

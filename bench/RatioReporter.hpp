@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Console reporter that also prints, per case, the peer's time over ours ("KDL/wb").
 // Benchmarks are named "<case>/wb" and "<case>/kdl".

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NMPC and tracking-controller step times. The NMPC's step-time distribution (p50, p99,
 // p99.9, max) for both solvers on the nmpc-obstacles experiment, in units of a peer
 // measured in the same run: one Orocos KDL forward-dynamics solve of the RV-2F. Then each

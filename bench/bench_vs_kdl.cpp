@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The workbench against Orocos KDL, same robots, same run: forward kinematics, geometric
 // Jacobian, inverse dynamics (Newton-Euler), mass matrix and forward dynamics.
 #include <benchmark/benchmark.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # FindQwt: Debian's libqwt-qt5-dev ships headers in /usr/include/qwt and libqwt-qt5 but no
 # CMake package. Defines the imported target Qwt::Qwt.
 find_path(QWT_INCLUDE_DIR qwt_plot.h PATH_SUFFIXES qwt qwt-qt5 qt5/qwt)

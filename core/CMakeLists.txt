@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # wb_core: plain C++17 + Eigen + nlohmann-json. No Qt, VTK or Qwt here (tests/layering checks).
 add_library(wb_core STATIC
   math/Rotation.cpp
@@ -78,7 +79,7 @@ find_package(urdfdom REQUIRED)
 target_link_libraries(wb_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlohmann_json::nlohmann_json urdfdom::urdfdom_model
   ${console_bridge_LIBRARIES})
 target_include_directories(wb_core PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_compile_definitions(wb_core PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
+target_compile_definitions(wb_core PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}" WB_VERSION="${PROJECT_VERSION}")
 set_target_properties(wb_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 wb_warnings(wb_core)
 # sin and cos of one angle fuse into one sincos call only when they need not set errno.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Camera sources as Qt plugins (docs/ARCHITECTURE.md): each a static *_impl library of plain core
 # sources, tested directly, and a thin module holding the factory that QPluginLoader finds
 # in ${CMAKE_BINARY_DIR}/plugins (next to app/: the workbench looks in ../plugins).

@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Set up, build and run the Tracking Workbench on Debian 12.
 #   bash scripts/go.sh start   install what is missing, build, start the workbench (simulated RV-2F)
 #   bash scripts/go.sh test    install what is missing, build, run every test (ctest)
+#   bash scripts/go.sh package install what is missing, build, make the Debian package in build/
 # Run as root or as a user with sudo. Installs Debian packages only, and only those missing.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 mode=${1:-}
 case "$mode" in
-  start|test) ;;
-  -h|--help|"") sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//'; [ -n "$mode" ] && exit 0 || exit 2 ;;
-  *) echo "go.sh: unknown mode '$mode' (want: start or test)" >&2; exit 2 ;;
+  start|test|package) ;;
+  -h|--help|"") sed -n '3,7p' "$0" | sed 's/^# \{0,1\}//'; [ -n "$mode" ] && exit 0 || exit 2 ;;
+  *) echo "go.sh: unknown mode '$mode' (want: start, test or package)" >&2; exit 2 ;;
 esac
 
 # Everything a build, the GUI and the tests need, by Debian package name.
@@ -21,7 +23,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev liborocos-kdl-dev
   liburdfdom-dev
   xvfb xauth
+  help2man desktop-file-utils appstream
 )
+[ "$mode" = package ] && packages+=(dpkg-dev file)  # dpkg-shlibdeps computes the Depends
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -44,10 +48,14 @@ fi
 jobs=$(nproc)
 cmake --build "$build" -j "$jobs"
 
+if [ "$mode" = package ]; then
+  (cd "$build" && cpack -G DEB)
+  exit 0
+fi
 if [ "$mode" = start ]; then
   exec "$build/app/workbench" --robot rv2f "${@:2}"
 fi
 # Widget tests run on Qt's offscreen platform and VTK rendering tests on xcb (each test sets
 # QT_QPA_PLATFORM itself), so the whole suite runs inside one xvfb-run.
 
-xvfb-run -a -s "-screen 0 1600x1000x24" ctest --test-dir "$build" --output-on-failure -j "$jobs"
+xvfb-run -a -s "-screen 0 1600x1000x24" ctest --test-dir "$build" --output-on-failure -j "$jobs" -LE package

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(core)
@@ -13,3 +14,17 @@ target_link_libraries(fuzz_melfa_packet PRIVATE wb_core)
 wb_warnings(fuzz_melfa_packet)
 add_test(NAME fuzz_melfa_packet COMMAND fuzz_melfa_packet 1000000 1)
 set_tests_properties(fuzz_melfa_packet PROPERTIES LABELS fuzz)
+
+# The installed tree on its own (cmake --install into a temporary prefix; the source and
+# build trees hidden while its programs run).
+if(WB_BUILD_GUI)
+  add_test(NAME installed_tree COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/installed_tree.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(installed_tree PROPERTIES LABELS install SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
+
+# The Debian package in a new Debian 12 root (about 10 minutes; ctest -L package). The
+# default test run (scripts/go.sh test) leaves this label out.
+if(WB_BUILD_GUI)
+  add_test(NAME package_fresh_root COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/fresh_root.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(package_fresh_root PROPERTIES LABELS package SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL TRUE)
+endif()

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "ArmView.hpp"
 
 #include <QLabel>
@@ -51,7 +52,46 @@ math::Transform cylinderAlong(const Eigen::Vector3d& axis, const Eigen::Vector3d
   return T;
 }
 
+// The arm as one tube through base, (axis point, frame) per joint, and tool: 2n + 2 points.
+vtkSmartPointer<vtkActor> makeChainTube(int n, double radius, vtkSmartPointer<vtkPoints>& points,
+                                        vtkSmartPointer<vtkPolyData>& poly) {
+  points = vtkSmartPointer<vtkPoints>::New();
+  points->SetNumberOfPoints(2 * n + 2);
+  auto line = vtkSmartPointer<vtkPolyLine>::New();
+  line->GetPointIds()->SetNumberOfIds(2 * n + 2);
+  for (int k = 0; k < 2 * n + 2; ++k) line->GetPointIds()->SetId(k, k);
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  cells->InsertNextCell(line);
+  poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetLines(cells);
+  auto tube = vtkSmartPointer<vtkTubeFilter>::New();
+  tube->SetInputData(poly);
+  tube->SetRadius(radius);
+  tube->SetNumberOfSides(16);
+  tube->CappingOn();
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputConnection(tube->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
+}
+
+// The chain's points from a forward-kinematics workspace.
+void setChainPoints(const kinematics::KinematicsWorkspace& ws, int n, vtkPoints* points, vtkPolyData* poly) {
+  auto set = [&](int k, const Eigen::Vector3d& p) { points->SetPoint(k, p.x(), p.y(), p.z()); };
+  set(0, ws.frames[0].p);
+  for (int i = 0; i < n; ++i) {
+    set(1 + 2 * i, ws.axisPoint[static_cast<std::size_t>(i)]);
+    set(2 + 2 * i, ws.frames[static_cast<std::size_t>(i) + 1].p);
+  }
+  set(2 * n + 1, ws.tool.p);
+  points->Modified();
+  poly->Modified();
+}
+
 }  // namespace
+
 
 ArmView::ArmView(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
@@ -243,25 +283,7 @@ void ArmView::rebuildScene() {
   renderer_->AddActor(discActor);
 
   const int n = model_->dof();
-  chainPoints_ = vtkSmartPointer<vtkPoints>::New();
-  chainPoints_->SetNumberOfPoints(2 * n + 2);  // base, (axis point, frame) per joint, tool
-  auto line = vtkSmartPointer<vtkPolyLine>::New();
-  line->GetPointIds()->SetNumberOfIds(2 * n + 2);
-  for (int k = 0; k < 2 * n + 2; ++k) line->GetPointIds()->SetId(k, k);
-  auto cells = vtkSmartPointer<vtkCellArray>::New();
-  cells->InsertNextCell(line);
-  chain_ = vtkSmartPointer<vtkPolyData>::New();
-  chain_->SetPoints(chainPoints_);
-  chain_->SetLines(cells);
-  auto tube = vtkSmartPointer<vtkTubeFilter>::New();
-  tube->SetInputData(chain_);
-  tube->SetRadius(0.022 * scale_);
-  tube->SetNumberOfSides(16);
-  tube->CappingOn();
-  auto chainMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  chainMapper->SetInputConnection(tube->GetOutputPort());
-  chainActor_ = vtkSmartPointer<vtkActor>::New();
-  chainActor_->SetMapper(chainMapper);
+  chainActor_ = makeChainTube(n, 0.022 * scale_, chainPoints_, chain_);
   chainActor_->GetProperty()->SetColor(0.93, 0.55, 0.18);
   chainActor_->GetProperty()->SetSpecular(0.4);
   renderer_->AddActor(chainActor_);
@@ -298,26 +320,7 @@ void ArmView::rebuildScene() {
 }
 
 void ArmView::addGhostActor() {
-  const int n = model_->dof();
-  ghostPoints_ = vtkSmartPointer<vtkPoints>::New();
-  ghostPoints_->SetNumberOfPoints(2 * n + 2);
-  auto line = vtkSmartPointer<vtkPolyLine>::New();
-  line->GetPointIds()->SetNumberOfIds(2 * n + 2);
-  for (int k = 0; k < 2 * n + 2; ++k) line->GetPointIds()->SetId(k, k);
-  auto cells = vtkSmartPointer<vtkCellArray>::New();
-  cells->InsertNextCell(line);
-  ghost_ = vtkSmartPointer<vtkPolyData>::New();
-  ghost_->SetPoints(ghostPoints_);
-  ghost_->SetLines(cells);
-  auto tube = vtkSmartPointer<vtkTubeFilter>::New();
-  tube->SetInputData(ghost_);
-  tube->SetRadius(0.026 * scale_);
-  tube->SetNumberOfSides(16);
-  tube->CappingOn();
-  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-  mapper->SetInputConnection(tube->GetOutputPort());
-  ghostActor_ = vtkSmartPointer<vtkActor>::New();
-  ghostActor_->SetMapper(mapper);
+  ghostActor_ = makeChainTube(model_->dof(), 0.026 * scale_, ghostPoints_, ghost_);
   ghostActor_->GetProperty()->SetColor(0.55, 0.8, 1.0);
   ghostActor_->GetProperty()->SetOpacity(0.4);
   ghostActor_->SetVisibility(false);
@@ -329,16 +332,7 @@ void ArmView::addGhostActor() {
 void ArmView::updateGhost() {
   if (!model_ || !ghostPoints_) return;
   kinematics::forwardKinematics(*model_, ghostQ_, *ghostWs_);
-  const int n = model_->dof();
-  auto set = [&](int k, const Eigen::Vector3d& p) { ghostPoints_->SetPoint(k, p.x(), p.y(), p.z()); };
-  set(0, ghostWs_->frames[0].p);
-  for (int i = 0; i < n; ++i) {
-    set(1 + 2 * i, ghostWs_->axisPoint[i]);
-    set(2 + 2 * i, ghostWs_->frames[i + 1].p);
-  }
-  set(2 * n + 1, ghostWs_->tool.p);
-  ghostPoints_->Modified();
-  ghost_->Modified();
+  setChainPoints(*ghostWs_, model_->dof(), ghostPoints_, ghost_);
 }
 
 void ArmView::setGhost(const QVector<double>& q) {
@@ -457,16 +451,8 @@ void ArmView::updatePose() {
   if (!model_) return;
   kinematics::forwardKinematics(*model_, q_, *ws_);
   const int n = model_->dof();
-  auto set = [&](int k, const Eigen::Vector3d& p) { chainPoints_->SetPoint(k, p.x(), p.y(), p.z()); };
-  set(0, ws_->frames[0].p);
-  for (int i = 0; i < n; ++i) {
-    set(1 + 2 * i, ws_->axisPoint[i]);
-    set(2 + 2 * i, ws_->frames[i + 1].p);
-    jointActors_[i]->SetUserMatrix(toVtk(cylinderAlong(ws_->axisDir[i], ws_->axisPoint[i])));
-  }
-  set(2 * n + 1, ws_->tool.p);
-  chainPoints_->Modified();
-  chain_->Modified();
+  setChainPoints(*ws_, n, chainPoints_, chain_);
+  for (int i = 0; i < n; ++i) jointActors_[i]->SetUserMatrix(toVtk(cylinderAlong(ws_->axisDir[i], ws_->axisPoint[i])));
   baseAxes_->SetUserMatrix(toVtk(ws_->frames[0]));
   toolAxes_->SetUserMatrix(toVtk(ws_->tool));
   for (auto& va : visualActors_) {

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # wb_widgets: Qt Widgets, Qwt and VTK panels. They take plain data and never own the engine.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonTransforms FiltersCore FiltersSources GUISupportQt

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Live views of the cell's cameras side by side, each with overlays that can be toggled
 // (detected objects with centroids, the robot mask, edges, corners, the change mask, the

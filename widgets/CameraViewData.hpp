@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What the camera panel shows of one camera: plain Qt data (no OpenCV), filled by the app's
 // vision bridge.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Controller explorer: pick a robot, a controller and its bandwidth (with stability hints),
 // or the NMPC with its solver, horizon and Cartesian sphere obstacles; run the robot's joint

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Encoder panel: the RV-2F's encoder buses read on their own thread (core EncoderMonitor),
 // from serial ports or a replayed capture (a file, or a demo capture generated with noise,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // File dialogs that open where the user last was: the directory last used for the same kind
 // of file (remembered in QSettings), else the documents folder, never the program's or the

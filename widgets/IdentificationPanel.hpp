@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // System identification of one axis, as a student runs it: data from an excitation of the
 // simulated robot (step, square, PRBS, chirp) or from any CSV (choosing the time, input and

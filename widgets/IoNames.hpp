@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Names of I/O bits for the I/O panel, from a JSON file:
 //   {"inputs": {"0": "servo on", ...}, "outputs": {"0": "gripper close", ...}}

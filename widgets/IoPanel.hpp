@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // I/O panel: 16 input and output bits of the controller from a chosen first bit, named from
 // a config file, as the MELFA link reports them every cycle. Outputs change only on an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Jitter panel: the engine's wake latency and compute time per cycle against time (a
 // scrolling window, min/max-decimated to the plot's width), a histogram of the wake latency,

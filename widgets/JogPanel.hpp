@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Jog panel: connect to the simulated arm or a MELFA controller, jog joints or the tool
 // (hold-to-move, or steps), Home, run the current trajectory, record, and the E-stop that is

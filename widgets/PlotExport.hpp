@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Render Qwt plots into one PNG, SVG or PDF page, side by side (relative widths given).
 #include <QString>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The panels' plot habits: a white Qwt plot with a legend and a dotted grid, curves from
 // plain vectors (solid or dashed), and clearing them.

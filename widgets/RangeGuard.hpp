@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A spin box that says so when a typed value is outside its range, instead of Qt's silent
 // fix-up (typing 100000 into a box whose maximum is 100 would show 100). The guard lets the

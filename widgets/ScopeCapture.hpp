@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The servo monitor's acquisition, as an oscilloscope does it: the monitor slots of each
 // engine cycle go into a history; the display frame is either the last `window` seconds

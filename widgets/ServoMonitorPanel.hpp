@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Servo monitor: an oscilloscope over the MELFA link's three monitor slots (motor currents,
 // encoder pulses, filtered command... per axis, every cycle). Choose each slot's data type

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The E-STOP that nothing in the GUI can block. One object per application, an event filter
 // on QApplication, so it sees every event before any widget does:

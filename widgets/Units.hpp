@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Numbers as a person reads them: SI inside, millimetres and degrees on screen, fixed
 // decimals, and never "-0.00" (a value that rounds to zero has no sign).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The `controllers` experiment: every tracking controller (adaptive included, from the file's parameters) on the same reference (a joint
 // sweep from the ready pose and back) on the same plant (motors and friction on when the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Joint-space gains and their stability conditions. Every check throws GainError with a
 // sentence naming the joint, the gain and the condition.

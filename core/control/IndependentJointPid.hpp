@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Independent-joint PD or PID: tau = kp e + kd e' + ki int(e), e = q_ref - q. No model; the
 // integral term is what removes the steady-state error gravity leaves under plain PD.

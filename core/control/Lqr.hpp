@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // LQR on the error system linearised about an operating point q0 (at rest, holding gravity):
 // x = [q - q_ref; qd - qd_ref], A, B from central differences of the forward dynamics,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "control/ModelBasedControllers.hpp"
 
 #include "dynamics/ForwardDynamics.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Controllers that use the robot model (the constant model plus a preallocated workspace):
 //  - PD+ (gravity compensation): tau = kp e + kd e' + g(q); Lyapunov-stable for a set point.

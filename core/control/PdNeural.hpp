@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // PD plus a neural network that learns the arm's nonlinear part online (after Lewis, Jagannathan
 // and Yesildirek), with a robustifying term:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The dynamics' linearity in the inertial (and actuation) parameters, for any chain:
 //   Y(q, qd, v, a) phi = M(q) a + C(q, qd) v + g(q)  [+ J a + Fv qd + Fc tanh(qd / eps)]

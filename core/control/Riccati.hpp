@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The continuous algebraic Riccati equation A^T P + P A - P B R^-1 B^T P + Q = 0, solved by
 // the matrix sign function of the Hamiltonian (Newton iteration with determinant scaling),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Adaptive control with the filtered error (Slotine-Li): no measured acceleration needed.
 //   e = q - q_ref, s = e' + Lambda e, v = qd_ref - Lambda e, a = qdd_ref - Lambda e'

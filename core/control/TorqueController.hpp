@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A joint-torque tracking controller: reads the measured state and the reference, writes the
 // torques for the next step. Constructed (and its gains checked) outside the loop; step()

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A torque controller against the simulated plant in virtual time: reference from a joint
 // trajectory, zero-order hold of the torque for each step, deterministic.

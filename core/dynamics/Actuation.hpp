@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Friction and DC-motor terms, joint side. A joint without motor data has none of them.
 #include "dynamics/DynamicsWorkspace.hpp"

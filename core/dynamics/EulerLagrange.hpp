@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The Euler-Lagrange formulation, built independently of Newton-Euler: link centre-of-mass
 // Jacobians give D(q) and g(q); analytic derivatives of those Jacobians give dD/dq, hence

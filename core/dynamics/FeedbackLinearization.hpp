@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Input-output feedback linearisation for outputs y = h(q) - s(t): with the inverse-dynamics
 // torque tau = D(q) qdd* + c + g, where J_h qdd* = v + s'' - Jdot_h qd, the output obeys y'' = v,

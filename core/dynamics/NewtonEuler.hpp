@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Recursive Newton-Euler inverse dynamics and what derives from it.
 #include "dynamics/DynamicsWorkspace.hpp"

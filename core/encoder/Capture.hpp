@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Captured encoder-bus traffic, as text so that a capture can be read and edited by hand:
 // one line per transfer,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The RV-2F's servo-encoder frames on its RS-485 bus (thesis appendix B):
 // the master sends one command byte, the encoder answers starting with the same byte.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The encoder buses read live, on a thread of their own (never the engine's): either one
 // serial port per axis, polled with the pulse-sum command about four times a millisecond

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "encoder/SerialPort.hpp"
 
 // termios2 lives in the kernel's headers, which clash with glibc's <termios.h>: this file

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A serial port at an arbitrary bit rate (the RV-2F's encoder bus runs at 2 500 000 bit/s,
 // which no B-constant names): termios2 with BOTHER, raw 8N1, non-blocking reads with a

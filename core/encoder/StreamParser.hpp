@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Replies out of a raw byte stream (a serial port's reads, or a captured stream replayed):
 // finds each frame by its header, checks it, and on a bad frame slides one byte on, so it

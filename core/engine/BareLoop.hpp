@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The machine's floor: a loop that does nothing but clock_nanosleep to absolute deadlines,
 // measured the way the engine measures its wake latency. The jitter benchmark prints the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The engine's time source: the monotonic clock with absolute-deadline sleeps, or a virtual
 // clock that jumps to each deadline (as fast as the CPU allows, deterministic).

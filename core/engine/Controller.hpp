@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What the engine runs each cycle between safety and the link. Built on the GUI (or CLI)
 // side, handed to the engine as shared_ptr, stepped on the engine thread only.

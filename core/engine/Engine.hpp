@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The real-time engine: one thread, an absolute-deadline cycle at the link's period.
 // Each cycle: receive feedback -> safety checks -> controller -> clamp -> send -> record.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // GUI (or CLI) -> engine messages, through the bounded SPSC command queue.
 #include <array>

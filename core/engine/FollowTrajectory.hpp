@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Follows a joint trajectory in time: q_cmd = q_ref(t - t_start). Refuses to start (Fault)
 // when the trajectory does not begin where the arm is commanded, so it can never jump.

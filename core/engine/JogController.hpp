@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Hold-to-move jogging: a joint velocity, or a Cartesian twist of the tool (base or tool
 // frame) mapped through the damped least-squares inverse of the Jacobian. The GUI refreshes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Latest-value buffer (triple buffer): one writer publishes, one reader takes the freshest
 // value. Neither side ever waits for the other, nothing allocates after construction, and

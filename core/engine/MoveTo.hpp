@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A rest-to-rest quintic move from wherever the command is when it starts to a fixed joint
 // target, timed from the joint limits (speedScale of velocity and acceleration). Built on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Always-on safety between the controller and the link. Whatever the controller asks for
 // (NaN and inf included), the command that leaves has: position inside the soft limits

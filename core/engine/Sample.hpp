@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One engine cycle as it is logged (plain data, fixed size; goes through the sample ring).
 #include <array>

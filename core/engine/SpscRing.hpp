@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Bounded single-producer / single-consumer ring. One thread pushes, one pops; neither
 // waits or allocates after construction. Used for GUI -> engine commands, engine -> GUI

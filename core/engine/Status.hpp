@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Status enums of the engine cycle (the cycle reports, it never throws).
 #include <cstdint>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Running statistics of a duration (wake latency, compute time, period): min, mean, max
 // exactly, percentiles from a fixed 1 us histogram. add() never allocates.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Identification data from files: any CSV with a header row (the recorder's, or a user's),
 // choosing the time, input and output columns; a time base that is not uniform is resampled

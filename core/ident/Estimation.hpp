@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Estimating the polynomial models from input-output data of one axis.
 //  - ARX by linear least squares on the regressors [-y(t-1..t-na), u(t-nk..t-nk-nb+1)],

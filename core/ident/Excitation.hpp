@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Excitation of one axis of the simulated robot, as the thesis identifies the RV-2F: the
 // maker's controller closes each axis's loop, so the input is the joint target and the

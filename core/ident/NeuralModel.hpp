@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The thesis's neural model of an axis: a feed-forward network with ReLU hidden layers whose
 // inputs are the five past outputs and the previous and current control samples,

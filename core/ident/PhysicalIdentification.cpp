@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "ident/PhysicalIdentification.hpp"
 
 #include <Eigen/QR>

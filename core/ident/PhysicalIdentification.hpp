@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Identification of the rigid-body model's physical parameters (beyond the thesis): the
 // dynamics are linear in them, tau = Y(q, qd, qdd) phi (control::Regressor: per link m,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A linear black-box model of one axis in the general form
 //     A(q) y(t) = B(q) / F(q) u(t) + C(q) / D(q) e(t)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Polynomials in the backward shift q^-1 as coefficient vectors p[0] + p[1] q^-1 + ...,
 // the discrete filter y = (b / a) x with zero initial conditions, products, and the roots

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Validating a model on data: the simulation fit 100 (1 - |y - y_hat| / |y - mean(y)|) (the
 // simulation started from the data's first outputs, not from rest), the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // An axis of the simulated controller that answers as an identified model instead of its
 // servo and the rigid body: at the link period, y(k) = y0 + (num / den)(u - u0), u the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The robot controller as the simulated link and melfa-sim present it: it takes an absolute
 // joint target every period, refuses what the maker's controller refuses (a target outside

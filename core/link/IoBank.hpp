@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The emulated controller's I/O: 256 input and 256 output bits answered through the real-
 // time packet's I/O fields. Some inputs are simulated so that a monitor has something to

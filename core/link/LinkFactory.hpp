@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Links by name: "sim" (the in-process controller) or "melfa://HOST[:PORT]" (UDP, port
 // 10000 by default). Used by the CLI and the GUI alike.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The maker's real-time external control (Mxt) over UDP, one 196-byte packet each way per
 // cycle: NULL first to read the position, MOVE with absolute joint targets, END on close.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The MELFA real-time external control packet (Mxt): 196 bytes, little-endian, IEEE-754
 // floats, the same layout both ways (docs/MELFA-PROTOCOL.md). Encoded and decoded field by field; the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The servo and I/O monitor of the MELFA link: the three extra data slots of every reply
 // (RecvType1..3: command and feedback currents, feedback pulses, filtered command...) read

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The engine's view of a robot controller: one exchange per cycle. open/close may block
 // and throw-free report errors as text; receive/send are called in the cycle and never

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The in-process robot: a ControllerEmulator answering at once. Each send() takes the target
 // and moves the servos on by one period, so the link is deterministic and runs as fast as

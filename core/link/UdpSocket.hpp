@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A small IPv4 UDP socket (POSIX). Opening resolves and binds and reports errors as text;
 // sendTo/receiveFrom never throw or allocate.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Rotation helpers shared by kinematics, the CLI and the GUI.
 // Roll-pitch-yaw follows the ZYX convention: R = Rz(yaw) * Ry(pitch) * Rx(roll).

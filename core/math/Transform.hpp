@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A rigid transform as rotation + translation. Lighter than Eigen::Isometry3d (no 4x4 storage,
 // no homogeneous row) for the per-joint compositions of the kinematic hot loops.

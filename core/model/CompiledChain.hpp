@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What the hot loops read: the chain rewritten so that every joint turns about (or slides
 // along) the z axis of its own "motion frame", with one fixed transform between consecutive

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a link looks like, when its robot file says (URDF <visual>): a mesh file or a simple
 // shape, placed in the link's frame. Robots without visuals are drawn as stick figures.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Robot descriptions are data: resources/robots/*.json (format in resources/robots/README.md).
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // URDF import and export. Import (urdfdom) turns the file's serial chain into a RobotModel:
 // each moving joint's origin and axis, limits, <dynamics> friction, inertials, the tool frame

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One run of the controller explorer: any tracking controller, or the NMPC (either solver,
 // PD+ inner loop) with Cartesian spheres, on a robot's joint sweep from its ready pose, on

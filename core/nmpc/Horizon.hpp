@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The prediction horizon of the NMPC: its length, the integration step and the integrator.
 // The thesis compares 20 ms in 5 ms steps with 90 ms in 30 ms steps (ch. 7).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The thesis's horizon comparison (ch. 7, figs. 7.5-7.6): the NMPC on the two-link mechanism
 // and on the Stanford arm, predicting over 20 ms in 5 ms steps and over 90 ms in 30 ms steps.

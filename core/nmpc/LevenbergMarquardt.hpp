@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The workbench's faster NMPC solver: Gauss-Newton on the residuals with Levenberg-Marquardt
 // damping and a forward-difference Jacobian, warm-started from the previous step's decision.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One NMPC step: measure -> predict over the horizon -> optimise -> the decision p to apply;
 // the next step warm-starts from it (the horizon's decision is held, so shifting it is p

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The NMPC as an engine controller on a position-commanded arm (the RV-2F's real-time link):
 // every cycle one Nmpc step from the measured joints; its decision p is the joint target

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The NMPC's cost of a decision p (the joint target held over the horizon), as a sum of
 // squared residuals so that Powell (on the sum) and Gauss-Newton (on the residuals) minimise

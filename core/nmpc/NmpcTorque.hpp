@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The NMPC on a torque-driven arm (the two-link mechanism and the Stanford arm of the
 // thesis's horizon comparison): the decision p is the set-point of an inner PD+ loop,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The thesis's NMPC experiment on the RV-2F (ch. 7): joint 1 from 0 to pi/2 rad in 1500 ms
 // and joint 2 from 0 to pi/15, with two obstacles on the path; the engine in virtual time on

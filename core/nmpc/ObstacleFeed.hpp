@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Obstacles on line: the cameras' fusion publishes spheres into a latest-value buffer, the
 // NMPC in the engine takes the freshest set at the start of a step. Plain data, no waiting,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The penalty of the thesis's appendix D, with its constants, in joint space:
 //   f(p) = sum_i 10 ((start_i - p_i) 0.03)^4          velocity: stay near where the arm is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Powell's conjugate-direction method with golden-section line searches, as the thesis's
 // appendix D runs it: at most `maxIterations` outer iterations over n directions, each line

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The NMPC's model of the arm: from the measured state, hold the decision p (a joint target,
 // rad) for the horizon and integrate where the joints go. Two plants:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Cartesian obstacles: spheres in the base frame, kept clear of the arm's links. The arm is
 // its stick figure (segments between consecutive joint-frame origins and on to the tool

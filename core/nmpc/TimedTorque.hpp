@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A torque controller wrapped to time every step; every `every`-th step's time is kept (in
 // step with simulateTracking's recordEvery), with the NMPC's cost and evaluations when the

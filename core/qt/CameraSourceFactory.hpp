@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The camera plugins' interface (plugins/camera_<kind>/): a QObject factory found by
 // QPluginLoader that creates plain core camera sources. Versioned IID: a plugin built

@@ -1,6 +1,8 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "qt/EngineController.hpp"
 
 #include "link/LinkFactory.hpp"
+#include "qt/Logging.hpp"
 
 namespace wb::coreqt {
 
@@ -41,6 +43,7 @@ bool EngineController::connectLink(const QString& spec, std::shared_ptr<const mo
   auto lnk = link::makeLink(spec.toStdString(), *model, o, err);
   if (!lnk) {
     error = QString::fromStdString(err);
+    qCWarning(lcLink).noquote() << "no link to" << spec << ":" << error;
     return false;
   }
   const QString name = QString::fromStdString(lnk->describe());
@@ -53,6 +56,7 @@ bool EngineController::connectLink(const QString& spec, std::shared_ptr<const mo
   }
   if (!e->open(err)) {
     error = QString::fromStdString(err);
+    qCWarning(lcLink).noquote() << "cannot open" << name << ":" << error;
     return false;
   }
   model_ = std::move(model);
@@ -67,6 +71,7 @@ bool EngineController::connectLink(const QString& spec, std::shared_ptr<const mo
   linkName_ = name;
   status_ = {};
   timer_.start();
+  qCInfo(lcEngine).noquote() << "engine running on" << name << "period" << period * 1e3 << "ms, liveness" << liveness_ << "s";
   emit connectionChanged(true);
   return true;
 }
@@ -82,6 +87,7 @@ void EngineController::disconnectLink() {
   engine_.reset();
   forward_.reset();
   model_.reset();
+  qCInfo(lcEngine).noquote() << "engine stopped on" << linkName_;
   linkName_.clear();
   emit connectionChanged(false);
 }
@@ -116,6 +122,8 @@ void EngineController::poll() {
     engine_->collectReleased();
     engine::EngineStatus st;
     if (engine_->status().read(st)) {
+      if (st.stop != status_.stop && st.stop != engine::StopReason::None)
+        qCWarning(lcEngine).noquote() << "stopped:" << engine::stopReasonText(st.stop);
       status_ = st;
       emit statusChanged(status_);
     }

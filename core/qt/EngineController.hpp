@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The GUI's handle on the engine: connects a link, starts the engine thread and the sample
 // drain, and on a GUI-thread timer (50 Hz) hands the new samples over as one batch and the

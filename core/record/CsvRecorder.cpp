@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "record/CsvRecorder.hpp"
 
 #include <cerrno>
@@ -104,7 +105,7 @@ bool CsvRecorder::writeSidecar(const std::string* endReason) const {
       {"period_s", info_.period},
       {"dof", info_.dof},
       {"start_time_utc", startStamp_},
-      {"version", "Tracking Workbench 0.1.0"},
+      {"version", "Tracking Workbench " WB_VERSION},
       {"columns", header(dof_, model_ != nullptr)},
       {"units", {{"t", "s since the recording started"}, {"engine_t", "s on the engine's clock (since its run started)"},
                  {"q, q_ref, q_cmd", "rad (m for prismatic joints)"}, {"qd", "rad/s"},

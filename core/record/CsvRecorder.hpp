@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Writes engine samples as CSV (one header line with units in the column names, numbers
 // only, so pandas and PlotJuggler read it without options) plus a JSON sidecar

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The single consumer of the engine's sample ring, on its own thread: every few
 // milliseconds it takes all samples, writes them to the recording (when one is open,

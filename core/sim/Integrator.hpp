@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Fixed-step explicit integrators for any state-space system dx/dt = f(t, x), allocation-free
 // after construction. `f` is any callable f(t, x, dx) writing dx (no virtual call per stage).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The thesis's integrator comparison (fig. 7.3): the same free motion integrated with each
 // method at a coarse step, compared with Dormand-Prince at a fine step.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A simulated robot: the dynamics stepped by a fixed-step integrator.
 #include <Eigen/Core>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Cartesian tool paths with constant orientation (thesis ch. 3): position and its first two
 // time derivatives, analytic.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Dense sampling of an approximation: FK against the reference path, and the robot's limits.
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Joint-space moves the engine runs: a rest-to-rest quintic from one configuration to
 // another, timed from the joint limits, and joint waypoint files (wb-joint-path/1).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Joint-space approximations of a path through its knots (thesis ch. 3).
 #include <Eigen/Core>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Knots on a Cartesian path: times, and the joint configurations inverse kinematics gives there.
 #include <stdexcept>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Path descriptions as data: resources/presets/*.json (the thesis's examples per robot).
 #include <memory>

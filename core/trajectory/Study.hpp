@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One path, its knots and every chosen approximation sampled and compared: what the
 // trajectory panels show and the CLI prints.

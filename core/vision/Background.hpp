@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Background removal for the moving-object stage, four ways:
 //   scharr-diff     the thesis's: Scharr edges of the frame against the background's edges

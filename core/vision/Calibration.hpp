@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Calibration of the cell's cameras. Intrinsics from views of a chessboard (OpenCV's corner
 // finder, sub-pixel refinement and calibrateCamera); extrinsics from predefined reference

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A calibrated pinhole camera with OpenCV's distortion model (k1 k2 p1 p2 k3):
 // x_cam = R x_world + t, (x, y) = x_cam / z, distorted, then u = fx x' + cx, v = fy y' + cy.

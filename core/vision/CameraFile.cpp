@@ -1,4 +1,9 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "vision/CameraFile.hpp"
+
+#include <stdexcept>
+
+#include "util/SearchPath.hpp"
 
 #include <Eigen/Geometry>
 #include <filesystem>
@@ -112,8 +117,12 @@ std::vector<Camera> defaultRig() {
 
 std::vector<Camera> loadDefaultRig() {
   std::vector<Camera> rig;
-  for (const char* n : {"above", "behind", "right"})
-    rig.push_back(loadCamera(std::string(WB_RESOURCE_DIR) + "/cameras/rv2f-" + n + ".yaml"));
+  for (const char* n : {"above", "behind", "right"}) {
+    const std::string name = std::string("rv2f-") + n + ".yaml";
+    const std::string file = util::findResource("WB_CAMERA_PATH", "cameras", name);
+    if (file.empty()) throw std::runtime_error("camera file " + name + " not found in the data directories (WB_CAMERA_PATH)");
+    rig.push_back(loadCamera(file));
+  }
   return rig;
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Camera files: OpenCV FileStorage (YAML or JSON) with camera_matrix (3x3),
 // distortion_coefficients (4, 5 or more; the first five are used), rotation_matrix (3x3),

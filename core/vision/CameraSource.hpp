@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Where a camera's images come from: a USB camera (V4L2), a recorded video or image
 // sequence, or the synthetic scene. Sources are created by camera plugins

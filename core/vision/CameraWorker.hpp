@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One camera's thread: pull a frame from its source, mask the arm at its current pose, run
 // the scene pipeline and publish the result into one-slot mailboxes (one the fusion takes,

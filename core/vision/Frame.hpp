@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A camera frame and the one-slot mailbox a camera thread publishes into: the reader always
 // takes the freshest item; an item not taken before the next arrives is dropped (counted).

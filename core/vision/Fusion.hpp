@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Fusion of the cameras' blobs into obstacles in the world. Blobs correspond across cameras
 // when their viewing rays nearly meet (epipolar consistency: the shortest segment between

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The image operators the thesis surveys (ch. 8), on 8-bit grey images, each timed by the
 // vision benchmark: corners (Harris, FAST, SUSAN), edges (Sobel, Scharr, Canny), blobs

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The thesis's simplified scene pipeline for one camera (ch. 8):
 //   1. table: its colour in HSV, the Canny contour of that mask, the hull's bounding lines;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // SURF (Bay, Tuytelaars and Van Gool, 2006), written here because Debian's OpenCV ships
 // without its non-free module: an integral image; the determinant of box-filter Hessians

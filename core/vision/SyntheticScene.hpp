@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a calibrated camera would see of the workbench's cell: a grey floor, a green table,
 // the arm in its pose (links as thick orange bars between its joint frames, from the robot

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Where the cameras' rays meet. The thesis's rule: with two cameras, the midpoint of the
 // shortest segment between the two viewing rays; with three, the centroid of the three

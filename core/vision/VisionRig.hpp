@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The cameras of the cell and their fusion: one worker thread per camera and one fusion
 // thread. A fusion round starts when every camera has refreshed its one-slot mailbox, or

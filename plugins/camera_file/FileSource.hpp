@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Replay of a recorded session: a video file (anything OpenCV's video I/O reads) or a folder
 // of images (PNG, JPEG, BMP, PPM, TIFF; taken in name order), at the mode's rate, optionally

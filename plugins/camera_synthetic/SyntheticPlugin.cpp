@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The synthetic camera as a Qt plugin module: the factory only.
 #include <QObject>
 

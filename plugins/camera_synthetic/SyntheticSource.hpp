@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The synthetic camera: renders the cell (table, the arm at the shared pose, the shared
 // obstacles) through a calibrated camera at the mode's size and rate. The default source

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A USB camera through OpenCV's V4L2 back end: /dev/videoN (or its index), the requested
 // mode (the thesis's 320x240 @ 50 fps or 160x120 @ 100 fps), exposure where the driver

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 find_package(Threads REQUIRED)
 function(wb_core_test name)
   add_executable(${name} ${name}.cpp ${ARGN})
@@ -40,6 +41,8 @@ target_link_libraries(test_latest_value PRIVATE Threads::Threads)
 
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
 set_tests_properties(layering PROPERTIES LABELS core)
+add_test(NAME spdx COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckSpdx.cmake)
+set_tests_properties(spdx PROPERTIES LABELS core)
 
 # Agreement with Orocos KDL (the benchmarks' peer) when it is installed.
 if(TARGET wb_kdl_peer)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Layer rule of docs/ARCHITECTURE.md: core/ (outside core/qt) includes no Qt, VTK or Qwt header;
 # only core/vision includes OpenCV; widgets/ includes no OpenCV header; a camera plugin's
 # sources (all but its *Plugin.cpp module) include no Qt header.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Replaces the global operator new to count heap allocations, so a test can prove a call
 // allocates nothing. Include in exactly one file of a test executable.

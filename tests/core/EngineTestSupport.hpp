@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Helpers for engine tests: a virtual-time engine on the simulated RV-2F, and a link that
 // can be told to fall silent.

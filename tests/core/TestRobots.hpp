@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Helpers shared by the core tests: shipped robots and seeded random configurations.
 #include <random>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The regressor against the independent Euler-Lagrange dynamics, and the filtered-error
 // adaptive controller learning an arm it starts knowing nothing about.
 #include <gtest/gtest.h>

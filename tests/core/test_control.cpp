@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tracking controllers: Riccati solutions against a known closed form and their residuals,
 // gain checks, and each controller on the simulated RV-2F (rigid bodies, gravity) tracking a
 // joint move in virtual time, asserting the physical claims (not exact numbers).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every tracking controller's step, and every NMPC step (both solvers, with and without a
 // horizon, boxes and spheres), allocates nothing.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every per-step dynamics and simulation call runs without touching the heap.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The RV-2F encoder bus decoder: frames against the appendix's layout and IC formula, every
 // single-byte corruption of a valid frame detected, resynchronisation after random garbage
 // and dropped bytes, turn counting across the 26-bit wrap-around, timeouts.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The encoder buses read live: the serial port's messages for wrong devices, a whole
 // monitor against emulated encoders behind pseudo-terminals (the same termios2 path a USB
 // RS-485 adapter takes), and a replay through the monitor that ends at the true counts.

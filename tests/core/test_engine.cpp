@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The engine in virtual time on the simulated RV-2F: trajectories, jog, E-stop, watchdog,
 // controller faults, the return queue and bit-identical runs.
 #include <gtest/gtest.h>

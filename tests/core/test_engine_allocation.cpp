@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The engine cycle allocates nothing: trajectory following, joint and Cartesian jog, stops.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Identification against systems generated here with known coefficients (fixed seeds):
 // ARX, ARMAX, OE and Box-Jenkins recovered within stated tolerances as the data grows, fit %
 // near the noise bound, the order scan's choice, residual tests that tell a right structure

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A second, independent implementation: Orocos KDL's forward kinematics and Jacobian must
 // agree with ours on every shipped robot.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The hot kinematics calls (FK, Jacobians) must not touch the heap: counted here by
 // replacing the global operator new.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The servo and I/O monitor of the MELFA link: the slot codec for every data type, the I/O
 // schedule against the emulated controller's I/O bank (write once, confirm by read-back,
 // loop-back inputs), the emulated monitor values against independent computations, and the

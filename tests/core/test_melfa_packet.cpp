@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The MELFA Mxt packet codec against hand-built byte arrays, field by field, and a fuzz
 // pass of random, truncated, oversized and type-confused packets.
 #include <gtest/gtest.h>

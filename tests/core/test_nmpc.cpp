@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The thesis-mode NMPC: golden section and Powell as appendix D sets them, the penalty, and
 // the obstacle experiment's physical claims (never inside an obstacle, back on the path) for
 // both solvers, the horizon comparison, the predictor against independent solutions.

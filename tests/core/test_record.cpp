@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The recorder's files: t_s from the recording's start beside the engine's clock, the tool
 // pose from forward kinematics, and a sidecar finalised at the end (cycles, drops, reason).
 #include <gtest/gtest.h>

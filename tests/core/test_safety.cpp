@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Safety between controller and link: across seeded random controller outputs, NaN and
 // +-inf included, no command outside the limits ever leaves the filter.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // URDF import and export: every shipped robot exported and imported again has the same
 // forward kinematics, Jacobian and dynamics on random configurations (fixed seed); an
 // imported file's chain, limits, inertials, lumped fixed links, tool and meshes; malformed

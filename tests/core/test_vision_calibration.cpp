@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Calibration and background removal against known truth: a chessboard rendered through a
 // camera with distortion gives back its intrinsics; reference points on the table give
 // back a camera's pose; every background method finds a sphere placed in the cell, and the

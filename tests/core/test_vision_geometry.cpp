@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Camera model, camera files and triangulation, against OpenCV's own projection, undistortion
 // and triangulation (independent implementations) on seeded random points.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The operator catalogue on images whose answer is known: a square's four corners (Harris,
 // FAST, SUSAN; none on a straight edge for SUSAN), the edge filters' height on a step, the
 // LoG's extremum on a dot, MSER's region, HOG's length; SURF's integral boxes against direct

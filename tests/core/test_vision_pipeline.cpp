@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scene pipeline on the synthetic cell seen by the default rig: the table is found, the
 // arm is masked out, each sphere on the table becomes one blob at its projected centre, and
 // the three cameras fuse the blobs into the spheres (an unseen one held, stale, then dropped);

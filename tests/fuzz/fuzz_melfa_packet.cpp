@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fuzz target of the MELFA packet decoder: N (default 10^6) random, truncated, oversized
 // and mutated packets. Exit 1 on any packet that decodes but does not re-encode to the
 // same bytes; a crash is a failure by itself. Usage: fuzz_melfa_packet [N] [seed]

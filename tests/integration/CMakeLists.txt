@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 add_executable(test_cli test_cli.cpp)
 target_link_libraries(test_cli PRIVATE wb_core GTest::gtest GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE WB_CLI="$<TARGET_FILE:workbench-cli>" WB_MELFA_SIM="$<TARGET_FILE:melfa-sim>"
@@ -19,3 +20,10 @@ wb_warnings(test_melfa_loopback)
 # Serial: the link keeps real time against melfa-sim (a reply delayed near the period must
 # still arrive in it), which another test loading both cores at once can break.
 gtest_discover_tests(test_melfa_loopback PROPERTIES LABELS integration TIMEOUT 60 RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
+
+# --verbose says where data is looked for; --version is the project's.
+add_test(NAME cli_verbose_names_the_data_path COMMAND workbench-cli robots --verbose)
+set_tests_properties(cli_verbose_names_the_data_path PROPERTIES LABELS integration
+  PASS_REGULAR_EXPRESSION "workbench-cli: robots from .*resources/robots.*workbench-cli: done in")
+add_test(NAME melfa_sim_version COMMAND melfa-sim --version)
+set_tests_properties(melfa_sim_version PROPERTIES LABELS integration PASS_REGULAR_EXPRESSION "^melfa-sim ${PROJECT_VERSION}")

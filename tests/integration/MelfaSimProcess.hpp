@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Starts melfa-sim on a free loopback port for a test and stops it (SIGTERM) at the end,
 // collecting its JSON counters.

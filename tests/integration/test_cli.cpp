@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // workbench-cli's contract, exercised through the real binary.
 #include <gtest/gtest.h>
 #include <signal.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // End to end over loopback: the engine's MELFA link against melfa-sim, once clean and once
 // per fault flag. Each run either follows the move or stops safely with the right reason.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The camera plugins' sources, tested directly through their *_impl libraries (no Qt), and
 # the vision rig running on them.
 add_executable(test_camera_sources test_camera_sources.cpp)

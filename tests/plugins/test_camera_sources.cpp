@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Camera sources as the plugins make them, and the vision rig on top: replay of image
 // folders (order, loop, end, bad paths), the V4L2 source's messages with no camera, the
 // synthetic camera's modes and background; camera workers refusing frames that do not fit

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Widget tests: QtTest executables. Those that need no OpenGL run on Qt's offscreen platform;
 # those that render the VTK view need a real X server (run under xvfb-run; skipped without one).
 function(wb_widget_test name platform)
@@ -22,6 +23,10 @@ wb_widget_test(test_servo_io_panels xcb)
 wb_widget_test(test_encoder_panel xcb)
 wb_widget_test(test_operator_safety xcb)
 target_compile_definitions(test_main_window PRIVATE WB_VERSION="${PROJECT_VERSION}")
+# High DPI: the window and its text at a device pixel ratio of 2.
+add_test(NAME test_main_window_hidpi COMMAND test_main_window atDevicePixelRatio2TheWindowFitsAndTextFits)
+set_tests_properties(test_main_window_hidpi PROPERTIES LABELS "widgets;xcb" SKIP_RETURN_CODE 77 TIMEOUT 120
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;WB_TEST_PLATFORM=xcb;QT_SCALE_FACTOR=2")
 # Units and RangeGuard need only the widgets library (not the window).
 add_executable(test_units test_units.cpp)
 set_target_properties(test_units PROPERTIES AUTOMOC ON)
@@ -60,3 +65,10 @@ add_test(NAME workbench_first_window
   COMMAND ${CMAKE_COMMAND} -DWORKBENCH=$<TARGET_FILE:workbench> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/first-window
           -P ${CMAKE_CURRENT_SOURCE_DIR}/FirstWindow.cmake)
 set_tests_properties(workbench_first_window PROPERTIES LABELS "widgets;xcb" TIMEOUT 300)
+
+# --verbose turns the wb.* logging categories on.
+add_test(NAME workbench_verbose_logs
+  COMMAND workbench --verbose --cameras none --screenshot ${CMAKE_CURRENT_BINARY_DIR}/verbose.png)
+set_tests_properties(workbench_verbose_logs PROPERTIES LABELS "widgets;xcb"
+  PASS_REGULAR_EXPRESSION "wb\\.engine: engine running on sim.*liveness 0\\.5 s"
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config-verbose" TIMEOUT 60)

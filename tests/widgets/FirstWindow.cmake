@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The first window on real X screens of two sizes, with fresh settings: it opens inside the
 # screen at 90 % of it; then a window sized by hand reopens at that size.
 # Run as: cmake -DWORKBENCH=... -DWORK=... -P FirstWindow.cmake

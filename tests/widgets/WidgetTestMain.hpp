@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // main() for widget tests: isolated settings, VTK's surface format, and a clean skip (exit 77)
 // when a test that needs an X server runs without one.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Cameras panel in the real window with no camera attached: three live synthetic views,
 // an obstacle placed in the synthetic cell shows in the overlays, in the fused table and as
 // a sphere in the 3D view; a replayed image folder as one camera's source; bad input (a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The controller explorer as a user drives it: run a controller on a worker thread, overlay
 // the previous run, the stability hint, the NMPC with a sphere, bad input refused, cancel,
 // export. WB_SCREENSHOT_DIR, when set, receives a PNG of the panel after the NMPC run.

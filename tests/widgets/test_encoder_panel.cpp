@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The encoder panel: a demo capture and a capture file replayed through the monitor thread
 // fill the table (counts, angles, rates, error counters) and the plot; a bad file or a
 // missing serial device is named and starts nothing; beside the engine on the simulated

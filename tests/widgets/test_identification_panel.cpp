@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The identification panel as a student drives it: excite an axis of the simulated RV-2F,
 // fit each structure on the worker thread, read the comparison table and the plots, scan
 // ARX orders, train the neural model and cancel a long training, load a CSV with a bad row

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The jog and jitter panels driving the engine on the simulated RV-2F through the real
 // window: hold-to-move joint and Cartesian jog, the E-stop button and Esc key, reset,
 // live jitter numbers and their export.

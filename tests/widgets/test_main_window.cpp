@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include <QAction>
 #include <QComboBox>
 #include <QDockWidget>
@@ -21,6 +22,7 @@
 #include "JointPanel.hpp"
 #include "JogPanel.hpp"
 #include "MainWindow.hpp"
+#include <QVTKOpenGLNativeWidget.h>
 #include "PoseText.hpp"
 #include "WidgetTestMain.hpp"
 #include "kinematics/ForwardKinematics.hpp"
@@ -269,6 +271,32 @@ class TestMainWindow : public QObject {
       QVERIFY2(dock->minimumSizeHint().height() < 200 && dock->minimumSizeHint().width() < 320,
                qPrintable(QStringLiteral("%1: %2x%3").arg(name).arg(dock->minimumSizeHint().width()).arg(dock->minimumSizeHint().height())));
     }
+  }
+
+  // Run by the test_main_window_hidpi entry with QT_SCALE_FACTOR=2 (skipped at 1).
+  void atDevicePixelRatio2TheWindowFitsAndTextFits() {
+    QSettings().remove(QStringLiteral("window"));
+    MainWindow w;
+    QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    if (w.devicePixelRatioF() < 1.99) QSKIP("needs QT_SCALE_FACTOR=2 (the test_main_window_hidpi entry)");
+    QTest::qWait(100);
+    const QRect available = QGuiApplication::primaryScreen()->availableGeometry();
+    QVERIFY(available.contains(w.geometry()));
+    QCOMPARE(w.width(), available.width() * 9 / 10);
+    // Fixed sizes are device-independent: the labels still fit their buttons when scaled.
+    QWidget* estop = w.toolbarEStop();
+    QVERIFY(estop->fontMetrics().horizontalAdvance(QStringLiteral("E-STOP")) < estop->width());
+    w.raisePanel(QStringLiteral("jog"));
+    QTest::qWait(100);
+    QPushButton* plus = w.jogPanel()->jogButton(0, true);
+    QVERIFY(plus->fontMetrics().horizontalAdvance(plus->text()) < plus->width());
+    QVERIFY(w.jogPanel()->eStopButton()->fontMetrics().horizontalAdvance(w.jogPanel()->eStopButton()->text()) <
+            w.jogPanel()->eStopButton()->width());
+    // The 3D view renders at the doubled resolution.
+    const QImage view = w.armView()->grabView();
+    QVERIFY2(view.width() >= 2 * w.armView()->vtkWidget()->width() - 2, qPrintable(QString::number(view.width())));
   }
 
   void theViewMenuListsEveryDockAndHelpSaysWhatThisIs() {

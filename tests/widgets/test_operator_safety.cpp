@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The operator's safety in the real window on the simulated RV-2F: the E-STOP and Esc stop a
 // move whatever is open (every dialog the window has, menus, combo popups, text fields, a
 // drag), the GUI-liveness stop, the stopped state shown everywhere with motion controls

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The servo monitor and I/O panels in the main window against melfa-sim: slot types reach
 // the controller, a jog shows on the currents, the trigger captures it, cursors read it,
 // the frame exports; outputs change only after confirmation and come back on the loop-back

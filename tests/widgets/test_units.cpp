@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The panels' number habits: fixed decimals without a negative zero, degrees and millimetres
 // with their units, and a spin box that announces a typed value outside its range instead
 // of clamping it (typed as a user does, key by key, then Enter or focus out).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What melfa-sim does to its replies on request: the network and controller faults the
 // engine must survive or stop safely on. Seeded, so a fault run can be repeated.

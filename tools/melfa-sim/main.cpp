@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // melfa-sim: a MELFA controller in real-time external control (Mxt) mode, emulated on a
 // UDP port with the workbench's simulated arm, and faults injected on request.
 #include <CLI/CLI.hpp>
@@ -68,6 +69,7 @@ with --json) and exits 0. On start it prints "melfa-sim: listening on ADDRESS:PO
 
 int main(int argc, char** argv) {
   CLI::App app{kHelp, "melfa-sim"};
+  app.set_version_flag("--version", "melfa-sim " WB_VERSION);
   std::string bind = "127.0.0.1";
   int port = 10000;
   std::string robotName = "rv2f";
@@ -93,6 +95,8 @@ int main(int argc, char** argv) {
   app.add_option("--stop-after", f.stopAfter, "stop answering after N exchanges (the controller goes away)")->check(CLI::NonNegativeNumber);
   app.add_option("--seed", f.seed, "random seed of the faults")->capture_default_str();
   app.add_flag("--json", json, "counters as JSON on exit");
+  bool verbose = false;
+  app.add_flag("--verbose", verbose, "say on stderr why each refused or malformed request was refused");
   CLI11_PARSE(app, argc, argv);
 
   std::unique_ptr<model::RobotModel> robot;
@@ -183,7 +187,14 @@ int main(int argc, char** argv) {
         ++c.ends;
       }
     }
-    if (status != link::kTargetAccepted) ++c.rejected;
+    if (status != link::kTargetAccepted) {
+      ++c.rejected;
+      if (verbose)
+        std::cerr << "melfa-sim: exchange " << exchanges << ": "
+                  << (st != link::DecodeStatus::Ok ? std::string("malformed request: ") + link::decodeStatusText(st)
+                                                   : std::string("target refused, status ") + std::to_string(status))
+                  << "\n";
+    }
     ctrl.advance();  // the controller's period passes with every exchange
     rep.command = st == link::DecodeStatus::Ok ? req.command : static_cast<std::uint16_t>(link::melfa::kNull);
     rep.sendType = link::melfa::kJoint;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Shared plumbing of workbench-cli: argument parsing helpers and the output contract
 // (JSON on stdout with --json, errors on stderr and exit code 2).

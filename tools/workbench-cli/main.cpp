@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: Apache-2.0
 // workbench-cli: the headless face of the Tracking Workbench (JSON out with --json).
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstring>
 #include <iostream>
 
@@ -12,6 +14,7 @@
 #include "EngineCommands.hpp"
 #include "KinematicsCommands.hpp"
 #include "TrajectoryCommands.hpp"
+#include "util/SearchPath.hpp"
 
 int main(int argc, char** argv) {
   wb::cli::Output out;
@@ -26,8 +29,10 @@ int main(int argc, char** argv) {
   CLI::App app{"Tracking Workbench command line: robot models, kinematics, dynamics, trajectories and the real-time engine, headless.\n"
                "Angles in rad, lengths in m. Errors go to stderr with exit code 2.",
                "workbench-cli"};
-  app.set_version_flag("--version", "workbench-cli 0.1.0");
+  app.set_version_flag("--version", "workbench-cli " WB_VERSION);
   app.add_flag("--json", out.json, "machine-readable JSON on stdout (errors as {\"error\": ...})");
+  bool verbose = false;
+  app.add_flag("--verbose", verbose, "say on stderr where data is looked for and how long the command took");
   app.fallthrough();
   app.require_subcommand(1);
   std::function<void()> action;
@@ -55,8 +60,19 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return fail(std::string(e.what()) + " (see --help)");
   }
+  const auto started = std::chrono::steady_clock::now();
+  if (verbose)
+    for (const auto& [what, env] : {std::pair{"robots", "WB_ROBOT_PATH"}, std::pair{"presets", "WB_PRESET_PATH"},
+                                    std::pair{"cameras", "WB_CAMERA_PATH"}}) {
+      std::cerr << "workbench-cli: " << what << " from";
+      for (const auto& d : wb::util::resourceSearchPath(env, what)) std::cerr << " " << d;
+      std::cerr << "\n";
+    }
   try {
     if (action) action();
+    if (verbose)
+      std::cerr << "workbench-cli: done in "
+                << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s\n";
     return 0;
   } catch (const wb::cli::UsageError& e) {
     return fail(e.what());
