@@ -380,7 +380,7 @@ void MainWindow::applyMotionLock() {
   const bool connected = engine_->connected();
   const QString why = tr("Stopped (%1): Reset the stop before moving again").arg(stopReason_);
   jointPanel_->setLocked(connected && !stopReason_.isEmpty() ? why : QString());
-  explorerPanel_->setLiveAvailable(connected && stopReason_.isEmpty());
+  explorerPanel_->setLiveAvailable(connected && stopReason_.isEmpty(), connected ? why : QString());
   updateRunAvailability();
 }
 

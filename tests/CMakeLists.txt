@@ -22,7 +22,7 @@ if(WB_BUILD_GUI)
   set_tests_properties(installed_tree PROPERTIES LABELS install SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
 
-# The Debian package in a new Debian 12 root (about 10 minutes; ctest -L package). The
+# The Debian package in a new Debian 12 root (about 3 minutes; ctest -L package). The
 # default test run (scripts/go.sh test) leaves this label out.
 if(WB_BUILD_GUI)
   add_test(NAME package_fresh_root COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/fresh_root.sh ${CMAKE_BINARY_DIR})

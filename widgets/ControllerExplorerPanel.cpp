@@ -242,8 +242,9 @@ void ControllerExplorerPanel::publishSpheres() {
   emit spheresChanged(toVec4(list));
 }
 
-void ControllerExplorerPanel::setLiveAvailable(bool on) {
+void ControllerExplorerPanel::setLiveAvailable(bool on, const QString& why) {
   liveAvailable_ = on;
+  liveWhy_ = why;
   updateHint();
 }
 
@@ -279,6 +280,11 @@ void ControllerExplorerPanel::updateHint() {
   horizon_->setEnabled(nmpc);
   spheres_->setEnabled(nmpc);
   live_->setEnabled(nmpc && liveAvailable_);
+  live_->setToolTip(!nmpc             ? tr("Only the NMPC runs live on the engine")
+                    : liveAvailable_ ? tr("The NMPC as the engine's controller on the connected arm: a sweep from "
+                                          "where it stands, budget 15 % of the period")
+                    : liveWhy_.isEmpty() ? tr("Connect the engine first (Jog dock)")
+                                         : liveWhy_);
   bandwidth_->setEnabled(!nmpc);
   if (nmpc) {
     h = tr("NMPC sets a PD+ loop's target; cost: horizon error + velocity term + spheres. %1.")

@@ -55,7 +55,8 @@ class ControllerExplorerPanel : public QWidget {
   std::vector<QwtPlot*> plots() const { return {qPlot_, errPlot_, tauPlot_, stepPlot_}; }
 
   /// Whether an engine is connected (the live NMPC button needs one).
-  void setLiveAvailable(bool on);
+  /// Whether *Run NMPC live* may run; `why` is its tooltip when not (empty: not connected).
+  void setLiveAvailable(bool on, const QString& why = QString());
   QPushButton* liveButton() const { return live_; }
 
   bool exportPlot(const QString& file);        ///< png, svg or pdf
@@ -88,6 +89,7 @@ class ControllerExplorerPanel : public QWidget {
   QProgressBar* progress_ = nullptr;
   QPushButton *run_ = nullptr, *cancel_ = nullptr, *live_ = nullptr;
   bool liveAvailable_ = false;
+  QString liveWhy_;
   void publishSpheres();
   QwtPlot *qPlot_ = nullptr, *errPlot_ = nullptr, *tauPlot_ = nullptr, *stepPlot_ = nullptr;
   QTimer* poll_ = nullptr;

@@ -45,9 +45,15 @@ case "$build" in "$src"/*) ;; *) mount -t tmpfs none "$build" ;; esac
 cd "$work"
 export HOME="$work/home" XDG_CONFIG_HOME="$work/home/.config"
 mkdir -p "\$HOME"
-unset WB_ROBOT_PATH WB_PRESET_PATH WB_CAMERA_PATH WB_IO_PATH WB_PLUGIN_PATH
+unset WB_ROBOT_PATH WB_PRESET_PATH WB_CAMERA_PATH WB_IO_PATH WB_PLUGIN_PATH XDG_DATA_HOME
+# A user's own robot, beside the shipped ones.
+mkdir -p "\$HOME/.local/share/tracking-workbench/robots"
+sed 's/"name": *"rv2f"/"name": "myarm"/' "$prefix/share/tracking-workbench/robots/rv2f.json" \
+  > "\$HOME/.local/share/tracking-workbench/robots/myarm.json"
 "$prefix/bin/workbench-cli" robots --json > robots.json
 grep -q '"rv2f"' robots.json || { echo "robots: no rv2f" >&2; exit 1; }
+grep -q '"myarm"' robots.json || { echo "robots: the user's own robot is not listed" >&2; exit 1; }
+"$prefix/bin/workbench-cli" fk --robot myarm --q 0,0,1.5708,0,1.5708,0 --json > /dev/null || { echo "fk: the user's robot does not load" >&2; exit 1; }
 "$prefix/bin/workbench-cli" fk --robot rv2f --q 0,0,1.5708,0,1.5708,0 --json > fk.json
 grep -q '"position"' fk.json || { echo "fk: no position" >&2; exit 1; }
 cat > scene.json <<'SCENE'

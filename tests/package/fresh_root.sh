@@ -3,7 +3,7 @@
 # The Debian package on a machine that never saw the build: a new minimal Debian 12 root
 # (debootstrap, from this machine's own apt mirror), `apt-get install ./tracking-workbench_*.deb`
 # there (its Depends bring the libraries), then the installed programs: workbench-cli robots
-# --json and workbench --screenshot under Xvfb. Needs root; takes about 10 minutes, so it has
+# --json and workbench --screenshot under Xvfb. Needs root and the apt mirror; about 3 minutes, so it has
 # its own ctest label (ctest -L package) and the default test run leaves it out.
 #   fresh_root.sh BUILD_DIR        exit 77: skipped (not root, or no debootstrap to be had)
 set -euo pipefail

@@ -280,7 +280,7 @@ class TestOperatorSafety : public QObject {
                                                       w.jointPanel()->spinBox(3), w.jointPanel()->homeButton(),
                                                       w.explorerPanel()->liveButton()}) {
       QVERIFY2(!c->isEnabled(), qPrintable(c->objectName()));
-      if (c != w.explorerPanel()->liveButton()) QVERIFY2(c->toolTip().contains(QStringLiteral("Stopped")), qPrintable(c->toolTip()));
+      QVERIFY2(c->toolTip().contains(QStringLiteral("Stopped")), qPrintable(c->objectName() + QStringLiteral(": ") + c->toolTip()));
     }
     // J4 = 30 typed into its box changes nothing (the box takes no input).
     const double j4 = jog->jointValues().at(3);
