@@ -2,6 +2,7 @@
 #include "JointPanel.hpp"
 #include "RangeGuard.hpp"
 
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QLabel>
@@ -140,7 +141,7 @@ void JointPanel::applyLock() {
 bool JointPanel::eventFilter(QObject* o, QEvent* e) {
   // Live, the wheel over a slider or a spin box would command a move nobody meant.
   if (live_ && e->type() == QEvent::Wheel) {
-    e->ignore();
+    QCoreApplication::sendEvent(this, e);  // the panel ignores it, so the scroll area around it scrolls
     return true;
   }
   return QWidget::eventFilter(o, e);
