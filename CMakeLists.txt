@@ -6,6 +6,7 @@ project(TrackingWorkbench VERSION 0.1.0 LANGUAGES C CXX)
 option(WB_QT6 "Build the GUI against Qt 6 (needs Qwt >= 6.2 and VTK built on Qt 6)" OFF)
 option(WB_BUILD_GUI "Build the Qt workbench, widgets and their tests" ON)
 option(WB_BUILD_BENCH "Build benchmarks against Orocos KDL when available" ON)
+option(WB_WERROR "Treat compiler warnings in our own targets as errors (wb_warnings)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

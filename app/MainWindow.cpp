@@ -22,18 +22,15 @@
 #include "qt/Logging.hpp"
 #include "CameraPanel.hpp"
 #include "IdentificationPanel.hpp"
-#include "ident/PolyModel.hpp"
+#include "ident/Workflow.hpp"
 #include <nlohmann/json.hpp>
 #include "ControllerExplorerPanel.hpp"
 #include "VisionBridge.hpp"
-#include "control/ControllerComparison.hpp"
-#include "nmpc/NmpcController.hpp"
-#include "trajectory/JointMove.hpp"
+#include "nmpc/LiveNmpc.hpp"
 #include "JitterPanel.hpp"
 #include "JogPanel.hpp"
-#include "engine/FollowTrajectory.hpp"
 #include "engine/MoveTo.hpp"
-#include "engine/Sequence.hpp"
+#include "engine/TrajectoryRun.hpp"
 #include "ArmView.hpp"
 #include "JointPanel.hpp"
 #include "PoseText.hpp"
@@ -398,30 +395,26 @@ MainWindow::~MainWindow() {
 }
 
 bool MainWindow::applyIdentifiedAxis(int axis, const QString& modelJson) {
+  QString error;
+  coreqt::EngineController::AxisApplied how = coreqt::EngineController::AxisApplied::Refused;
   try {
-    const auto r = ident::toAxisResponse(ident::polyModelFromJson(nlohmann::json::parse(modelJson.toStdString())), axis - 1,
-                                         tr("identified in the workbench").toStdString());
-    std::vector<link::AxisResponse> axes;
-    for (const auto& a : engine_->simAxes())
-      if (a.axis != r.axis) axes.push_back(a);
-    axes.push_back(r);
-    const auto before = engine_->simAxes();
-    engine_->setSimAxes(axes);
-    const bool wasSim = engine_->connected() && engine_->linkName().startsWith(QLatin1String("sim"));
-    if (wasSim && !connectEngine(QStringLiteral("sim"))) {
-      engine_->setSimAxes(before);  // the model does not fit this link: keep what ran
-      connectEngine(QStringLiteral("sim"));
-      return false;
-    }
-    statusBar()->showMessage(tr("Simulated axis %1 answers as the identified model%2")
-                                 .arg(axis)
-                                 .arg(wasSim ? tr(" (reconnected)") : tr(" from the next connection of the simulated link")),
-                             8000);
-    return true;
+    const auto r = ident::axisResponseFromJson(nlohmann::json::parse(modelJson.toStdString()), axis - 1,
+                                               tr("identified in the workbench").toStdString());
+    how = engine_->applySimAxis(r, [this](QString& why) { return connectEngine(QStringLiteral("sim"), kDefaultPeriod, &why); }, error);
   } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Model not applied: %1").arg(QString::fromStdString(e.what())), 10000);
+    error = QString::fromStdString(e.what());
+  }
+  if (how == coreqt::EngineController::AxisApplied::Refused) {
+    statusBar()->showMessage(tr("Model not applied: %1").arg(error), 10000);
     return false;
   }
+  statusBar()->showMessage(tr("Simulated axis %1 answers as the identified model%2")
+                               .arg(axis)
+                               .arg(how == coreqt::EngineController::AxisApplied::Reconnected
+                                        ? tr(" (reconnected)")
+                                        : tr(" from the next connection of the simulated link")),
+                           8000);
+  return true;
 }
 
 bool MainWindow::startVision() {
@@ -433,7 +426,7 @@ bool MainWindow::startVision() {
   return ok;
 }
 
-bool MainWindow::connectEngine(const QString& spec, double period) {
+bool MainWindow::connectEngine(const QString& spec, double period, QString* why) {
   disconnectEngine();
   QString error;
   Eigen::VectorXd start;
@@ -441,6 +434,7 @@ bool MainWindow::connectEngine(const QString& spec, double period) {
   if (!robot_ || !engine_->connectLink(spec, robot_, period, error, start)) {
     jogPanel_->setError(error);
     statusBar()->showMessage(tr("Not connected: %1").arg(error), 10000);
+    if (why) *why = error;
     return false;
   }
   liveSource_ = new coreqt::ArmStateSource(*engine_->armState(), 60.0, this);
@@ -491,12 +485,8 @@ void MainWindow::runTrajectory() {
   const auto traj = trajectoryPanel_->currentTrajectory();
   if (!traj) return refuse(tr("no trajectory for the chosen method"));
   if (traj->dof() != robot_->dof()) return refuse(tr("the trajectory was computed for another robot"));
-  Eigen::VectorXd first(traj->dof()), qd(traj->dof()), qdd(traj->dof());
-  traj->evaluate(traj->startTime(), first, qd, qdd);
   try {
-    auto lead = std::make_shared<engine::MoveTo>(*robot_, first, 0.3);
-    auto follow = std::make_shared<engine::FollowTrajectory>(traj);
-    engine_->post(engine::EngineCommand::run(std::make_shared<engine::Sequence>(lead, follow)));
+    engine_->post(engine::EngineCommand::run(engine::trajectoryRun(*robot_, traj)));
     statusBar()->showMessage(tr("Running the %1 trajectory (%2 s) after a move to its start")
                                  .arg(trajectoryPanel_->currentMethodName())
                                  .arg(traj->endTime() - traj->startTime(), 0, 'f', 2),
@@ -510,24 +500,17 @@ void MainWindow::runNmpcLive(const QString& solver, const QString& horizon, cons
   if (!robot_ || !engine_->connected() || !stopReason_.isEmpty()) return;
   try {
     const QVector<double> now = jogPanel_->jointValues();
-    const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(now.constData(), now.size());
-    std::shared_ptr<const trajectory::JointTrajectory> ref =
-        trajectory::jointMove(*robot_, q0, control::sweepTarget(*robot_, q0), 0.5);
-    nmpc::NmpcControllerOptions o;  // servo plant, budget 15 % of the period
-    o.feed = vision_->feed();       // the cameras' obstacles, when they run
-    if (!nmpc::parseSolver(solver.toStdString(), o.nmpc.solver))
-      throw std::invalid_argument("unknown NMPC solver '" + solver.toStdString() + "'");
-    if (!nmpc::Horizon::parsePreset(horizon.toStdString(), o.nmpc.horizon))
-      throw std::invalid_argument("unknown horizon preset '" + horizon.toStdString() + "'");
-    std::vector<nmpc::Sphere> obstacles;
-    for (const auto& s : spheres) obstacles.push_back({Eigen::Vector3d(s.x(), s.y(), s.z()), s.w()});
-    engine_->post(engine::EngineCommand::run(std::make_shared<nmpc::NmpcController>(robot_, ref,
-                                                                                     std::vector<nmpc::JointBox>{},
-                                                                                     obstacles, o)));
+    nmpc::LiveNmpcRequest req;
+    req.solver = solver.toStdString();
+    req.horizon = horizon.toStdString();
+    req.feed = vision_->feed();  // the cameras' obstacles, when they run
+    for (const auto& s : spheres) req.spheres.push_back({Eigen::Vector3d(s.x(), s.y(), s.z()), s.w()});
+    const nmpc::LiveNmpc live = nmpc::makeLiveNmpc(robot_, Eigen::Map<const Eigen::VectorXd>(now.constData(), now.size()), req);
+    engine_->post(engine::EngineCommand::run(live.motion));
     statusBar()->showMessage(tr("NMPC (%1, horizon %2) running a %3 s sweep on the engine%4")
                                  .arg(solver, horizon)
-                                 .arg(ref->endTime() - ref->startTime(), 0, 'f', 2)
-                                 .arg(o.feed ? tr(", avoiding what the cameras see") : QString()),
+                                 .arg(live.duration, 0, 'f', 2)
+                                 .arg(req.feed ? tr(", avoiding what the cameras see") : QString()),
                              5000);
   } catch (const std::exception& e) {
     jogPanel_->setError(QString::fromStdString(e.what()));
@@ -555,9 +538,9 @@ void MainWindow::toggleRecording(bool on) {
 bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
   try {
     auto m = std::make_unique<model::RobotModel>(model::loadRobot(nameOrPath.toStdString()));
-    if (m->dof() > engine::ArmState::kMaxJoints)
+    if (m->dof() > model::kMaxJoints)
       throw model::ModelError(m->filePath, "/joints",
-                              "the workbench drives at most " + std::to_string(engine::ArmState::kMaxJoints) + " joints");
+                              "the workbench drives at most " + std::to_string(model::kMaxJoints) + " joints");
     const bool wasSim = engine_->connected() && engine_->linkName().startsWith(QLatin1String("sim"));
     if (engine_->connected()) disconnectEngine();  // the engine runs one robot model
     robot_ = std::move(m);
@@ -580,14 +563,14 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
   explorerPanel_->setRobot(QString::fromStdString(robot_->name));  // when it is a built-in one
   servoPanel_->setAxisCount(robot_->dof());
   encoderPanel_->setRobot(*robot_);
+  // A file is kept by its absolute path, so the panels and the next start find it from anywhere.
   const bool fromFile = nameOrPath.contains(QLatin1Char('/')) || nameOrPath.endsWith(QLatin1String(".json")) ||
                         nameOrPath.endsWith(QLatin1String(".urdf"));
-  identPanel_->setRobot(fromFile ? QFileInfo(nameOrPath).absoluteFilePath() : nameOrPath, robot_->dof());
+  const QString spec = fromFile ? QFileInfo(nameOrPath).absoluteFilePath() : nameOrPath;
+  identPanel_->setRobot(spec, robot_->dof());
   engine_->setSimAxes({});  // identified axes belong to the robot they were identified on
   setWindowTitle(tr("Tracking Workbench - %1").arg(QString::fromStdString(robot_->displayName)));
-  const bool isFile = nameOrPath.contains(QLatin1Char('/')) || nameOrPath.endsWith(QLatin1String(".json")) ||
-                      nameOrPath.endsWith(QLatin1String(".urdf"));
-  QSettings().setValue(QStringLiteral("robot/last"), isFile ? QFileInfo(nameOrPath).absoluteFilePath() : nameOrPath);
+  QSettings().setValue(QStringLiteral("robot/last"), spec);
   refreshRobotSelector();
   publishJoints(jointPanel_->jointValues());
   armSource_->poll();  // show the new robot at once, not at the next tick
@@ -644,7 +627,7 @@ bool MainWindow::requestRobot(const QString& nameOrPath) {
 void MainWindow::publishJoints(const QVector<double>& q) {
   engine::ArmState s;
   s.sequence = ++sequence_;
-  s.dof = std::min<int>(q.size(), engine::ArmState::kMaxJoints);
+  s.dof = std::min<int>(q.size(), model::kMaxJoints);
   for (int i = 0; i < s.dof; ++i) s.q[i] = q[i];
   armState_.publish(s);
 }

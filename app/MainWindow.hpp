@@ -6,7 +6,7 @@
 
 #include "engine/ArmState.hpp"
 #include "engine/EngineCommand.hpp"
-#include "engine/LatestValue.hpp"
+#include "concurrency/LatestValue.hpp"
 #include "model/RobotModel.hpp"
 
 class QAction;
@@ -81,7 +81,9 @@ class MainWindow : public QMainWindow {
   coreqt::EngineController* engine() const { return engine_; }
   /// Start the engine on "sim" or "melfa://HOST[:PORT]" with the current robot. On failure
   /// the message goes to the jog panel and the status bar, and false.
-  bool connectEngine(const QString& spec, double period = 3.5e-3);
+  static constexpr double kDefaultPeriod = 3.5e-3;  ///< s, the MELFA real-time period
+  /// Connect a link; false with the reason in the Jog dock, the status bar and `why`.
+  bool connectEngine(const QString& spec, double period = kDefaultPeriod, QString* why = nullptr);
   void disconnectEngine();
   /// Where the simulated arm starts at the next connect (empty: the robot's ready pose).
   void setSimulatedStart(const QVector<double>& q) { simStart_ = q; }
@@ -110,8 +112,8 @@ class MainWindow : public QMainWindow {
   void setInitialSize(const QSize& size);
   /// Save geometry and dock layout (on close and when the application quits).
   void saveLayout();
-  /// Bring a dock ("joints", "trajectory", "jog", "spline_errors", "jitter", "controllers",
-  /// "cameras") to the front of its tab group.
+  /// Bring a dock (by the name in dockNames(), e.g. "jog" or "identification") to the front of
+  /// its tab group.
   void raisePanel(const QString& name);
   /// Publish joint values to the arm-state buffer (what the engine will do).
   void publishJoints(const QVector<double>& q);
@@ -142,7 +144,7 @@ class MainWindow : public QMainWindow {
   void refreshRobotSelector();
 
   std::shared_ptr<const model::RobotModel> robot_;
-  engine::LatestValue<engine::ArmState> armState_;
+  concurrency::LatestValue<engine::ArmState> armState_;
   std::uint64_t sequence_ = 0;
   coreqt::ArmStateSource* armSource_ = nullptr;
   coreqt::ArmStateSource* liveSource_ = nullptr;  // the engine's arm state while connected

@@ -96,7 +96,7 @@ void VisionBridge::setRobot(const model::RobotModel& m) {
 
 bool VisionBridge::running() const { return rig_ && rig_->running(); }
 
-std::shared_ptr<nmpc::ObstacleFeed> VisionBridge::feed() const { return running() ? rig_->feed() : nullptr; }
+std::shared_ptr<world::ObstacleFeed> VisionBridge::feed() const { return running() ? rig_->feed() : nullptr; }
 
 void VisionBridge::stop() {
   timer_.stop();

@@ -12,7 +12,7 @@
 
 #include "CameraPanel.hpp"
 #include "CameraPlugins.hpp"
-#include "nmpc/ObstacleFeed.hpp"
+#include "world/ObstacleFeed.hpp"
 
 namespace wb::model {
 struct RobotModel;
@@ -44,7 +44,7 @@ class VisionBridge : public QObject {
   void setPose(const QVector<double>& q);
   void setSyntheticObstacles(const QVector<QVector4D>& spheres);
   /// The fused obstacles for the engine's NMPC; null when the cameras are not running.
-  std::shared_ptr<nmpc::ObstacleFeed> feed() const;
+  std::shared_ptr<world::ObstacleFeed> feed() const;
   /// Read the rig now (tests; the timer does this at 15 Hz).
   void poll();
   const CameraPlugins& plugins() const { return plugins_; }

@@ -64,7 +64,7 @@ int main() {
         nmpc::ObstacleExperimentOptions o;
         o.obstacles = kind;
         o.solver = solver;
-        nmpc::Horizon::parsePreset(h, o.horizon);
+        if (!nmpc::Horizon::parsePreset(h, o.horizon)) continue;
         std::vector<double> pooled;
         int evals = 0;
         for (int rep = 0; rep < 5; ++rep) {
@@ -72,7 +72,7 @@ int main() {
           pooled.insert(pooled.end(), r.stepSeconds.begin(), r.stepSeconds.end());
           evals = std::max(evals, r.evaluationsMax);
         }
-        const nmpc::StepTimes s = nmpc::percentiles(pooled);
+        const util::Percentiles s = util::percentiles(pooled);
         std::printf("%-9s %-8s %-8s %9.1f %9.1f %9.1f %9.1f %8d %11.0fx\n",
                     kind == nmpc::ObstacleKind::JointBoxes ? "boxes" : "spheres", h, nmpc::solverName(solver),
                     s.p50 * 1e6, s.p99 * 1e6, s.p999 * 1e6, s.max * 1e6, evals, s.p999 * 1e9 / kdlNs);

@@ -42,8 +42,10 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 build=${WB_BUILD_DIR:-build}
-if [ ! -f "$build/build.ninja" ]; then
-  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
+# WB_CMAKE_ARGS: extra configure options (CI passes -DWB_WERROR=ON: warnings fail the build).
+if [ ! -f "$build/build.ninja" ] || [ -n "${WB_CMAKE_ARGS:-}" ]; then
+  # shellcheck disable=SC2086
+  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo ${WB_CMAKE_ARGS:-}
 fi
 jobs=$(nproc)
 cmake --build "$build" -j "$jobs"

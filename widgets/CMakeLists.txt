@@ -16,6 +16,7 @@ add_library(wb_widgets STATIC
   PlotExport.cpp PlotExport.hpp
   PlotKit.cpp PlotKit.hpp
   IdentificationPanel.cpp IdentificationPanel.hpp
+  WorkerTask.cpp WorkerTask.hpp
   ControllerExplorerPanel.cpp ControllerExplorerPanel.hpp
   CameraPanel.cpp CameraPanel.hpp CameraViewData.hpp
   ScopeCapture.cpp ScopeCapture.hpp

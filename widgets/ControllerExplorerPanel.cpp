@@ -17,7 +17,6 @@
 #include <QSignalBlocker>
 #include <QTableWidget>
 #include <QTextStream>
-#include <QThread>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -35,6 +34,7 @@
 #include "model/RobotLoader.hpp"
 
 #include "FileDialogs.hpp"
+#include "WorkerTask.hpp"
 
 namespace wb::widgets {
 
@@ -60,7 +60,7 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
   robot_->setCurrentText(QStringLiteral("puma560"));
   controller_ = new QComboBox(this);
   controller_->setObjectName(QStringLiteral("explorerController"));
-  for (const auto& c : nmpc::controllerNames()) controller_->addItem(QString::fromStdString(c));
+  for (const auto& c : study::controllerNames()) controller_->addItem(QString::fromStdString(c));
   bandwidth_ = new QDoubleSpinBox(this);
   bandwidth_->setObjectName(QStringLiteral("explorerBandwidth"));
   bandwidth_->setRange(0.5, 500);
@@ -167,9 +167,8 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
   grid->addWidget(stepPlot_, 1, 1);
   outer->addLayout(grid, 1);
 
-  poll_ = new QTimer(this);
-  poll_->setInterval(100);
-  connect(poll_, &QTimer::timeout, this, [this] { progress_->setValue(static_cast<int>(100 * progressValue_.load())); });
+  task_ = new WorkerTask(this);
+  connect(task_, &WorkerTask::progressed, this, [this](double share) { progress_->setValue(static_cast<int>(100 * share)); });
   connect(run_, &QPushButton::clicked, this, [this] { run(); });
   connect(cancel_, &QPushButton::clicked, this, &ControllerExplorerPanel::cancel);
   connect(add, &QPushButton::clicked, this, [this] { addSphere(0.4, 0.0, 0.4, 0.05); });
@@ -208,14 +207,8 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
   updateHint();
 }
 
-ControllerExplorerPanel::~ControllerExplorerPanel() {
-  if (worker_) {
-    cancelFlag_ = true;
-    worker_->disconnect(this);
-    worker_->wait();
-    delete worker_;
-  }
-}
+// The task (a child) cancels and joins its run before the panel's members go.
+ControllerExplorerPanel::~ControllerExplorerPanel() { delete task_; }
 
 void ControllerExplorerPanel::setRobot(const QString& name) { robot_->setCurrentText(name); }
 void ControllerExplorerPanel::setController(const QString& name) { controller_->setCurrentText(name); }
@@ -303,12 +296,12 @@ void ControllerExplorerPanel::updateHint() {
 }
 
 bool ControllerExplorerPanel::run() {
-  if (worker_) {
+  if (task_->running()) {
     message_->setText(tr("A run is in progress; cancel it first."));
     return false;
   }
   QString err;
-  nmpc::ControllerRunRequest req;
+  study::ControllerRunRequest req;
   req.spheres = spheres(&err);
   if (!err.isEmpty()) {
     message_->setText(tr("Not run: %1").arg(err));
@@ -318,40 +311,30 @@ bool ControllerExplorerPanel::run() {
   req.controller = controller_->currentText().toStdString();
   req.bandwidth = bandwidth_->value();
   req.dt = periodMs_->value() * 1e-3;
-  nmpc::Horizon::parsePreset(horizon_->currentData().toString().toStdString(), req.horizon);
-  cancelFlag_ = false;
-  progressValue_ = 0;
-  req.cancel = &cancelFlag_;
-  req.progress = &progressValue_;
+  const QString preset = horizon_->currentData().toString();
+  if (!nmpc::Horizon::parsePreset(preset.toStdString(), req.horizon)) {
+    message_->setText(tr("Not run: '%1' is not a horizon preset").arg(preset));
+    return false;
+  }
+  req.cancel = task_->cancelFlag();
+  req.progress = task_->progress();
   pending_.reset();
-  pendingError_.clear();
-  worker_ = QThread::create([this, req] {
-    try {
-      pending_ = std::make_shared<nmpc::ControllerRun>(nmpc::runController(req));
-    } catch (const std::exception& e) {
-      pendingError_ = QString::fromStdString(e.what());
-    }
-  });
-  connect(worker_, &QThread::finished, this, &ControllerExplorerPanel::finish);
+  task_->start([this, req] { pending_ = study::runController(req); }, [this](const QString& error) { finish(error); });
   run_->setEnabled(false);
   cancel_->setEnabled(true);
   message_->setText(tr("Running %1 on %2...").arg(controller_->currentText(), robot_->currentText()));
-  poll_->start();
-  worker_->start();
   return true;
 }
 
-void ControllerExplorerPanel::cancel() { cancelFlag_ = true; }
+void ControllerExplorerPanel::cancel() { task_->cancel(); }
+bool ControllerExplorerPanel::isRunning() const { return task_->running(); }
 
-void ControllerExplorerPanel::finish() {
-  poll_->stop();
-  worker_->deleteLater();
-  worker_ = nullptr;
+void ControllerExplorerPanel::finish(const QString& error) {
   run_->setEnabled(true);
   cancel_->setEnabled(false);
   bool ok = false;
-  if (!pendingError_.isEmpty()) {
-    message_->setText(tr("Not run: %1").arg(pendingError_));
+  if (!error.isEmpty()) {
+    message_->setText(tr("Not run: %1").arg(error));
   } else if (pending_ && pending_->result.cancelled) {
     message_->setText(tr("Cancelled; the plots keep the last complete run."));
   } else if (pending_) {
@@ -383,7 +366,7 @@ void ControllerExplorerPanel::finish() {
   emit runFinished(ok);
 }
 
-double ControllerExplorerPanel::angleScale(const nmpc::ControllerRun& run) const {
+double ControllerExplorerPanel::angleScale(const study::ControllerRun& run) const {
   try {
     const model::RobotModel m = model::loadRobot(run.robot);
     for (const auto& j : m.joints)
@@ -401,7 +384,7 @@ void ControllerExplorerPanel::redraw() {
   // and the painter stays clear of 1e+33.
   constexpr double kJointBound = 4 * M_PI, kErrorBound = 2 * M_PI, kTorqueBound = 1e4, kCostBound = 1e6;
   const bool anyHealthy = (last_ && !last_->result.diverged) || (previous_ && !previous_->result.diverged);
-  auto draw = [&](const nmpc::ControllerRun& run, bool dashed) {
+  auto draw = [&](const study::ControllerRun& run, bool dashed) {
     const auto& r = run.result;
     if (j >= run.start.size()) return;
     const double k = angleScale(run);

@@ -16,7 +16,7 @@
 #include <memory>
 #include <optional>
 
-#include "nmpc/ControllerRun.hpp"
+#include "study/ControllerRun.hpp"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -26,11 +26,12 @@ class QPushButton;
 class QSpinBox;
 class QTableWidget;
 class QTimer;
-class QThread;
 class QwtPlot;
 class QwtPlotCurve;
 
 namespace wb::widgets {
+
+class WorkerTask;
 
 class ControllerExplorerPanel : public QWidget {
   Q_OBJECT
@@ -47,9 +48,9 @@ class ControllerExplorerPanel : public QWidget {
   /// The spheres typed in the table; on a bad cell, empty with `error` naming row and field.
   std::vector<nmpc::Sphere> spheres(QString* error = nullptr) const;
 
-  bool isRunning() const { return worker_ != nullptr; }
-  const std::optional<nmpc::ControllerRun>& lastRun() const { return last_; }
-  const std::optional<nmpc::ControllerRun>& previousRun() const { return previous_; }
+  bool isRunning() const;
+  const std::optional<study::ControllerRun>& lastRun() const { return last_; }
+  const std::optional<study::ControllerRun>& previousRun() const { return previous_; }
   QString message() const;
   QString stabilityHint() const;
   std::vector<QwtPlot*> plots() const { return {qPlot_, errPlot_, tauPlot_, stepPlot_}; }
@@ -76,10 +77,10 @@ class ControllerExplorerPanel : public QWidget {
 
  private:
   void updateHint();
-  void finish();
+  void finish(const QString& error);
   void redraw();
   /// Degrees per plotted joint unit: 180/pi for an arm of revolute joints, 1 when one slides.
-  double angleScale(const nmpc::ControllerRun& run) const;
+  double angleScale(const study::ControllerRun& run) const;
 
   QComboBox *robot_ = nullptr, *controller_ = nullptr, *horizon_ = nullptr;
   QDoubleSpinBox *bandwidth_ = nullptr, *periodMs_ = nullptr;
@@ -92,13 +93,9 @@ class ControllerExplorerPanel : public QWidget {
   QString liveWhy_;
   void publishSpheres();
   QwtPlot *qPlot_ = nullptr, *errPlot_ = nullptr, *tauPlot_ = nullptr, *stepPlot_ = nullptr;
-  QTimer* poll_ = nullptr;
-  QThread* worker_ = nullptr;
-  std::atomic<bool> cancelFlag_{false};
-  std::atomic<double> progressValue_{0.0};
-  std::shared_ptr<nmpc::ControllerRun> pending_;
-  QString pendingError_;
-  std::optional<nmpc::ControllerRun> last_, previous_;
+  WorkerTask* task_ = nullptr;
+  std::optional<study::ControllerRun> pending_;  // what the running task makes
+  std::optional<study::ControllerRun> last_, previous_;
 };
 
 }  // namespace wb::widgets

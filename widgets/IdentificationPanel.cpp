@@ -18,11 +18,9 @@
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QTextStream>
-#include <QThread>
-#include <QTimer>
 #include <QVBoxLayout>
 #include <cmath>
-#include <fstream>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
@@ -31,9 +29,10 @@
 #include "PlotKit.hpp"
 #include "RangeGuard.hpp"
 #include "Units.hpp"
+#include "WorkerTask.hpp"
 #include "ident/Estimation.hpp"
 #include "ident/Excitation.hpp"
-#include "ident/Polynomial.hpp"
+#include "ident/Workflow.hpp"
 #include "model/RobotLoader.hpp"
 
 #include "FileDialogs.hpp"
@@ -232,8 +231,8 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent) {
     if (!p.isEmpty()) saveModel(p);
   });
   connect(apply_, &QPushButton::clicked, this, [this] {
-    if (!poly_) return;
-    emit applyRequested(axis_->value(), QString::fromStdString(ident::toJson(*poly_).dump()));
+    if (!model_ || !model_->poly) return;
+    emit applyRequested(axis_->value(), QString::fromStdString(ident::toJson(*model_->poly).dump()));
   });
 
   // Results.
@@ -263,18 +262,13 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent) {
   tabs->addTab(scan_, tr("Order scan"));
   tabs->setObjectName(QStringLiteral("identTabs"));
 
-  poll_ = new QTimer(this);
-  poll_->setInterval(100);
-  connect(poll_, &QTimer::timeout, this, [this] { progress_->setValue(static_cast<int>(100 * progressValue_.load())); });
+  task_ = new WorkerTask(this);
+  connect(task_, &WorkerTask::progressed, this, [this](double share) { progress_->setValue(static_cast<int>(100 * share)); });
   updateOrderFields();
 }
 
-IdentificationPanel::~IdentificationPanel() {
-  if (worker_) {
-    cancelFlag_ = true;
-    worker_->wait();
-  }
-}
+// The task (a child) cancels and joins its work before the data it reads goes.
+IdentificationPanel::~IdentificationPanel() { delete task_; }
 
 QList<QwtPlot*> IdentificationPanel::plots() const { return {outPlot_, corrPlot_, lossPlot_}; }
 
@@ -308,8 +302,8 @@ void IdentificationPanel::updateOrderFields() {
 }
 
 std::optional<double> IdentificationPanel::validationFit() const {
-  if (!poly_ && !nn_) return std::nullopt;
-  return validation_.fitPercent;
+  if (!model_) return std::nullopt;
+  return eval_.validation.fitPercent;
 }
 
 bool IdentificationPanel::runExcitation() {
@@ -317,39 +311,26 @@ bool IdentificationPanel::runExcitation() {
   try {
     const model::RobotModel m = model::loadRobot(robot_.toStdString());
     ident::ExcitationOptions o;
-    ident::parseSignal(signal_->currentText().toStdString(), o.signal);
+    if (!ident::parseSignal(signal_->currentText().toStdString(), o.signal))
+      throw std::invalid_argument("unknown signal " + signal_->currentText().toStdString());
     o.amplitude = amplitude_->value();
     o.duration = duration_->value();
     o.bitTime = std::max(0.05, 10 * periodMs_->value() * 1e-3);
     o.period = std::max(0.5, duration_->value() / 4);
-    const double dt = periodMs_->value() * 1e-3;
-    const ident::ExcitationRun train = ident::runExcitation(m, axis_->value(), o, dt);
-    ident::ExcitationOptions v;  // another signal for an independent check
-    v.signal = ident::Signal::Square;
-    v.amplitude = 1.5 * o.amplitude;
-    v.period = 1.0;
-    v.duration = std::max(2.0, o.duration / 2);
-    const ident::ExcitationRun check = ident::runExcitation(m, axis_->value(), v, dt);
-    train_ = ident::detrend(train.data(), ident::Detrend::Mean, &u0_, &y0_);
-    check_ = check.data();
-    check_.u.array() -= u0_;
-    check_.y.array() -= y0_;
-    tTrain_ = train.t;
-    tCheck_ = check.t;
+    data_ = ident::exciteForIdentification(m, axis_->value(), o, periodMs_->value() * 1e-3);
     dataLabel_ = tr("%1 axis %2, %3 %4").arg(robot_).arg(axis_->value()).arg(signal_->currentText(), degrees(o.amplitude, 2));
     QString w;
-    for (const auto& s : train.warnings) w += QStringLiteral(" ") + QString::fromStdString(s);
+    for (const auto& s : data_.warnings) w += QStringLiteral(" ") + QString::fromStdString(s);
     message_->setText(tr("Excited %1: %2 training and %3 validation samples at %4 ms.%5")
                           .arg(dataLabel_)
-                          .arg(train_.y.size())
-                          .arg(check_.y.size())
+                          .arg(data_.train.y.size())
+                          .arg(data_.check.y.size())
                           .arg(fixed(periodMs_->value(), 2), w));
   } catch (const std::exception& e) {
     message_->setText(tr("Not excited: %1").arg(QString::fromStdString(e.what())));
     return false;
   }
-  poly_.reset();
-  nn_.reset();
+  model_.reset();
   redraw();
   return true;
 }
@@ -359,40 +340,25 @@ bool IdentificationPanel::loadFiles(const QString& data, const QString& validati
   if (busy()) return false;
   try {
     const ident::LoadedData d = ident::loadCsv(data.toStdString(), time.toStdString(), input.toStdString(), output.toStdString());
-    ident::IdData train = d.data, check;
-    std::vector<double> tt = d.t, tc;
-    QStringList warnings;
-    for (const auto& w : d.warnings) warnings << QString::fromStdString(w);
-    if (validation.trimmed().isEmpty()) {
-      std::tie(train, check) = ident::split(d.data, split_->value());
-      tc.assign(d.t.begin() + train.y.size(), d.t.end());
-      tt.resize(static_cast<std::size_t>(train.y.size()));
-    } else {
-      const ident::LoadedData v =
-          ident::loadCsv(validation.trimmed().toStdString(), time.toStdString(), input.toStdString(), output.toStdString());
-      for (const auto& w : v.warnings) warnings << QString::fromStdString(w);
-      check = v.data;
-      tc = v.t;
-    }
-    train_ = ident::detrend(train, ident::Detrend::Mean, &u0_, &y0_);
-    check_ = check;
-    check_.u.array() -= u0_;
-    check_.y.array() -= y0_;
-    tTrain_ = tt;
-    tCheck_ = tc;
+    ident::LoadedData v;
+    const bool separate = !validation.trimmed().isEmpty();
+    if (separate)
+      v = ident::loadCsv(validation.trimmed().toStdString(), time.toStdString(), input.toStdString(), output.toStdString());
+    data_ = ident::prepareData(d, separate ? &v : nullptr, split_->value());
     dataLabel_ = QFileInfo(data).fileName();
+    QStringList warnings;
+    for (const auto& w : data_.warnings) warnings << QString::fromStdString(w);
     message_->setText(tr("Loaded %1: %2 training and %3 validation samples at %4 ms.%5")
                           .arg(dataLabel_)
-                          .arg(train_.y.size())
-                          .arg(check_.y.size())
-                          .arg(fixed(train_.dt * 1e3, 3))
+                          .arg(data_.train.y.size())
+                          .arg(data_.check.y.size())
+                          .arg(fixed(data_.train.dt * 1e3, 3))
                           .arg(warnings.isEmpty() ? QString() : tr(" Warning: ") + warnings.join(QStringLiteral(" "))));
   } catch (const std::exception& e) {
     message_->setText(tr("Not loaded: %1").arg(QString::fromStdString(e.what())));
     return false;
   }
-  poly_.reset();
-  nn_.reset();
+  model_.reset();
   redraw();
   return true;
 }
@@ -407,113 +373,67 @@ bool IdentificationPanel::fit() {
     return false;
   }
   const QString s = structure_->currentText();
-  cancelFlag_ = false;
-  progressValue_ = 0;
-  pendingPoly_.reset();
-  pendingNn_.reset();
-  pendingError_.clear();
-  const ident::IdData train = train_, check = check_;
+  ident::ModelSpec spec;
+  spec.structure = s.toStdString();
   if (s == QLatin1String("nn")) {
-    ident::NeuralOptions o;
-    o.epochs = epochs_->value();
-    o.hidden.clear();
-    for (const QString& h : hidden_->text().split(QLatin1Char(','), Qt::SkipEmptyParts)) {
-      bool ok = false;
-      const int n = h.trimmed().toInt(&ok);
-      if (!ok || n < 1 || n > 512) {
-        message_->setText(tr("Not fitted: hidden layer '%1' is not a size 1..512").arg(h.trimmed()));
-        return false;
-      }
-      o.hidden.push_back(n);
+    spec.neural.epochs = epochs_->value();
+    try {
+      spec.neural.hidden = ident::parseHiddenLayers(hidden_->text().toStdString());
+    } catch (const std::invalid_argument& e) {
+      message_->setText(tr("Not fitted: %1").arg(QString::fromStdString(e.what())));
+      return false;
     }
-    o.cancel = &cancelFlag_;
-    const int epochs = o.epochs;
-    o.progress = [this, epochs](int epoch, double, double) { progressValue_ = static_cast<double>(epoch) / epochs; };
-    worker_ = QThread::create([this, o, train, check] {
-      try {
-        pendingNn_ = ident::trainNeural(train, &check, o);
-      } catch (const std::exception& e) {
-        pendingError_ = QString::fromStdString(e.what());
-      }
-    });
+    spec.neural.cancel = task_->cancelFlag();
+    const int epochs = spec.neural.epochs;
+    spec.neural.progress = [p = task_->progress(), epochs](int epoch, double, double) { *p = static_cast<double>(epoch) / epochs; };
   } else {
-    ident::Structure st;
-    ident::parseStructure(s.toStdString(), st);
-    ident::Orders o;
-    o.na = na_->value();
-    o.nb = nb_->value();
-    o.nc = nc_->value();
-    o.nd = nd_->value();
-    o.nf = nf_->value();
-    o.nk = nk_->value();
-    ident::PemOptions po;
-    po.cancel = &cancelFlag_;
-    po.progress = [this](int it, double) { progressValue_ = std::min(0.99, it / 30.0); };
-    worker_ = QThread::create([this, st, o, po, train] {
-      try {
-        pendingPoly_ = ident::fitModel(train, st, o, po);
-      } catch (const std::exception& e) {
-        pendingError_ = QString::fromStdString(e.what());
-      }
-    });
+    spec.orders.na = na_->value();
+    spec.orders.nb = nb_->value();
+    spec.orders.nc = nc_->value();
+    spec.orders.nd = nd_->value();
+    spec.orders.nf = nf_->value();
+    spec.orders.nk = nk_->value();
+    spec.pem.cancel = task_->cancelFlag();
+    spec.pem.progress = [p = task_->progress()](int it, double) { *p = std::min(0.99, it / 30.0); };
   }
-  connect(worker_, &QThread::finished, this, &IdentificationPanel::finish);
+  pending_.reset();
+  task_->start([this, spec, data = data_] { pending_ = ident::identify(data, spec); },
+               [this](const QString& error) { finish(error); });
   fit_->setEnabled(false);
   scanButton_->setEnabled(false);
   cancel_->setEnabled(true);
   message_->setText(tr("Fitting %1 on %2...").arg(s, dataLabel_));
-  poll_->start();
-  worker_->start();
   return true;
 }
 
-void IdentificationPanel::cancel() { cancelFlag_ = true; }
+void IdentificationPanel::cancel() { task_->cancel(); }
+bool IdentificationPanel::busy() const { return task_->running(); }
 
-void IdentificationPanel::finish() {
-  poll_->stop();
-  worker_->deleteLater();
-  worker_ = nullptr;
+void IdentificationPanel::finish(const QString& error) {
   fit_->setEnabled(true);
   scanButton_->setEnabled(true);
   cancel_->setEnabled(false);
+  const bool cancelled = task_->cancelRequested();
   bool ok = false;
-  if (!pendingError_.isEmpty()) {
-    message_->setText(tr("Not fitted: %1").arg(pendingError_));
-  } else if (cancelFlag_.load() && !(pendingNn_ && pendingNn_->bestEpoch > 0)) {
+  if (!error.isEmpty()) {
+    message_->setText(tr("Not fitted: %1").arg(error));
+  } else if (cancelled && !(pending_ && pending_->neural && pending_->neural->bestEpoch > 0)) {
     message_->setText(tr("Cancelled; the last model stays."));
-  } else if (pendingPoly_ || pendingNn_) {
-    poly_.reset();
-    nn_.reset();
-    if (pendingPoly_) {
-      poly_ = *pendingPoly_;
-      poly_->u0 = u0_;
-      poly_->y0 = y0_;
-      validation_ = ident::validate(*poly_, check_.u, check_.y);
-      simTrain_ = poly_->simulate(train_.u, train_.y);
-      simCheck_ = poly_->simulate(check_.u, check_.y);
-    } else {
-      nn_ = *pendingNn_;
-      simTrain_ = nn_->simulate(train_.u, train_.y);
-      simCheck_ = nn_->simulate(check_.u, check_.y);
-      validation_ = {};
-      validation_.fitPercent = ident::fitPercent(check_.y, simCheck_);
-      validation_.oneStepFitPercent = ident::fitPercent(check_.y, nn_->predict(check_.u, check_.y));
-      validation_.correlations = ident::residualCorrelations(check_.u, check_.y - nn_->predict(check_.u, check_.y));
-    }
-    const double trainFit = ident::fitPercent(train_.y, simTrain_);
+  } else if (pending_) {
+    model_ = std::move(pending_);
+    eval_ = ident::evaluate(*model_, data_);
     // QString::arg takes "%" literally: one is one.
     message_->setText(tr("%1: fit %2 %, validation fit %3 %, one-step %4 %")
-                          .arg(structure_->currentText(), fixed(trainFit, 2), fixed(validation_.fitPercent, 2),
-                               fixed(validation_.oneStepFitPercent, 2)) +
-                      (cancelFlag_.load() ? tr(" (cancelled: the best epoch so far)") : QString()));
+                          .arg(structure_->currentText(), fixed(eval_.trainFitPercent, 2), fixed(eval_.validation.fitPercent, 2),
+                               fixed(eval_.validation.oneStepFitPercent, 2)) +
+                      (cancelled ? tr(" (cancelled: the best epoch so far)") : QString()));
     progress_->setValue(100);
     addModelRow();
     ok = true;
   }
-  save_->setEnabled(poly_ || nn_);
-  apply_->setEnabled(poly_.has_value());
-  pendingPoly_.reset();
-  pendingNn_.reset();
+  save_->setEnabled(model_.has_value());
+  apply_->setEnabled(model_ && model_->poly);
+  pending_.reset();
   redraw();
   emit fitFinished(ok);
 }
@@ -522,18 +442,18 @@ void IdentificationPanel::addModelRow() {
   const int r = models_->rowCount();
   models_->insertRow(r);
   QString orders;
-  if (poly_) {
-    const auto o = poly_->orders();
+  if (model_->poly) {
+    const auto o = model_->poly->orders();
     orders = QStringLiteral("na %1 nb %2 nc %3 nd %4 nf %5 nk %6").arg(o.na).arg(o.nb).arg(o.nc).arg(o.nd).arg(o.nf).arg(o.nk);
-  } else if (nn_) {
+  } else {
     QStringList sizes;
-    for (int s : nn_->layers) sizes << QString::number(s);
-    orders = sizes.join(QStringLiteral("-")) + tr(", %1 epochs").arg(nn_->trainLoss.size());
+    for (int s : model_->neural->layers) sizes << QString::number(s);
+    orders = sizes.join(QStringLiteral("-")) + tr(", %1 epochs").arg(model_->neural->trainLoss.size());
   }
-  const double trainFit = ident::fitPercent(train_.y, simTrain_);
-  const auto& c = validation_.correlations;
+  const auto& c = eval_.validation.correlations;
   const QStringList cells{structure_->currentText() + QStringLiteral(" (") + dataLabel_ + QStringLiteral(")"), orders,
-                          fixed(trainFit, 2), fixed(validation_.fitPercent, 2), fixed(validation_.oneStepFitPercent, 2),
+                          fixed(eval_.trainFitPercent, 2), fixed(eval_.validation.fitPercent, 2),
+                          fixed(eval_.validation.oneStepFitPercent, 2),
                           tr("%1 % of lags outside").arg(100 * c.autoOutside(), 0, 'f', 0)};
   for (int k = 0; k < cells.size(); ++k) models_->setItem(r, k, new QTableWidgetItem(cells[k]));
 }
@@ -544,18 +464,16 @@ bool IdentificationPanel::orderScan() {
     return false;
   }
   try {
-    const auto rows = ident::arxOrderScan(train_, 1, 4, 1, 4, nk_->value());
+    const auto rows = ident::orderScan(data_, 1, 4, 1, 4, nk_->value());
     scan_->setRowCount(static_cast<int>(rows.size()));
     for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
-      const auto& row = rows[static_cast<std::size_t>(r)];
-      const ident::PolyModel m = ident::fitArx(train_, row.na, row.nb, row.nk);
-      const bool stable = ident::isStable(m.A);
-      const QStringList cells{QString::number(row.na), QString::number(row.nb), QString::number(row.parameters),
-                              fixed(row.aic, 1), QString::number(row.fpe, 'e', 3),
-                              stable ? fixed(ident::fitPercent(check_.y, m.simulate(check_.u, check_.y)), 2) : tr("unstable")};
+      const auto& s = rows[static_cast<std::size_t>(r)];
+      const QStringList cells{QString::number(s.row.na), QString::number(s.row.nb), QString::number(s.row.parameters),
+                              fixed(s.row.aic, 1), QString::number(s.row.fpe, 'e', 3),
+                              s.stable ? fixed(s.validationFitPercent, 2) : tr("unstable")};
       for (int k = 0; k < cells.size(); ++k) scan_->setItem(r, k, new QTableWidgetItem(cells[k]));
     }
-    message_->setText(tr("Order scan: the least AIC is na %1, nb %2").arg(rows[0].na).arg(rows[0].nb));
+    message_->setText(tr("Order scan: the least AIC is na %1, nb %2").arg(rows[0].row.na).arg(rows[0].row.nb));
   } catch (const std::exception& e) {
     message_->setText(tr("No order scan: %1").arg(QString::fromStdString(e.what())));
     return false;
@@ -564,19 +482,14 @@ bool IdentificationPanel::orderScan() {
 }
 
 bool IdentificationPanel::saveModel(const QString& path) {
-  nlohmann::json j;
-  if (poly_) j = ident::toJson(*poly_);
-  else if (nn_) {
-    j = ident::toJson(*nn_);
-    j["u0"] = u0_;
-    j["y0"] = y0_;
-  } else {
+  if (!model_) {
     message_->setText(tr("Nothing to save: fit a model first."));
     return false;
   }
-  std::ofstream f(path.toStdString());
-  if (!(f << j.dump(2) << "\n")) {
-    message_->setText(tr("Not saved: %1 cannot be written").arg(path));
+  try {
+    ident::saveModel(*model_, path.toStdString());
+  } catch (const std::exception& e) {
+    message_->setText(tr("Not saved: %1").arg(QString::fromStdString(e.what())));
     return false;
   }
   message_->setText(tr("Saved to %1").arg(path));
@@ -586,23 +499,23 @@ bool IdentificationPanel::saveModel(const QString& path) {
 void IdentificationPanel::redraw() {
   for (auto* p : plots()) clearCurves(p);
   if (hasData()) {
-    const double offset = tTrain_.empty() ? 0 : tTrain_.back() + train_.dt;
+    const double offset = data_.tTrain.empty() ? 0 : data_.tTrain.back() + data_.train.dt;
     std::vector<double> tc;
-    for (double t : tCheck_) tc.push_back(t - (tCheck_.empty() ? 0 : tCheck_.front()) + offset);  // validation after training
+    for (double t : data_.tCheck) tc.push_back(t - data_.tCheck.front() + offset);  // validation after training
     auto abs = [&](const Eigen::VectorXd& v) {
       std::vector<double> out = toStd(v);
-      for (double& x : out) x += y0_;
+      for (double& x : out) x += data_.y0;
       return out;
     };
-    addCurve(outPlot_, tr("measured (training)"), tTrain_, abs(train_.y), QColor(30, 90, 200), false);
-    addCurve(outPlot_, tr("measured (validation)"), tc, abs(check_.y), QColor(20, 150, 60), false);
-    if (simTrain_.size() == train_.y.size() && (poly_ || nn_)) {
-      addCurve(outPlot_, tr("model"), tTrain_, abs(simTrain_), QColor(200, 40, 40), true);
-      addCurve(outPlot_, tr("model (validation)"), tc, abs(simCheck_), QColor(200, 40, 40), true);
+    addCurve(outPlot_, tr("measured (training)"), data_.tTrain, abs(data_.train.y), QColor(30, 90, 200), false);
+    addCurve(outPlot_, tr("measured (validation)"), tc, abs(data_.check.y), QColor(20, 150, 60), false);
+    if (model_ && eval_.simTrain.size() == data_.train.y.size()) {
+      addCurve(outPlot_, tr("model"), data_.tTrain, abs(eval_.simTrain), QColor(200, 40, 40), true);
+      addCurve(outPlot_, tr("model (validation)"), tc, abs(eval_.simCheck), QColor(200, 40, 40), true);
     }
   }
-  const auto& c = validation_.correlations;
-  if ((poly_ || nn_) && !c.auto_.empty()) {
+  const auto& c = eval_.validation.correlations;
+  if (model_ && !c.auto_.empty()) {
     std::vector<double> lag, lagC;
     for (std::size_t k = 0; k < c.auto_.size(); ++k) lag.push_back(static_cast<double>(k));
     for (int k = -c.maxLag; k <= c.maxLag; ++k) lagC.push_back(k);
@@ -612,11 +525,12 @@ void IdentificationPanel::redraw() {
     auto* lower = addCurve(corrPlot_, tr("-99 % bound"), {-double(c.maxLag), double(c.maxLag)}, {-c.bound, -c.bound}, Qt::gray, true);
     lower->setItemAttribute(QwtPlotItem::Legend, false);  // "99 % bound" names the pair
   }
-  if (nn_) {
+  if (model_ && model_->neural) {
+    const ident::NeuralModel& nn = *model_->neural;
     std::vector<double> ep;
-    for (std::size_t k = 0; k < nn_->trainLoss.size(); ++k) ep.push_back(static_cast<double>(k + 1));
-    addCurve(lossPlot_, tr("training"), ep, nn_->trainLoss, QColor(30, 90, 200), false);
-    addCurve(lossPlot_, tr("validation"), ep, nn_->validationLoss, QColor(20, 150, 60), false);
+    for (std::size_t k = 0; k < nn.trainLoss.size(); ++k) ep.push_back(static_cast<double>(k + 1));
+    addCurve(lossPlot_, tr("training"), ep, nn.trainLoss, QColor(30, 90, 200), false);
+    addCurve(lossPlot_, tr("validation"), ep, nn.validationLoss, QColor(20, 150, 60), false);
   }
   for (auto* p : plots()) p->replot();
 }

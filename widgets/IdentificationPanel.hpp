@@ -10,15 +10,11 @@
 // the simulated robot as the axis's response.
 #include <QString>
 #include <QWidget>
-#include <atomic>
 #include <memory>
 #include <optional>
 #include <vector>
 
-#include "ident/Dataset.hpp"
-#include "ident/NeuralModel.hpp"
-#include "ident/PolyModel.hpp"
-#include "ident/Validation.hpp"
+#include "ident/Workflow.hpp"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -29,11 +25,11 @@ class QPushButton;
 class QSpinBox;
 class QStackedWidget;
 class QTableWidget;
-class QThread;
-class QTimer;
 class QwtPlot;
 
 namespace wb::widgets {
+
+class WorkerTask;
 
 class IdentificationPanel : public QWidget {
   Q_OBJECT
@@ -54,8 +50,8 @@ class IdentificationPanel : public QWidget {
   bool fit();
   void cancel();
   bool orderScan();
-  bool busy() const { return worker_ != nullptr; }
-  bool hasData() const { return train_.y.size() > 0; }
+  bool busy() const;
+  bool hasData() const { return data_.train.y.size() > 0; }
   /// Save the current model (JSON); false and a message on failure.
   bool saveModel(const QString& path);
 
@@ -75,7 +71,7 @@ class IdentificationPanel : public QWidget {
   void applyRequested(int axis, const QString& modelJson);
 
  private:
-  void finish();
+  void finish(const QString& error);
   void redraw();
   void updateOrderFields();
   void addModelRow();
@@ -91,26 +87,12 @@ class IdentificationPanel : public QWidget {
   QLabel* message_;
   QwtPlot *outPlot_, *corrPlot_, *lossPlot_;
   QTableWidget *models_, *scan_;
-  QTimer* poll_;
+  WorkerTask* task_;
 
-  ident::IdData train_, check_;
-  std::vector<double> tTrain_, tCheck_;
-  double u0_ = 0, y0_ = 0;
+  ident::PreparedData data_;
   QString dataLabel_;
-
-  // The current model and what it gives.
-  std::optional<ident::PolyModel> poly_;
-  std::optional<ident::NeuralModel> nn_;
-  ident::Validation validation_;
-  Eigen::VectorXd simTrain_, simCheck_;
-
-  // Worker.
-  QThread* worker_ = nullptr;
-  std::atomic<bool> cancelFlag_{false};
-  std::atomic<double> progressValue_{0.0};
-  std::optional<ident::PolyModel> pendingPoly_;
-  std::optional<ident::NeuralModel> pendingNn_;
-  QString pendingError_;
+  std::optional<ident::FittedModel> model_, pending_;  // the current one and the one a fit makes
+  ident::Evaluation eval_;                            // the current model's
 };
 
 }  // namespace wb::widgets

@@ -219,7 +219,7 @@ void TrajectoryPanel::recompute() {
   trajectory::StudyRequest req;
   req.path = spec();
   req.knots = knots_->value();
-  trajectory::parsePlacement(placement_->currentText().toStdString(), req.placement);
+  if (!trajectory::parsePlacement(placement_->currentText().toStdString(), req.placement)) return;  // the combo holds only known names
   req.methods.clear();
   for (trajectory::Method m : trajectory::allMethods())
     if (methods_.value(static_cast<int>(m))->isChecked()) req.methods.push_back(m);

@@ -30,6 +30,11 @@ Eigen::VectorXd sweepTarget(const model::RobotModel& m, const Eigen::VectorXd& s
   return target;
 }
 
+std::shared_ptr<const trajectory::JointTrajectory> sweepReference(const model::RobotModel& m, const Eigen::VectorXd& start,
+                                                                  double speed) {
+  return trajectory::jointMove(m, start, sweepTarget(m, start), speed);
+}
+
 std::vector<std::unique_ptr<TorqueController>> makeControllers(const model::RobotModel& m, const Eigen::VectorXd& q0,
                                                                double wn, bool modelMotors) {
   const int n = m.dof();
@@ -81,7 +86,7 @@ Comparison compareControllers(const model::RobotModel& m, const ComparisonOption
   out.plant = motors ? "motors+friction" : "rigid";
   out.start = m.readyPose();
   out.target = sweepTarget(m, out.start);
-  const auto move = trajectory::jointMove(m, out.start, out.target, opt.speed);
+  const auto move = sweepReference(m, out.start, opt.speed);
   out.duration = move->endTime() + opt.settle;
   TrackingOptions t;
   t.dt = opt.dt;

@@ -37,6 +37,10 @@ struct Comparison {
 bool hasMotors(const model::RobotModel& m);
 /// The sweep's goal: from `start`, every joint a third of the way to the nearer end of its range.
 Eigen::VectorXd sweepTarget(const model::RobotModel& m, const Eigen::VectorXd& start);
+/// The sweep every controller study tracks: a joint move from `start` to sweepTarget at
+/// `speed` (a share of the joint limits).
+std::shared_ptr<const trajectory::JointTrajectory> sweepReference(const model::RobotModel& m, const Eigen::VectorXd& start,
+                                                                  double speed);
 
 /// Every controller with gains for `m` at its ready pose (throws GainError if a gain check fails).
 std::vector<std::unique_ptr<TorqueController>> makeControllers(const model::RobotModel& m, const Eigen::VectorXd& q0,

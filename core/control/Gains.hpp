@@ -5,11 +5,13 @@
 #include <Eigen/Core>
 #include <stdexcept>
 #include <string>
+#include "util/Error.hpp"
 
 namespace wb::control {
 
-struct GainError : std::invalid_argument {
-  using std::invalid_argument::invalid_argument;
+/// Gains the loop cannot run with (which gain, of which joint, and why).
+struct GainError : Error {
+  using Error::Error;
 };
 
 struct JointGains {

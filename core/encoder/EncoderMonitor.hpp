@@ -15,7 +15,7 @@
 
 #include "encoder/Capture.hpp"
 #include "encoder/StreamParser.hpp"
-#include "engine/LatestValue.hpp"
+#include "concurrency/LatestValue.hpp"
 #include "model/RobotModel.hpp"
 
 namespace wb::encoder {
@@ -75,7 +75,7 @@ class EncoderMonitor {
   bool start(MonitorSource src, std::vector<AxisScale> scales, std::string& error);
   void stop();
   bool running() const { return thread_.joinable(); }
-  engine::LatestValue<Snapshot>& snapshots() { return out_; }
+  concurrency::LatestValue<Snapshot>& snapshots() { return out_; }
 
  private:
   struct Axis;
@@ -89,7 +89,7 @@ class EncoderMonitor {
   std::vector<Axis> axes_;
   std::thread thread_;
   std::atomic<bool> stop_{false};
-  engine::LatestValue<Snapshot> out_;
+  concurrency::LatestValue<Snapshot> out_;
 };
 
 }  // namespace wb::encoder

@@ -42,6 +42,9 @@ Engine::Engine(std::shared_ptr<const model::RobotModel> model, std::unique_ptr<l
           throw std::invalid_argument("engine: the link has " + std::to_string(link_->dof()) + " joints, the robot " +
                                       model_->name + " has " + std::to_string(model_->dof()));
         if (!(link_->period() > 0)) throw std::invalid_argument("engine: the link's period must be > 0 s");
+        if (model_->dof() > model::kMaxJoints)
+          throw std::invalid_argument("engine: the robot " + model_->name + " has " + std::to_string(model_->dof()) +
+                                      " joints, the engine runs at most " + std::to_string(model::kMaxJoints));
         SafetyLimits l = SafetyLimits::fromModel(*model_, cfg.softMargin);
         l.followingError = cfg.followingError;
         return SafetyFilter(std::move(l), link_->period());
@@ -72,7 +75,7 @@ bool Engine::open(std::string& error) {
   cmd_ = safety_.lastCommand();
   cmdPrev_ = cmd_;
   qRef_ = cmd_;
-  const ControlInput in{0, dt_, &q_, &qd_, &safety_.lastCommand()};
+  const MotionInput in{0, dt_, &q_, &qd_, &safety_.lastCommand()};
   hold_.start(in);
   active_ = &hold_;
   opened_ = true;
@@ -144,7 +147,7 @@ void Engine::enterStop(StopReason r) noexcept {
   jog_.stop();
 }
 
-void Engine::release(std::shared_ptr<Controller> c) noexcept {
+void Engine::release(std::shared_ptr<MotionGenerator> c) noexcept {
   if (!c) return;
   for (auto& p : pending_)
     if (p && returns_.tryPush(std::move(p))) p.reset();
@@ -154,7 +157,7 @@ void Engine::release(std::shared_ptr<Controller> c) noexcept {
   // Both full means the GUI stopped collecting for a long time: only then free here.
 }
 
-void Engine::switchTo(Controller* c, std::shared_ptr<Controller> owner, const ControlInput& in) noexcept {
+void Engine::switchTo(MotionGenerator* c, std::shared_ptr<MotionGenerator> owner, const MotionInput& in) noexcept {
   if (c == active_) return;
   release(std::move(activeOwner_));
   activeOwner_ = std::move(owner);
@@ -162,19 +165,19 @@ void Engine::switchTo(Controller* c, std::shared_ptr<Controller> owner, const Co
   active_->start(in);
 }
 
-void Engine::drainCommands(const ControlInput& in) noexcept {
+void Engine::drainCommands(const MotionInput& in) noexcept {
   EngineCommand c;
   for (int k = 0; k < 8 && commands_.tryPop(c); ++k) {  // bounded work per cycle
     using T = EngineCommand::Type;
-    const bool motion = c.type == T::RunController || c.type == T::JogJoint || c.type == T::JogCartesian;
+    const bool motion = c.type == T::RunMotion || c.type == T::JogJoint || c.type == T::JogCartesian;
     if (motion && stop_ != StopReason::None) {
       ++ignored_;
-      release(std::move(c.controller));
+      release(std::move(c.motion));
       continue;
     }
     switch (c.type) {
-      case T::RunController:
-        if (c.controller) { Controller* raw = c.controller.get(); switchTo(raw, std::move(c.controller), in); }
+      case T::RunMotion:
+        if (c.motion) { MotionGenerator* raw = c.motion.get(); switchTo(raw, std::move(c.motion), in); }
         break;
       case T::JogJoint:
         switchTo(&jog_, nullptr, in);
@@ -202,7 +205,7 @@ void Engine::drainCommands(const ControlInput& in) noexcept {
         break;
       case T::None: break;
     }
-    release(std::move(c.controller));
+    release(std::move(c.motion));
   }
 }
 
@@ -239,7 +242,7 @@ void Engine::cycle(std::int64_t scheduled, std::int64_t woke) noexcept {
     }
   }
   prevOk_ = ok;
-  const ControlInput in{t, dt_, &q_, &qd_, &safety_.lastCommand()};
+  const MotionInput in{t, dt_, &q_, &qd_, &safety_.lastCommand()};
   // 2. commands (the out-of-band E-stop first: a reset queued after it then applies)
   if (estopRequested_.exchange(false, std::memory_order_acq_rel)) enterStop(StopReason::EStop);
   drainCommands(in);
@@ -263,15 +266,15 @@ void Engine::cycle(std::int64_t scheduled, std::int64_t woke) noexcept {
     enterStop(StopReason::GuiUnresponsive);
   // 4. controller
   if (stop_ == StopReason::None) {
-    const ControlStatus cs = active_->step(in, qRef_, desired_);
-    if (cs == ControlStatus::Fault) {
+    const MotionStatus cs = active_->step(in, qRef_, desired_);
+    if (cs == MotionStatus::Fault) {
       enterStop(StopReason::ControllerFault);
-    } else if (cs == ControlStatus::Finished) {
-      s.flags |= kControllerDone;
-      ++tasksFinished_;
+    } else if (cs == MotionStatus::Finished) {
+      s.flags |= kMotionDone;
+      ++motionsFinished_;
       taskDone_ = true;
       switchTo(&hold_, nullptr, in);
-      hold_.start(ControlInput{t, dt_, &q_, &qd_, &desired_});
+      hold_.start(MotionInput{t, dt_, &q_, &qd_, &desired_});
     }
   }
   // 5. clamp
@@ -342,7 +345,7 @@ void Engine::publish(const CycleSample& s) noexcept {
   st.lastTargetStatus = fb_.status;
   st.overruns = overruns_;
   st.samplesDropped = dropped_;
-  st.tasksFinished = tasksFinished_;
+  st.motionsFinished = motionsFinished_;
   st.commandsIgnored = ignored_;
   st.implausible = implausible_;
   st.ioWritesRefused = ioRefused_;
@@ -356,7 +359,7 @@ bool Engine::post(EngineCommand c) {
 }
 
 void Engine::collectReleased() {
-  std::shared_ptr<Controller> p;
+  std::shared_ptr<MotionGenerator> p;
   while (returns_.tryPop(p)) p.reset();
 }
 
@@ -365,7 +368,7 @@ EngineSummary Engine::summary() const {
   s.cycles = cycles_;
   s.overruns = overruns_;
   s.samplesDropped = dropped_;
-  s.tasksFinished = tasksFinished_;
+  s.motionsFinished = motionsFinished_;
   s.implausibleFeedback = implausible_;
   s.stop = stop_;
   s.linkLost = lost_;

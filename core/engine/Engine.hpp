@@ -15,11 +15,11 @@
 #include "engine/ArmState.hpp"
 #include "engine/Clock.hpp"
 #include "engine/EngineCommand.hpp"
-#include "engine/JogController.hpp"
-#include "engine/LatestValue.hpp"
+#include "engine/JogMotion.hpp"
+#include "concurrency/LatestValue.hpp"
 #include "engine/Safety.hpp"
 #include "engine/Sample.hpp"
-#include "engine/SpscRing.hpp"
+#include "concurrency/SpscRing.hpp"
 #include "engine/TimingStats.hpp"
 #include "link/RobotLink.hpp"
 
@@ -36,17 +36,18 @@ struct EngineConfig {
 };
 
 struct EngineSummary {
-  std::uint64_t cycles = 0, overruns = 0, samplesDropped = 0, tasksFinished = 0;
+  std::uint64_t cycles = 0, overruns = 0, samplesDropped = 0, motionsFinished = 0;
   std::uint64_t implausibleFeedback = 0;  ///< decodable feedback that jumped further than the arm can move
   StopReason stop = StopReason::None;
   bool linkLost = false;
   link::LinkCounters link;
-  Percentiles wakeLatency, compute, period;
+  util::Percentiles wakeLatency, compute, period;  ///< s
 };
 
 class Engine {
  public:
-  /// The model must outlive the engine. Throws std::invalid_argument on a mismatched link.
+  /// The engine shares the model (held for its life). Throws std::invalid_argument on a
+  /// mismatched link, a robot of more than model::kMaxJoints joints or a period <= 0.
   Engine(std::shared_ptr<const model::RobotModel> model, std::unique_ptr<link::RobotLink> link, EngineConfig cfg = {});
   ~Engine();
   Engine(const Engine&) = delete;
@@ -75,9 +76,9 @@ class Engine {
   void heartbeat() noexcept { beats_.fetch_add(1, std::memory_order_relaxed); }
   /// Free what the engine released (post() does this too).
   void collectReleased();
-  SpscRing<CycleSample>& samples() { return samples_; }
-  LatestValue<ArmState>& armState() { return armState_; }
-  LatestValue<EngineStatus>& status() { return status_; }
+  concurrency::SpscRing<CycleSample>& samples() { return samples_; }
+  concurrency::LatestValue<ArmState>& armState() { return armState_; }
+  concurrency::LatestValue<EngineStatus>& status() { return status_; }
 
   // --- after a run (or from the thread that runs runCycles) ---
   EngineSummary summary() const;
@@ -94,9 +95,9 @@ class Engine {
   void threadMain();
   void loop(std::uint64_t maxCycles, bool untilTaskDone);
   void cycle(std::int64_t scheduled, std::int64_t woke) noexcept;
-  void drainCommands(const ControlInput& in) noexcept;
-  void switchTo(Controller* c, std::shared_ptr<Controller> owner, const ControlInput& in) noexcept;
-  void release(std::shared_ptr<Controller> c) noexcept;
+  void drainCommands(const MotionInput& in) noexcept;
+  void switchTo(MotionGenerator* c, std::shared_ptr<MotionGenerator> owner, const MotionInput& in) noexcept;
+  void release(std::shared_ptr<MotionGenerator> c) noexcept;
   void enterStop(StopReason r) noexcept;
   void publish(const CycleSample& s) noexcept;
 
@@ -109,17 +110,17 @@ class Engine {
   std::unique_ptr<Clock> clock_;
   SafetyFilter safety_;
   HoldPosition hold_;
-  JogController jog_;
-  Controller* active_ = nullptr;
-  std::shared_ptr<Controller> activeOwner_;
+  JogMotion jog_;
+  MotionGenerator* active_ = nullptr;
+  std::shared_ptr<MotionGenerator> activeOwner_;
   static constexpr int kPending = 16;
-  std::shared_ptr<Controller> pending_[kPending];  // releases waiting for room in the return queue
+  std::shared_ptr<MotionGenerator> pending_[kPending];  // releases waiting for room in the return queue
 
-  SpscRing<EngineCommand> commands_{64};
-  SpscRing<std::shared_ptr<Controller>> returns_{256};
-  SpscRing<CycleSample> samples_;
-  LatestValue<ArmState> armState_;
-  LatestValue<EngineStatus> status_;
+  concurrency::SpscRing<EngineCommand> commands_{64};
+  concurrency::SpscRing<std::shared_ptr<MotionGenerator>> returns_{256};
+  concurrency::SpscRing<CycleSample> samples_;
+  concurrency::LatestValue<ArmState> armState_;
+  concurrency::LatestValue<EngineStatus> status_;
 
   // cycle state (engine thread only)
   link::LinkFeedback fb_;
@@ -127,7 +128,7 @@ class Engine {
   Eigen::VectorXd q_, qIn_, qPrev_, qd_, qRef_, desired_, cmd_;
   bool prevOk_ = false;
   int missed_ = 0;
-  std::uint64_t cycles_ = 0, overruns_ = 0, dropped_ = 0, tasksFinished_ = 0, ignored_ = 0, implausible_ = 0, ioRefused_ = 0;
+  std::uint64_t cycles_ = 0, overruns_ = 0, dropped_ = 0, motionsFinished_ = 0, ignored_ = 0, implausible_ = 0, ioRefused_ = 0;
   bool overrunPending_ = false, taskDone_ = false;
   StopReason stop_ = StopReason::None;
   bool lost_ = false, opened_ = false;

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "engine/Controller.hpp"
+#include "engine/MotionGenerator.hpp"
 #include "engine/Status.hpp"
 #include "link/Monitor.hpp"
 
@@ -14,7 +14,7 @@ namespace wb::engine {
 struct EngineCommand {
   enum class Type : std::uint8_t {
     None,
-    RunController,  ///< take over with `controller` (built on the sender's side)
+    RunMotion,  ///< take over with `motion` (built on the sender's side)
     JogJoint,       ///< hold-to-move: axis at `value` rad/s (resend while held)
     JogCartesian,   ///< hold-to-move: tool twist `twist` (m/s, rad/s), base or tool frame
     JogStop,        ///< the jog button was released
@@ -26,7 +26,7 @@ struct EngineCommand {
     WriteOutputs,   ///< change output bits once (`io`): only on an explicit, confirmed user action
   };
   Type type = Type::None;
-  std::shared_ptr<Controller> controller;
+  std::shared_ptr<MotionGenerator> motion;
   int axis = 0;
   double value = 0;
   std::array<double, 6> twist{};
@@ -34,7 +34,7 @@ struct EngineCommand {
   link::MonitorTypes monitor{};
   link::IoWrite io{};
 
-  static EngineCommand run(std::shared_ptr<Controller> c) { EngineCommand e; e.type = Type::RunController; e.controller = std::move(c); return e; }
+  static EngineCommand run(std::shared_ptr<MotionGenerator> c) { EngineCommand e; e.type = Type::RunMotion; e.motion = std::move(c); return e; }
   static EngineCommand jogJoint(int axis, double velocity) { EngineCommand e; e.type = Type::JogJoint; e.axis = axis; e.value = velocity; return e; }
   static EngineCommand jogCartesian(const std::array<double, 6>& twist, bool toolFrame) {
     EngineCommand e; e.type = Type::JogCartesian; e.twist = twist; e.toolFrame = toolFrame; return e;
@@ -57,7 +57,7 @@ struct EngineStatus {
   std::uint16_t lastTargetStatus = 0;///< the robot controller's verdict on the last target
   std::uint64_t overruns = 0;
   std::uint64_t samplesDropped = 0;  ///< samples the ring could not take (the reader fell behind)
-  std::uint64_t tasksFinished = 0;   ///< controllers (e.g. trajectories) that ran to their end
+  std::uint64_t motionsFinished = 0;   ///< controllers (e.g. trajectories) that ran to their end
   std::uint64_t commandsIgnored = 0; ///< motion commands refused while stopped
   std::uint64_t implausible = 0;     ///< feedback packets dropped as physically impossible
   std::uint64_t ioWritesRefused = 0; ///< output writes the link would not take (one still unconfirmed)

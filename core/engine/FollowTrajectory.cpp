@@ -12,23 +12,23 @@ FollowTrajectory::FollowTrajectory(std::shared_ptr<const trajectory::JointTrajec
   qdd_.resize(traj_->dof());
 }
 
-void FollowTrajectory::start(const ControlInput& in) noexcept {
+void FollowTrajectory::start(const MotionInput& in) noexcept {
   t0_ = in.t;
   Eigen::VectorXd& q0 = qd_;  // scratch, overwritten in step()
   traj_->evaluate(traj_->startTime(), q0, qdd_, qdd_);
   badStart_ = q0.size() != in.lastCommand->size() || ((q0 - *in.lastCommand).cwiseAbs().maxCoeff() > tolerance_);
 }
 
-ControlStatus FollowTrajectory::step(const ControlInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept {
+MotionStatus FollowTrajectory::step(const MotionInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept {
   if (badStart_) {
     qRef = *in.lastCommand;
     qCmd = *in.lastCommand;
-    return ControlStatus::Fault;
+    return MotionStatus::Fault;
   }
   const double t = traj_->startTime() + (in.t - t0_);
   traj_->evaluate(t, qRef, qd_, qdd_);
   qCmd = qRef;
-  return t >= traj_->endTime() ? ControlStatus::Finished : ControlStatus::Running;
+  return t >= traj_->endTime() ? MotionStatus::Finished : MotionStatus::Running;
 }
 
 }  // namespace wb::engine

@@ -4,18 +4,18 @@
 // when the trajectory does not begin where the arm is commanded, so it can never jump.
 #include <memory>
 
-#include "engine/Controller.hpp"
+#include "engine/MotionGenerator.hpp"
 #include "trajectory/JointTrajectory.hpp"
 
 namespace wb::engine {
 
-class FollowTrajectory final : public Controller {
+class FollowTrajectory final : public MotionGenerator {
  public:
   /// startTolerance: largest allowed |q_traj(start) - last command| per joint (rad or m).
   explicit FollowTrajectory(std::shared_ptr<const trajectory::JointTrajectory> traj, double startTolerance = 0.02);
   const char* name() const noexcept override { return "trajectory"; }
-  void start(const ControlInput& in) noexcept override;
-  ControlStatus step(const ControlInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept override;
+  void start(const MotionInput& in) noexcept override;
+  MotionStatus step(const MotionInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept override;
   const trajectory::JointTrajectory& trajectory() const { return *traj_; }
 
  private:

@@ -20,18 +20,18 @@ MoveTo::MoveTo(const model::RobotModel& m, const Eigen::VectorXd& target, double
   if (!(speedScale > 0 && speedScale <= 1)) throw std::invalid_argument("move: speed scale must be in (0, 1]");
 }
 
-void MoveTo::start(const ControlInput& in) noexcept {
+void MoveTo::start(const MotionInput& in) noexcept {
   from_ = *in.lastCommand;
   t0_ = in.t;
   T_ = trajectory::moveDuration(m_, from_, target_, scale_, 0.1);  // the ptp5 timing; no allocation
 }
 
-ControlStatus MoveTo::step(const ControlInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept {
+MotionStatus MoveTo::step(const MotionInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept {
   const double tau = std::min(1.0, std::max(0.0, (in.t - t0_) / T_));
   const double s = tau * tau * tau * (10 + tau * (-15 + 6 * tau));
   qRef = from_ + s * (target_ - from_);
   qCmd = qRef;
-  return tau >= 1.0 ? ControlStatus::Finished : ControlStatus::Running;
+  return tau >= 1.0 ? MotionStatus::Finished : MotionStatus::Running;
 }
 
 }  // namespace wb::engine

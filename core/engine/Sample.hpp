@@ -4,20 +4,19 @@
 #include <array>
 #include <cstdint>
 
-#include "engine/ArmState.hpp"
+#include "model/Joints.hpp"
 #include "engine/Status.hpp"
 #include "link/Monitor.hpp"
 
 namespace wb::engine {
 
 struct CycleSample {
-  using Joints = std::array<double, ArmState::kMaxJoints>;
   std::uint64_t cycle = 0;
   double t = 0;                 ///< s since the run started (scheduled wake)
   int dof = 0;
-  Joints q{}, qd{};             ///< measured (rad, rad/s)
-  Joints qRef{};                ///< the controller's reference
-  Joints qCmd{};                ///< what was sent to the robot after safety
+  model::Joints q{}, qd{};             ///< measured (rad, rad/s)
+  model::Joints qRef{};                ///< the controller's reference
+  model::Joints qCmd{};                ///< what was sent to the robot after safety
   std::uint16_t flags = 0;      ///< SampleFlag bits
   StopReason stop = StopReason::None;
   std::int64_t wakeLatencyNs = 0;  ///< actual - scheduled wake

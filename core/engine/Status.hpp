@@ -33,7 +33,7 @@ enum SampleFlag : std::uint16_t {
   kNonFinite = 1 << 5,        ///< the controller produced NaN or inf: the command was held
   kStopped = 1 << 6,          ///< the engine is stopped and holds the last command
   kOverrun = 1 << 7,          ///< this cycle woke after the next deadline had passed
-  kControllerDone = 1 << 8,   ///< the controller finished its task (e.g. end of the trajectory)
+  kMotionDone = 1 << 8,   ///< the controller finished its task (e.g. end of the trajectory)
   kRejectedByController = 1 << 9,  ///< the robot controller reported it rejected the last target
 };
 

@@ -27,8 +27,8 @@ double TimingStats::quantile(double p) const noexcept {
   return static_cast<double>(max_) * 1e-9;
 }
 
-Percentiles TimingStats::summary() const noexcept {
-  Percentiles s;
+util::Percentiles TimingStats::summary() const noexcept {
+  util::Percentiles s;
   s.count = count_;
   if (count_ == 0) return s;
   s.min = static_cast<double>(min_) * 1e-9;

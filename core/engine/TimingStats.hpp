@@ -5,12 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-namespace wb::engine {
+#include "util/Statistics.hpp"
 
-struct Percentiles {
-  double min = 0, mean = 0, p50 = 0, p99 = 0, p999 = 0, max = 0;  ///< s
-  std::uint64_t count = 0;
-};
+namespace wb::engine {
 
 class TimingStats {
  public:
@@ -31,7 +28,7 @@ class TimingStats {
   std::uint64_t count() const { return count_; }
   /// The p-quantile (0..1) in seconds: the upper edge of the bin it falls in, capped at max.
   double quantile(double p) const noexcept;
-  Percentiles summary() const noexcept;
+  util::Percentiles summary() const noexcept;  ///< s
   const std::vector<std::uint64_t>& bins() const { return bins_; }
 
  private:

@@ -5,6 +5,8 @@
 // (linear interpolation) with a warning; detrending; a train / validation split. Bad files
 // fail naming the file, the line and the column.
 #include <stdexcept>
+
+#include "util/Error.hpp"
 #include <string>
 #include <vector>
 
@@ -12,8 +14,9 @@
 
 namespace wb::ident {
 
-struct DataError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+/// Identification data that cannot be used (file, line and column in the message).
+struct DataError : Error {
+  using Error::Error;
 };
 
 struct LoadedData {

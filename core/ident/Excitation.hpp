@@ -15,7 +15,7 @@
 namespace wb::ident {
 
 enum class Signal { Step, Square, Prbs, Chirp };
-bool parseSignal(const std::string& name, Signal& out);
+[[nodiscard]] bool parseSignal(const std::string& name, Signal& out);
 const char* signalName(Signal s);
 
 struct ExcitationOptions {

@@ -16,7 +16,7 @@ namespace wb::ident {
 enum class Structure { Arx, Armax, Oe, Bj };
 const char* structureName(Structure s);
 /// "arx", "armax", "oe", "bj"; false otherwise.
-bool parseStructure(const std::string& name, Structure& out);
+[[nodiscard]] bool parseStructure(const std::string& name, Structure& out);
 
 struct Orders {
   int na = 0, nb = 1, nc = 0, nd = 0, nf = 0, nk = 1;

@@ -36,7 +36,7 @@ sim::PlantOptions plantOptions() {
 ControllerEmulator::ControllerEmulator(const model::RobotModel& m, double period)
     : m_(m), dt_(period), plant_(m, plantOptions()), ws_(m) {
   if (!(period > 0)) throw std::invalid_argument("controller emulator: the period must be > 0 s");
-  if (m.dof() > engine::ArmState::kMaxJoints) throw std::invalid_argument("controller emulator: more than 8 joints");
+  if (m.dof() > model::kMaxJoints) throw std::invalid_argument("controller emulator: more than " + std::to_string(model::kMaxJoints) + " joints");
   substeps_ = std::max(1, static_cast<int>(std::ceil(period / 0.5e-3)));
   const int n = m.dof();
   wn_.resize(n);

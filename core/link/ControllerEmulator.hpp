@@ -81,8 +81,8 @@ class ControllerEmulator {
   Eigen::VectorXd wn_, zeta_, target_, tau_, g_;
   Eigen::MatrixXd M_;
   std::uint64_t rejected_ = 0;
-  std::array<AxisFilter, engine::ArmState::kMaxJoints> filters_;
-  std::array<bool, engine::ArmState::kMaxJoints> identified_{};
+  std::array<AxisFilter, model::kMaxJoints> filters_;
+  std::array<bool, model::kMaxJoints> identified_{};
   std::size_t identifiedCount_ = 0;
   Eigen::VectorXd qPrev_;
   // Monitor state

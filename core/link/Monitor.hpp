@@ -30,7 +30,7 @@ void writeSlot(std::uint16_t type, const std::array<double, 8>& v, MelfaData& d)
 /// "rad", "mm, rad", "pulse" or "%" (empty for NULL).
 const char* monitorUnit(std::uint16_t type) noexcept;
 /// A type by its protocol name (CMDCUR, FB_PULSE, ...; case-insensitive) or number.
-bool parseMonitorType(const std::string& s, std::uint16_t& type) noexcept;
+[[nodiscard]] bool parseMonitorType(const std::string& s, std::uint16_t& type) noexcept;
 
 /// A one-off change of output bits, sent only on an explicit user action.
 struct IoWrite {

@@ -7,12 +7,12 @@
 #include <cstdint>
 #include <string>
 
-#include "engine/ArmState.hpp"
+#include "model/Joints.hpp"
 #include "link/Monitor.hpp"
 
 namespace wb::link {
 
-using Joints = std::array<double, engine::ArmState::kMaxJoints>;
+using model::Joints;
 
 struct LinkFeedback {
   Joints q{};                  ///< measured joint positions (rad)

@@ -17,7 +17,7 @@ struct UdpAddress {
 };
 
 /// "HOST:PORT" or "HOST" (default port); false with `error` on a malformed or unknown host.
-bool parseUdpAddress(const std::string& text, std::uint16_t defaultPort, UdpAddress& out, std::string& error);
+[[nodiscard]] bool parseUdpAddress(const std::string& text, std::uint16_t defaultPort, UdpAddress& out, std::string& error);
 
 class UdpSocket {
  public:

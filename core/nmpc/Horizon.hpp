@@ -22,7 +22,7 @@ struct Horizon {
   static Horizon short20ms() { return {0.02, 0.005, sim::Method::Ode4}; }
   static Horizon long90ms() { return {0.09, 0.03, sim::Method::Ode4}; }
   /// "none", "20ms" or "90ms"; false if unknown.
-  static bool parsePreset(const std::string& name, Horizon& out);
+  [[nodiscard]] static bool parsePreset(const std::string& name, Horizon& out);
 };
 
 }  // namespace wb::nmpc

@@ -2,6 +2,8 @@
 #include "nmpc/HorizonExperiment.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "control/ControllerComparison.hpp"
 #include "kinematics/ForwardKinematics.hpp"
@@ -18,14 +20,13 @@ std::vector<HorizonRun> runHorizonExperiment(const HorizonExperimentOptions& opt
   for (const auto& name : robots) {
     auto m = std::make_shared<const model::RobotModel>(model::loadRobot(name));
     const Eigen::VectorXd start = m->readyPose();
-    const Eigen::VectorXd target = control::sweepTarget(*m, start);
-    std::shared_ptr<const trajectory::JointTrajectory> ref = trajectory::jointMove(*m, start, target, opt.speed);
+    std::shared_ptr<const trajectory::JointTrajectory> ref = control::sweepReference(*m, start, opt.speed);
     const double duration = ref->endTime() - ref->startTime() + 0.5;
     for (const char* preset : {"20ms", "90ms"}) {
       HorizonRun run;
       run.robot = m->name;
       run.preset = preset;
-      Horizon::parsePreset(preset, run.horizon);
+      if (!Horizon::parsePreset(preset, run.horizon)) throw std::logic_error(std::string("horizon preset ") + preset);
       NmpcOptions o;
       o.solver = opt.solver;
       o.horizon = run.horizon;
@@ -36,7 +37,7 @@ std::vector<HorizonRun> runHorizonExperiment(const HorizonExperimentOptions& opt
       t.dt = opt.dt;
       run.result = control::simulateTracking(*m, timed, *ref, duration, t);
       run.evaluationsMax = timed.evaluationsMax;
-      run.stepTimes = percentiles(timed.seconds);
+      run.stepTimes = util::percentiles(timed.seconds);
       const double early = 0.2 * (ref->endTime() - ref->startTime());  // r.t counts from the start
       double sq = 0;
       const auto& r = run.result;

@@ -23,7 +23,7 @@ struct HorizonRun {
   Eigen::Vector3d meanToolError = Eigen::Vector3d::Zero();  ///< mean p_ref - p per axis [m]
   double earlyMaxError = 0;    ///< max joint error over the first fifth of the move [rad]
   int evaluationsMax = 0;
-  StepTimes stepTimes;
+  util::Percentiles stepTimes;  ///< s
 };
 
 struct HorizonExperimentOptions {

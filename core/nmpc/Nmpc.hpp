@@ -18,7 +18,7 @@ namespace wb::nmpc {
 
 enum class Solver { Powell, LevenbergMarquardt };
 const char* solverName(Solver s);  ///< "powell", "lm"
-bool parseSolver(const std::string& name, Solver& out);
+[[nodiscard]] bool parseSolver(const std::string& name, Solver& out);
 
 struct NmpcOptions {
   Solver solver = Solver::Powell;

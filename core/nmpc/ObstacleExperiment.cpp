@@ -25,18 +25,6 @@ Eigen::VectorXd onPath(const Eigen::VectorXd& start, double j1) {
 }
 }  // namespace
 
-StepTimes percentiles(std::vector<double> s) {
-  StepTimes out;
-  if (s.empty()) return out;
-  std::sort(s.begin(), s.end());
-  auto at = [&](double share) { return s[std::min(s.size() - 1, static_cast<std::size_t>(share * (s.size() - 1) + 0.5))]; };
-  out.p50 = at(0.5);
-  out.p99 = at(0.99);
-  out.p999 = at(0.999);
-  out.max = s.back();
-  return out;
-}
-
 std::vector<JointBox> thesisObstacles(const Eigen::VectorXd& start) {
   std::vector<JointBox> boxes;
   for (double j1 : kPlaces) {
@@ -76,11 +64,11 @@ ObstacleExperimentResult runObstacleExperiment(const ObstacleExperimentOptions& 
   engine::Engine e(m, std::make_unique<link::SimulatedLink>(*m, opt.period, start), cfg);
   std::string err;
   if (!e.open(err)) throw std::runtime_error(err);
-  NmpcControllerOptions co;
+  NmpcMotionOptions co;
   co.nmpc.solver = opt.solver;
   co.nmpc.horizon = opt.horizon;
   co.budgetShare = 0;  // virtual time: every step runs to the solver's own end (deterministic)
-  auto nmpc = std::make_shared<NmpcController>(m, ref, r.boxes, r.spheres, co);
+  auto nmpc = std::make_shared<NmpcMotion>(m, ref, r.boxes, r.spheres, co);
   e.post(engine::EngineCommand::run(nmpc));
   const auto cycles = static_cast<std::uint64_t>((kDuration + co.settle + 1.0) / opt.period);
   for (std::uint64_t c = 0; c < cycles; ++c) {
@@ -94,7 +82,7 @@ ObstacleExperimentResult runObstacleExperiment(const ObstacleExperimentOptions& 
     }
     engine::CycleSample sample;
     while (e.samples().tryPop(sample)) r.samples.push_back(sample);
-    if (e.summary().tasksFinished > 0 || e.summary().stop != engine::StopReason::None) break;
+    if (e.summary().motionsFinished > 0 || e.summary().stop != engine::StopReason::None) break;
   }
   const std::size_t nObstacles = r.boxes.size() + r.spheres.size();
   r.minDistance.assign(nObstacles, 1e9);
@@ -122,7 +110,7 @@ ObstacleExperimentResult runObstacleExperiment(const ObstacleExperimentOptions& 
     for (int i = 0; i < 6; ++i) r.finalError = std::max(r.finalError, std::abs(goal[i] - s.q[static_cast<std::size_t>(i)]));
   }
   r.stopped = e.summary().stop != engine::StopReason::None;
-  r.stepTimes = percentiles(r.stepSeconds);
+  r.stepTimes = util::percentiles(r.stepSeconds);
   return r;
 }
 

@@ -7,7 +7,8 @@
 #include <vector>
 
 #include "engine/Sample.hpp"
-#include "nmpc/NmpcController.hpp"
+#include "util/Statistics.hpp"
+#include "nmpc/NmpcMotion.hpp"
 
 namespace wb::nmpc {
 
@@ -20,11 +21,6 @@ struct ObstacleExperimentOptions {
   double period = 3.5e-3;              ///< s, the engine cycle
 };
 
-/// Step-time percentiles of one run [s] (wall time: informative, never asserted).
-struct StepTimes {
-  double p50 = 0, p99 = 0, p999 = 0, max = 0;
-};
-StepTimes percentiles(std::vector<double> seconds);
 
 struct ObstacleExperimentResult {
   ObstacleExperimentOptions options;
@@ -44,7 +40,7 @@ struct ObstacleExperimentResult {
   int evaluationsMax = 0;            ///< cost evaluations in the worst step
   int deadlineStops = 0;             ///< steps the budget cut short
   bool stopped = false;              ///< the engine stopped (it should not)
-  StepTimes stepTimes;
+  util::Percentiles stepTimes;  ///< s, wall time: informative, never asserted
 };
 
 /// The boxes the workbench places (stated in the README): half-size 0.12 rad in joints 1 and

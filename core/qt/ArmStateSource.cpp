@@ -5,7 +5,7 @@
 
 namespace wb::coreqt {
 
-ArmStateSource::ArmStateSource(engine::LatestValue<engine::ArmState>& buffer, double hz, QObject* parent)
+ArmStateSource::ArmStateSource(concurrency::LatestValue<engine::ArmState>& buffer, double hz, QObject* parent)
     : QObject(parent), buffer_(buffer) {
   timer_.setInterval(static_cast<int>(std::lround(1000.0 / hz)));
   connect(&timer_, &QTimer::timeout, this, &ArmStateSource::poll);

@@ -5,7 +5,7 @@
 #include <QVector>
 
 #include "engine/ArmState.hpp"
-#include "engine/LatestValue.hpp"
+#include "concurrency/LatestValue.hpp"
 
 namespace wb::coreqt {
 
@@ -14,7 +14,7 @@ namespace wb::coreqt {
 class ArmStateSource : public QObject {
   Q_OBJECT
  public:
-  explicit ArmStateSource(engine::LatestValue<engine::ArmState>& buffer, double hz = 60.0, QObject* parent = nullptr);
+  explicit ArmStateSource(concurrency::LatestValue<engine::ArmState>& buffer, double hz = 60.0, QObject* parent = nullptr);
   /// Read now (tests, and the first frame after a robot change).
   void poll();
   const engine::ArmState& last() const { return last_; }
@@ -23,7 +23,7 @@ class ArmStateSource : public QObject {
   void armStateChanged(const QVector<double>& q);
 
  private:
-  engine::LatestValue<engine::ArmState>& buffer_;
+  concurrency::LatestValue<engine::ArmState>& buffer_;
   engine::ArmState last_;
   QTimer timer_;
 };

@@ -61,7 +61,7 @@ bool EngineController::connectLink(const QString& spec, std::shared_ptr<const mo
   }
   model_ = std::move(model);
   engine_ = std::move(e);
-  forward_ = std::make_unique<engine::SpscRing<engine::CycleSample>>(1 << 15);
+  forward_ = std::make_unique<concurrency::SpscRing<engine::CycleSample>>(1 << 15);
   drain_ = std::make_unique<record::SampleDrain>(engine_->samples(), forward_.get());
   drain_->start();
   engine_->heartbeat();
@@ -90,6 +90,22 @@ void EngineController::disconnectLink() {
   qCInfo(lcEngine).noquote() << "engine stopped on" << linkName_;
   linkName_.clear();
   emit connectionChanged(false);
+}
+
+EngineController::AxisApplied EngineController::applySimAxis(const link::AxisResponse& r,
+                                                             const std::function<bool(QString&)>& reconnect, QString& error) {
+  const std::vector<link::AxisResponse> before = simAxes_;
+  std::vector<link::AxisResponse> axes;
+  for (const auto& a : before)
+    if (a.axis != r.axis) axes.push_back(a);
+  axes.push_back(r);
+  simAxes_ = std::move(axes);
+  if (!connected() || !linkName_.startsWith(QLatin1String("sim"))) return AxisApplied::FromNextConnection;
+  if (reconnect(error)) return AxisApplied::Reconnected;
+  simAxes_ = before;  // the model does not fit this link: keep what ran
+  QString again;
+  if (!reconnect(again)) qCWarning(lcLink).noquote() << "the simulated link did not come back:" << again;
+  return AxisApplied::Refused;
 }
 
 bool EngineController::post(engine::EngineCommand c) { return engine_ && engine_->post(std::move(c)); }

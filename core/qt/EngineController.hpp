@@ -4,13 +4,13 @@
 // drain, and on a GUI-thread timer (50 Hz) hands the new samples over as one batch and the
 // engine status when it changed. The engine thread never touches a QObject.
 #include <QObject>
+#include <QString>
+#include <QTimer>
+#include <functional>
+#include <memory>
 #include <vector>
 
 #include "link/AxisResponse.hpp"
-#include <QString>
-#include <QTimer>
-#include <memory>
-#include <vector>
 
 #include "engine/Engine.hpp"
 #include "model/RobotModel.hpp"
@@ -34,6 +34,12 @@ class EngineController : public QObject {
   /// (empty: every axis is its servo and the rigid body).
   void setSimAxes(std::vector<link::AxisResponse> axes) { simAxes_ = std::move(axes); }
   const std::vector<link::AxisResponse>& simAxes() const { return simAxes_; }
+  enum class AxisApplied { FromNextConnection, Reconnected, Refused };
+  /// Make simulated axis r.axis answer as `r` (replacing any model it had). While a
+  /// simulated link runs, `reconnect` (which connects "sim" again the way the caller does)
+  /// brings it in now; when that fails the previous axes are restored and reconnected, and
+  /// the result is Refused with `error` from the failed connection.
+  AxisApplied applySimAxis(const link::AxisResponse& r, const std::function<bool(QString& error)>& reconnect, QString& error);
   bool connected() const { return engine_ != nullptr; }
   QString linkName() const { return linkName_; }
   const model::RobotModel* model() const { return model_.get(); }
@@ -49,7 +55,7 @@ class EngineController : public QObject {
   /// True while the engine's last status says it commands motion.
   bool moving() const { return engine_ && status_.moving && status_.stop == engine::StopReason::None; }
   bool stopped() const { return engine_ && status_.stop != engine::StopReason::None; }
-  engine::LatestValue<engine::ArmState>* armState() { return engine_ ? &engine_->armState() : nullptr; }
+  concurrency::LatestValue<engine::ArmState>* armState() { return engine_ ? &engine_->armState() : nullptr; }
   const engine::EngineStatus& lastStatus() const { return status_; }
 
   bool startRecording(const QString& path, QString& error);
@@ -66,7 +72,7 @@ class EngineController : public QObject {
  private:
   std::shared_ptr<const model::RobotModel> model_;
   std::unique_ptr<engine::Engine> engine_;
-  std::unique_ptr<engine::SpscRing<engine::CycleSample>> forward_;
+  std::unique_ptr<concurrency::SpscRing<engine::CycleSample>> forward_;
   std::unique_ptr<record::SampleDrain> drain_;
   std::vector<engine::CycleSample> batch_;
   engine::EngineStatus status_;

@@ -153,7 +153,7 @@ void CsvRecorder::write(const engine::CycleSample& s) {
   appendNumber(buffer_, s.t - t0_);
   buffer_ += ',';
   appendNumber(buffer_, s.t);
-  const engine::CycleSample::Joints* groups[] = {&s.q, &s.qRef, &s.qCmd, &s.qd};
+  const model::Joints* groups[] = {&s.q, &s.qRef, &s.qCmd, &s.qd};
   for (const auto* g : groups)
     for (int i = 0; i < dof_; ++i) {
       buffer_ += ',';

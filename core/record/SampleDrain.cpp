@@ -11,7 +11,7 @@ std::int64_t nowNs() {
 }
 }  // namespace
 
-SampleDrain::SampleDrain(engine::SpscRing<engine::CycleSample>& source, engine::SpscRing<engine::CycleSample>* forward,
+SampleDrain::SampleDrain(concurrency::SpscRing<engine::CycleSample>& source, concurrency::SpscRing<engine::CycleSample>* forward,
                          Observer observer)
     : source_(source), forward_(forward), observer_(std::move(observer)) {}
 

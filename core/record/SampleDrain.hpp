@@ -11,7 +11,7 @@
 #include <thread>
 
 #include "engine/Sample.hpp"
-#include "engine/SpscRing.hpp"
+#include "concurrency/SpscRing.hpp"
 #include "record/CsvRecorder.hpp"
 
 namespace wb::record {
@@ -20,7 +20,7 @@ class SampleDrain {
  public:
   using Observer = std::function<void(const engine::CycleSample&)>;
   /// `source` is the engine's ring; `forward` (may be null) receives a copy of every sample.
-  SampleDrain(engine::SpscRing<engine::CycleSample>& source, engine::SpscRing<engine::CycleSample>* forward = nullptr,
+  SampleDrain(concurrency::SpscRing<engine::CycleSample>& source, concurrency::SpscRing<engine::CycleSample>* forward = nullptr,
               Observer observer = {});
   ~SampleDrain() { stop(); }
 
@@ -38,8 +38,8 @@ class SampleDrain {
   std::uint64_t forwardDropped() const { return forwardDropped_.load(); }
 
  private:
-  engine::SpscRing<engine::CycleSample>& source_;
-  engine::SpscRing<engine::CycleSample>* forward_;
+  concurrency::SpscRing<engine::CycleSample>& source_;
+  concurrency::SpscRing<engine::CycleSample>* forward_;
   Observer observer_;
   mutable std::mutex mutex_;  // guards the recorder (drain thread vs the caller of start/stopRecording)
   CsvRecorder recorder_;

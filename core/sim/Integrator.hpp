@@ -11,7 +11,7 @@ enum class Method { Euler, Ode3, Ode4, Ode5 };
 /// "euler", "ode3" (Bogacki-Shampine), "ode4" (classic Runge-Kutta), "ode5" (Dormand-Prince).
 const char* methodName(Method m);
 /// Parse a name as above; false if unknown.
-bool parseMethod(const std::string& name, Method& out);
+[[nodiscard]] bool parseMethod(const std::string& name, Method& out);
 /// Derivative evaluations per step: 1, 3, 4, 6.
 int stagesOf(Method m);
 /// Order of accuracy: 1, 3, 4, 5.

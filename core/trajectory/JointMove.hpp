@@ -25,7 +25,7 @@ std::unique_ptr<JointTrajectory> jointMove(const model::RobotModel& m, const Eig
 /// Throws TrajectoryError "<file>: <field>: <reason>" (wrong joint count, times not
 /// increasing, a point outside the limits, unknown method).
 std::unique_ptr<JointTrajectory> loadJointPath(const std::string& path, const model::RobotModel& m);
-std::unique_ptr<JointTrajectory> parseJointPath(const std::string& text, const std::string& origin,
+[[nodiscard]] std::unique_ptr<JointTrajectory> parseJointPath(const std::string& text, const std::string& origin,
                                                const model::RobotModel& m);
 
 }  // namespace wb::trajectory

@@ -19,7 +19,7 @@ enum class Method {
             ///< of the carried-in tangent line when they do not): G1
 };
 const char* methodName(Method m);
-bool parseMethod(const std::string& s, Method& out);
+[[nodiscard]] bool parseMethod(const std::string& s, Method& out);
 const std::vector<Method>& allMethods();
 
 class JointTrajectory {

@@ -8,6 +8,7 @@
 #include "math/Transform.hpp"
 #include "model/RobotModel.hpp"
 #include "trajectory/CartesianPath.hpp"
+#include "util/Error.hpp"
 
 namespace wb::trajectory {
 
@@ -16,11 +17,11 @@ enum class KnotPlacement {
   Curvature,  ///< uniform in the turning angle, the integral of curvature along the path
 };
 const char* placementName(KnotPlacement p);
-bool parsePlacement(const std::string& s, KnotPlacement& out);
+[[nodiscard]] bool parsePlacement(const std::string& s, KnotPlacement& out);
 
 /// A path the robot cannot follow (a knot out of reach): names the knot, its time and position.
-struct TrajectoryError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct TrajectoryError : Error {
+  using Error::Error;
 };
 
 struct Knots {

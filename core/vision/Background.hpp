@@ -19,7 +19,7 @@ namespace wb::vision {
 
 enum class BackgroundMethod { ScharrDiff, Diff, RunningAverage, Mog2 };
 /// "scharr-diff", "diff", "running-average", "mog2"; false if none of them.
-bool parseBackgroundMethod(const std::string& name, BackgroundMethod& out);
+[[nodiscard]] bool parseBackgroundMethod(const std::string& name, BackgroundMethod& out);
 const char* backgroundMethodName(BackgroundMethod m);
 
 struct BackgroundOptions {

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <stdexcept>
 #include <string>
+#include "util/Error.hpp"
 
 namespace wb::vision {
 
@@ -38,8 +39,8 @@ struct Camera {
 };
 
 /// A camera file that cannot be used: what() names the file, the field and the reason.
-struct CameraFileError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct CameraFileError : Error {
+  using Error::Error;
 };
 
 }  // namespace wb::vision

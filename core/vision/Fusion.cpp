@@ -116,14 +116,14 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
   return objects_;
 }
 
-nmpc::ObstacleSet toObstacleSet(const std::vector<FusedObject>& objects, double stamp, double margin) {
+world::ObstacleSet toObstacleSet(const std::vector<FusedObject>& objects, double stamp, double margin) {
   std::vector<const FusedObject*> order;
   for (const auto& o : objects) order.push_back(&o);
   std::stable_sort(order.begin(), order.end(), [](const FusedObject* a, const FusedObject* b) { return a->confidence > b->confidence; });
-  nmpc::ObstacleSet set;
+  world::ObstacleSet set;
   set.stamp = stamp;
   for (const FusedObject* o : order) {
-    if (set.count == nmpc::ObstacleSet::kMax) break;
+    if (set.count == world::ObstacleSet::kMax) break;
     set.spheres[static_cast<std::size_t>(set.count++)] = {o->centre.x(), o->centre.y(), o->centre.z(), o->radius + margin};
   }
   return set;

@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "nmpc/ObstacleFeed.hpp"
+#include "world/ObstacleFeed.hpp"
 #include "vision/Camera.hpp"
 #include "vision/ScenePipeline.hpp"
 
@@ -57,6 +57,6 @@ class Fusion {
 
 /// The fused objects as the NMPC's spheres (stale ones too: better avoided than forgotten),
 /// radii grown by `margin` [m]; at most ObstacleSet::kMax, the most confident first.
-nmpc::ObstacleSet toObstacleSet(const std::vector<FusedObject>& objects, double stamp, double margin = 0.01);
+world::ObstacleSet toObstacleSet(const std::vector<FusedObject>& objects, double stamp, double margin = 0.01);
 
 }  // namespace wb::vision

@@ -10,7 +10,7 @@
 #include <thread>
 #include <vector>
 
-#include "nmpc/ObstacleFeed.hpp"
+#include "world/ObstacleFeed.hpp"
 #include "vision/CameraWorker.hpp"
 #include "vision/Fusion.hpp"
 
@@ -52,7 +52,7 @@ class VisionRig {
   CameraWorker& camera(int i) { return *workers_[static_cast<std::size_t>(i)]; }
   const CameraWorker& camera(int i) const { return *workers_[static_cast<std::size_t>(i)]; }
   /// What the engine's NMPC reads (its one reader).
-  std::shared_ptr<nmpc::ObstacleFeed> feed() const { return feed_; }
+  std::shared_ptr<world::ObstacleFeed> feed() const { return feed_; }
   RigSnapshot snapshot() const;
 
  private:
@@ -62,7 +62,7 @@ class VisionRig {
   RigOptions opt_;
   std::shared_ptr<SharedScene> scene_ = std::make_shared<SharedScene>();
   std::vector<std::unique_ptr<CameraWorker>> workers_;
-  std::shared_ptr<nmpc::ObstacleFeed> feed_ = std::make_shared<nmpc::ObstacleFeed>();
+  std::shared_ptr<world::ObstacleFeed> feed_ = std::make_shared<world::ObstacleFeed>();
   std::thread thread_;
   std::atomic<bool> running_{false}, stop_{false};
   mutable std::mutex snapMutex_;

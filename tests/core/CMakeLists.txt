@@ -37,19 +37,30 @@ wb_core_test(test_encoder_live)
 target_link_libraries(test_encoder_live PRIVATE wb_encoder)
 wb_core_test(test_ident)
 target_link_libraries(test_ident PRIVATE wb_ident)
+wb_core_test(test_ident_workflow)
+target_link_libraries(test_ident_workflow PRIVATE wb_ident)
+wb_core_test(test_core_pieces)
 target_link_libraries(test_latest_value PRIVATE Threads::Threads)
 
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
 set_tests_properties(layering PROPERTIES LABELS core)
+# The build-time layer check catches an include outside a library's links: vision without
+# world must be refused, naming the file and the missing link.
+add_test(NAME core_layers_refuse_a_wrong_include COMMAND ${CMAKE_COMMAND} -DCORE_DIR=${PROJECT_SOURCE_DIR}/core -DFOLDER=vision
+  -DALLOWED=vision,kinematics,model,math,util -P ${PROJECT_SOURCE_DIR}/core/CheckLayers.cmake)
+set_tests_properties(core_layers_refuse_a_wrong_include PROPERTIES LABELS core
+  PASS_REGULAR_EXPRESSION "core/vision/[A-Za-z]+\\.hpp: #include \"world/ObstacleFeed\\.hpp\" \\(wb_vision does not link wb_world\\)")
 add_test(NAME spdx COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckSpdx.cmake)
 set_tests_properties(spdx PROPERTIES LABELS core)
 
-# Agreement with Orocos KDL (the benchmarks' peer) when it is installed.
+# Agreement with Orocos KDL (the benchmarks' peer) when it is installed; the rest of the
+# dynamics tests (test_dynamics) do not need it and are always built.
+wb_core_test(test_dynamics)
 if(TARGET wb_kdl_peer)
   wb_core_test(test_kdl_agreement)
   target_link_libraries(test_kdl_agreement PRIVATE wb_kdl_peer)
-  wb_core_test(test_dynamics)
-  target_link_libraries(test_dynamics PRIVATE wb_kdl_peer)
+  wb_core_test(test_dynamics_kdl)
+  target_link_libraries(test_dynamics_kdl PRIVATE wb_kdl_peer)
 endif()
 
 # Vision geometry: against OpenCV's own projection, undistortion and triangulation.

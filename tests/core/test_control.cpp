@@ -16,7 +16,7 @@
 #include "control/TrackingSimulation.hpp"
 #include "dynamics/MassMatrix.hpp"
 #include "model/RobotLoader.hpp"
-#include "nmpc/ControllerRun.hpp"
+#include "study/ControllerRun.hpp"
 #include "trajectory/JointMove.hpp"
 
 using namespace wb;
@@ -164,12 +164,12 @@ TEST(Controllers, LqrOnTheLinearisedErrorSystemIsStableAndTracks) {
 
 TEST(Tracking, ADivergedLoopStopsAndSaysWhen) {
   // PD at wn = 500 rad/s sampled every 20 ms (wn dt = 10): far outside the stable range.
-  nmpc::ControllerRunRequest req;
+  study::ControllerRunRequest req;
   req.robot = "puma560";
   req.controller = "pd";
   req.bandwidth = 500;
   req.dt = 0.02;
-  const auto run = nmpc::runController(req);
+  const auto run = study::runController(req);
   const auto& r = run.result;
   ASSERT_TRUE(r.diverged);
   EXPECT_FALSE(r.healthy);
@@ -184,7 +184,7 @@ TEST(Tracking, ADivergedLoopStopsAndSaysWhen) {
   // The same controller at a sane bandwidth does not.
   req.bandwidth = 25;
   req.dt = 1e-3;
-  const auto sane = nmpc::runController(req);
+  const auto sane = study::runController(req);
   EXPECT_FALSE(sane.result.diverged);
   EXPECT_TRUE(std::isfinite(sane.result.finalError));
 }

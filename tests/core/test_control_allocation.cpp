@@ -6,7 +6,7 @@
 #include "CountingAllocator.hpp"
 #include "control/ControllerComparison.hpp"
 #include "model/RobotLoader.hpp"
-#include "nmpc/NmpcController.hpp"
+#include "nmpc/NmpcMotion.hpp"
 #include "nmpc/NmpcTorque.hpp"
 #include "nmpc/ObstacleExperiment.hpp"
 #include "trajectory/Knots.hpp"
@@ -47,13 +47,13 @@ TEST(NmpcAllocation, StepsAllocateNothing) {
   std::shared_ptr<const trajectory::JointTrajectory> ref = trajectory::approximate(trajectory::Method::Ptp5, k);
   for (nmpc::Solver s : {nmpc::Solver::Powell, nmpc::Solver::LevenbergMarquardt})
     for (const nmpc::Horizon& h : {nmpc::Horizon::none(), nmpc::Horizon::short20ms()}) {
-      nmpc::NmpcControllerOptions o;
+      nmpc::NmpcMotionOptions o;
       o.nmpc.solver = s;
       o.nmpc.horizon = h;
       o.nmpc.budget = 1.0;  // the deadline path runs too
-      nmpc::NmpcController c(m, ref, nmpc::thesisObstacles(q0), nmpc::thesisSpheres(*m, q0), o);
+      nmpc::NmpcMotion c(m, ref, nmpc::thesisObstacles(q0), nmpc::thesisSpheres(*m, q0), o);
       Eigen::VectorXd q = q0, qd = Eigen::VectorXd::Constant(6, 0.1), last = q0, qRef(6), qCmd(6);
-      engine::ControlInput in{0.0, 3.5e-3, &q, &qd, &last};
+      engine::MotionInput in{0.0, 3.5e-3, &q, &qd, &last};
       c.start(in);
       c.step(in, qRef, qCmd);  // warm
       const long before = test::allocations();
@@ -67,15 +67,15 @@ TEST(NmpcAllocation, StepsAllocateNothing) {
     }
   // With the cameras' feed: taking a new set of spheres each step allocates nothing either.
   {
-    nmpc::NmpcControllerOptions o;
+    nmpc::NmpcMotionOptions o;
     o.nmpc.solver = nmpc::Solver::LevenbergMarquardt;
-    o.feed = std::make_shared<nmpc::ObstacleFeed>();
-    nmpc::NmpcController c(m, ref, {}, {}, o);
+    o.feed = std::make_shared<world::ObstacleFeed>();
+    nmpc::NmpcMotion c(m, ref, {}, {}, o);
     Eigen::VectorXd q = q0, qd = Eigen::VectorXd::Zero(6), last = q0, qRef(6), qCmd(6);
-    engine::ControlInput in{0.0, 3.5e-3, &q, &qd, &last};
+    engine::MotionInput in{0.0, 3.5e-3, &q, &qd, &last};
     c.start(in);
     c.step(in, qRef, qCmd);
-    nmpc::ObstacleSet set;
+    world::ObstacleSet set;
     set.count = 2;
     set.spheres[0] = {0.3, 0.1, 0.3, 0.03};
     set.spheres[1] = {0.2, -0.1, 0.4, 0.05};

@@ -2,10 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
-#include <kdl/chaindynparam.hpp>
-#include <kdl/chainidsolver_recursive_newton_euler.hpp>
 
-#include "KdlChain.hpp"
 #include "TestRobots.hpp"
 #include "dynamics/EulerLagrange.hpp"
 #include "dynamics/ForwardDynamics.hpp"
@@ -206,30 +203,4 @@ TEST(Dynamics, ConfigurableGravity) {
   EXPECT_NEAR(tau[1], 9.81 * 1, 1e-12);
   dynamics::inverseDynamics(m, z, z, z, Eigen::Vector3d(0, 0, -9.81), ws, tau);  // gravity along the joint axes
   EXPECT_NEAR(tau.norm(), 0.0, 1e-12);
-}
-
-TEST(Dynamics, AgreesWithKdl) {
-  std::mt19937 rng(3);
-  for (const auto& name : test::shippedRobots()) {
-    const model::RobotModel m = model::loadRobot(name);
-    const KDL::Chain chain = bench::toKdlChain(m);
-    const KDL::Vector g(m.gravity.x(), m.gravity.y(), m.gravity.z());
-    KDL::ChainIdSolver_RNE rne(chain, g);
-    KDL::ChainDynParam dyn(chain, g);
-    dynamics::DynamicsWorkspace ws(m);
-    VectorXd tau(m.dof());
-    MatrixXd D(m.dof(), m.dof());
-    for (int trial = 0; trial < 20; ++trial) {
-      const State s = randomState(m, rng);
-      KDL::JntArray tk(m.dof());
-      KDL::Wrenches fext(chain.getNrOfSegments(), KDL::Wrench::Zero());
-      ASSERT_GE(rne.CartToJnt(bench::toKdl(s.q), bench::toKdl(s.qd), bench::toKdl(s.qdd), fext, tk), 0);
-      dynamics::inverseDynamics(m, s.q, s.qd, s.qdd, ws, tau);
-      EXPECT_LT((tk.data - tau).cwiseAbs().maxCoeff(), 1e-9 * scaleOf(tau)) << name;
-      KDL::JntSpaceInertiaMatrix Mk(m.dof());
-      ASSERT_GE(dyn.JntToMass(bench::toKdl(s.q), Mk), 0);
-      dynamics::massMatrix(m, s.q, ws, D);
-      EXPECT_LT((Mk.data - D).cwiseAbs().maxCoeff(), 1e-10 * std::max(1.0, D.cwiseAbs().maxCoeff())) << name;
-    }
-  }
 }

@@ -16,11 +16,11 @@ using namespace wb;
 using engine::EngineCommand;
 
 namespace {
-std::shared_ptr<engine::Controller> moveTo(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double speed = 0.5) {
+std::shared_ptr<engine::MotionGenerator> moveTo(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double speed = 0.5) {
   return std::make_shared<engine::FollowTrajectory>(
       std::shared_ptr<const trajectory::JointTrajectory>(trajectory::jointMove(*test::rv2f(), a, b, speed)));
 }
-Eigen::VectorXd joints(const engine::CycleSample::Joints& j, int n) {
+Eigen::VectorXd joints(const model::Joints& j, int n) {
   return Eigen::Map<const Eigen::VectorXd>(j.data(), n);
 }
 }  // namespace
@@ -45,7 +45,7 @@ TEST(Engine, FollowsAJointMoveAndHoldsAtTheEnd) {
   }
   EXPECT_LT(maxErr, 0.1) << "servo lag stays small at half speed";
   EXPECT_LT((joints(s.back().q, 6) - target).cwiseAbs().maxCoeff(), 1e-3);
-  EXPECT_EQ(e->summary().tasksFinished, 1u);
+  EXPECT_EQ(e->summary().motionsFinished, 1u);
   EXPECT_EQ(e->summary().samplesDropped, 0u);
 }
 
@@ -54,7 +54,7 @@ TEST(Engine, ReleasedControllersAreFreedOnThePostingThread) {
   Eigen::VectorXd target = test::rv2fStart();
   target[0] += 0.5;
   auto first = moveTo(test::rv2fStart(), target);
-  std::weak_ptr<engine::Controller> watch = first;
+  std::weak_ptr<engine::MotionGenerator> watch = first;
   ASSERT_TRUE(e->post(EngineCommand::run(std::move(first))));
   e->runCycles(10);
   ASSERT_FALSE(watch.expired()) << "running";
@@ -178,7 +178,7 @@ TEST(Engine, ShortSilenceIsRiddenThrough) {
   ASSERT_TRUE(e.post(EngineCommand::run(moveTo(test::rv2fStart(), target))));
   e.runCycles(3000, true);
   EXPECT_EQ(e.summary().stop, engine::StopReason::None);
-  EXPECT_EQ(e.summary().tasksFinished, 1u);
+  EXPECT_EQ(e.summary().motionsFinished, 1u);
   EXPECT_EQ(e.summary().link.timeouts, 10u);
 }
 
@@ -249,7 +249,7 @@ TEST(Engine, MoveToAndSequenceStartFromTheCommandAndEndAtTheTarget) {
   e->runCycles(200);
   const auto s = test::drain(*e);
   EXPECT_EQ(e->summary().stop, engine::StopReason::None);
-  EXPECT_EQ(e->summary().tasksFinished, 1u) << "the sequence finishes once, after its second part";
+  EXPECT_EQ(e->summary().motionsFinished, 1u) << "the sequence finishes once, after its second part";
   EXPECT_LT((joints(s.back().q, 6) - b).cwiseAbs().maxCoeff(), 1e-3);
   bool passedA = false;
   for (const auto& x : s) passedA |= (joints(x.qRef, 6) - a).cwiseAbs().maxCoeff() < 1e-9;
@@ -294,12 +294,12 @@ TEST(Engine, HeartbeatSilenceStopsMotionButNotAnIdleArm) {
     auto e = test::virtualEngine();
     e->watchHeartbeat(0.5);
     ASSERT_TRUE(e->post(EngineCommand::run(moveTo(test::rv2fStart(), target, 0.5))));
-    for (int k = 0; k < 4000 && e->summary().tasksFinished == 0; ++k) {
+    for (int k = 0; k < 4000 && e->summary().motionsFinished == 0; ++k) {
       e->heartbeat();
       e->runCycles(1);
     }
     EXPECT_EQ(e->summary().stop, engine::StopReason::None);
-    EXPECT_EQ(e->summary().tasksFinished, 1u);
+    EXPECT_EQ(e->summary().motionsFinished, 1u);
   }
   // Moving, beats stop after 0.2 s: stopped 0.5 s later (within a cycle), not before.
   {
@@ -315,7 +315,7 @@ TEST(Engine, HeartbeatSilenceStopsMotionButNotAnIdleArm) {
     EXPECT_EQ(e->summary().stop, engine::StopReason::None) << "not before the timeout";
     e->runCycles(4);
     EXPECT_EQ(e->summary().stop, engine::StopReason::GuiUnresponsive);
-    EXPECT_EQ(e->summary().tasksFinished, 0u);
+    EXPECT_EQ(e->summary().motionsFinished, 0u);
   }
   // Not watched (the CLI): no beats at all and the move finishes.
   {
@@ -323,6 +323,6 @@ TEST(Engine, HeartbeatSilenceStopsMotionButNotAnIdleArm) {
     ASSERT_TRUE(e->post(EngineCommand::run(moveTo(test::rv2fStart(), target, 0.5))));
     e->runCycles(4000, true);
     EXPECT_EQ(e->summary().stop, engine::StopReason::None);
-    EXPECT_EQ(e->summary().tasksFinished, 1u);
+    EXPECT_EQ(e->summary().motionsFinished, 1u);
   }
 }

@@ -51,7 +51,7 @@ TEST(JointPath, ParsesAndRejectsClearly) {
   EXPECT_NEAR(q[0], M_PI / 2, 1e-12);
   auto expectError = [&](const std::string& text, const std::string& needle) {
     try {
-      trajectory::parseJointPath(text, "p.json", m);
+      (void)trajectory::parseJointPath(text, "p.json", m);
       ADD_FAILURE() << "accepted: " << text;
     } catch (const trajectory::TrajectoryError& e) {
       EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();

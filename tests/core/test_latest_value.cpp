@@ -4,10 +4,10 @@
 #include <thread>
 
 #include "engine/ArmState.hpp"
-#include "engine/LatestValue.hpp"
+#include "concurrency/LatestValue.hpp"
 
 using wb::engine::ArmState;
-using wb::engine::LatestValue;
+using wb::concurrency::LatestValue;
 
 TEST(LatestValue, ReaderSeesOnlyFreshValues) {
   LatestValue<int> b;

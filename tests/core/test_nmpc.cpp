@@ -10,7 +10,7 @@
 #include "model/RobotLoader.hpp"
 #include "nmpc/HorizonExperiment.hpp"
 #include "nmpc/LevenbergMarquardt.hpp"
-#include "nmpc/NmpcController.hpp"
+#include "nmpc/NmpcMotion.hpp"
 #include "nmpc/ObstacleExperiment.hpp"
 #include "sim/Plant.hpp"
 #include "trajectory/Knots.hpp"
@@ -244,17 +244,17 @@ TEST(LevenbergMarquardt, SolvesRosenbrockAndIsAnytime) {
   EXPECT_EQ(cut.iterations, 0);
 }
 
-TEST(NmpcController, BudgetFollowsThePeriodAndBadInputIsRefused) {
+TEST(NmpcMotion, BudgetFollowsThePeriodAndBadInputIsRefused) {
   auto m = std::make_shared<const model::RobotModel>(model::loadRobot("rv2f"));
   const Eigen::VectorXd q0 = m->readyPose();
-  nmpc::NmpcControllerOptions o;
+  nmpc::NmpcMotionOptions o;
   o.nmpc.solver = nmpc::Solver::LevenbergMarquardt;
-  nmpc::NmpcController c(m, hold(q0), nmpc::thesisObstacles(q0), {}, o);
+  nmpc::NmpcMotion c(m, hold(q0), nmpc::thesisObstacles(q0), {}, o);
   Eigen::VectorXd last = q0, qd = Eigen::VectorXd::Zero(6), qRef(6), qCmd(6);
-  engine::ControlInput in{0.0, 3.5e-3, &q0, &qd, &last};
+  engine::MotionInput in{0.0, 3.5e-3, &q0, &qd, &last};
   c.start(in);
   EXPECT_DOUBLE_EQ(c.nmpc().options().budget, 0.15 * 3.5e-3) << "15 % of the engine period";
-  EXPECT_EQ(c.step(in, qRef, qCmd), engine::ControlStatus::Running);
+  EXPECT_EQ(c.step(in, qRef, qCmd), engine::MotionStatus::Running);
   EXPECT_TRUE(qCmd.allFinite());
   c.nmpc().setBudget(1e-12);  // anytime: an exhausted budget still gives a usable target
   c.step(in, qRef, qCmd);
@@ -263,15 +263,15 @@ TEST(NmpcController, BudgetFollowsThePeriodAndBadInputIsRefused) {
 
   nmpc::JointBox wrong{Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3)};
   try {
-    nmpc::NmpcController bad(m, hold(q0), {wrong}, {}, o);
+    nmpc::NmpcMotion bad(m, hold(q0), {wrong}, {}, o);
     ADD_FAILURE() << "a 3-joint box on a 6-joint arm was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("6 centre values"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(nmpc::NmpcController(m, hold(q0), {}, {{Eigen::Vector3d::Zero(), -1.0}}, o), std::invalid_argument);
+  EXPECT_THROW(nmpc::NmpcMotion(m, hold(q0), {}, {{Eigen::Vector3d::Zero(), -1.0}}, o), std::invalid_argument);
   o.nmpc.horizon = {0.02, 0.003, sim::Method::Ode4};
   try {
-    nmpc::NmpcController bad(m, hold(q0), {}, {}, o);
+    nmpc::NmpcMotion bad(m, hold(q0), {}, {}, o);
     ADD_FAILURE() << "a step that does not divide the horizon was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("divide"), std::string::npos) << e.what();

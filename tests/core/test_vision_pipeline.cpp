@@ -12,7 +12,7 @@
 #include "link/SimulatedLink.hpp"
 #include "kinematics/ForwardKinematics.hpp"
 #include "model/RobotLoader.hpp"
-#include "nmpc/NmpcController.hpp"
+#include "nmpc/NmpcMotion.hpp"
 #include "nmpc/ObstacleExperiment.hpp"
 #include "trajectory/Knots.hpp"
 #include "vision/CameraFile.hpp"
@@ -185,7 +185,7 @@ TEST(VisionToNmpc, SpheresTheCamerasSeeAreAvoidedOnLine) {
   }
   for (const auto& s : truth) scene.spheres().push_back({s.centre, s.radius});
   vision::Fusion fusion;
-  const nmpc::ObstacleSet seen = vision::toObstacleSet(fusion.update(look(scene, rig, pipes), 0.0), 0.0);
+  const world::ObstacleSet seen = vision::toObstacleSet(fusion.update(look(scene, rig, pipes), 0.0), 0.0);
   ASSERT_EQ(seen.count, 1) << "the sphere fused";
   EXPECT_LT((Eigen::Vector3d(seen.spheres[0][0], seen.spheres[0][1], seen.spheres[0][2]) - truth[0].centre).norm(), 0.01);
 
@@ -205,18 +205,18 @@ TEST(VisionToNmpc, SpheresTheCamerasSeeAreAvoidedOnLine) {
     engine::Engine e(m, std::make_unique<link::SimulatedLink>(*m, 3.5e-3, start), cfg);
     std::string err;
     EXPECT_TRUE(e.open(err)) << err;
-    nmpc::NmpcControllerOptions o;
+    nmpc::NmpcMotionOptions o;
     o.nmpc.solver = nmpc::Solver::LevenbergMarquardt;
     o.budgetShare = 0;
     if (cameras) {
-      o.feed = std::make_shared<nmpc::ObstacleFeed>();
+      o.feed = std::make_shared<world::ObstacleFeed>();
       o.feed->publish(seen);  // the fusion thread's latest set
     }
-    auto c = std::make_shared<nmpc::NmpcController>(m, ref, std::vector<nmpc::JointBox>{}, std::vector<nmpc::Sphere>{}, o);
+    auto c = std::make_shared<nmpc::NmpcMotion>(m, ref, std::vector<nmpc::JointBox>{}, std::vector<nmpc::Sphere>{}, o);
     e.post(engine::EngineCommand::run(c));
     nmpc::ArmSegments arm(*m);
     double least = 1e9;
-    for (int cycle = 0; cycle < 1000 && e.summary().tasksFinished == 0; ++cycle) {
+    for (int cycle = 0; cycle < 1000 && e.summary().motionsFinished == 0; ++cycle) {
       e.runCycles(1);
       engine::CycleSample s;
       while (e.samples().tryPop(s)) {

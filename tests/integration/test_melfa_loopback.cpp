@@ -80,7 +80,7 @@ Outcome runAgainst(const std::vector<std::string>& simArgs, std::function<void(c
 void expectCompleted(const Outcome& o) {
   EXPECT_EQ(o.summary.stop, engine::StopReason::None) << engine::stopReasonText(o.summary.stop);
   EXPECT_FALSE(o.summary.linkLost);
-  EXPECT_EQ(o.summary.tasksFinished, 1u);
+  EXPECT_EQ(o.summary.motionsFinished, 1u);
   EXPECT_LT(o.maxTrackingError, 0.15);
   EXPECT_EQ(o.sim.value("rejected", -1), 0) << "melfa-sim never saw a bad target";
 }

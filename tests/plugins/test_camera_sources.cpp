@@ -279,7 +279,7 @@ TEST(VisionRig, FusesThreeCamerasIntoTheFeedAndSurvivesAStalledOne) {
     }
     return false;
   };
-  nmpc::ObstacleSet set;
+  world::ObstacleSet set;
   ASSERT_TRUE(waitFor([&] { return feed->read(set) && set.count == 1; }));
   EXPECT_NEAR(set.spheres[0][0], 0.55, 0.01);
   EXPECT_NEAR(set.spheres[0][1], -0.3, 0.01);

@@ -168,7 +168,7 @@ class TestJogPanel : public QObject {
     const auto traj = w.trajectoryPanel()->currentTrajectory();
     QTest::mouseClick(w.jogPanel()->runButton(), Qt::LeftButton);
     // The move to the start plus the trajectory; then the arm rests at its end.
-    QTRY_VERIFY_WITH_TIMEOUT(w.engine()->lastStatus().tasksFinished == 1, 15000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.engine()->lastStatus().motionsFinished == 1, 15000);
     Eigen::VectorXd end(6), qd(6), qdd(6);
     traj->evaluate(traj->endTime(), end, qd, qdd);
     QTRY_VERIFY_WITH_TIMEOUT(std::abs(joint(w, 0) - end[0]) < 2e-3 && std::abs(joint(w, 2) - end[2]) < 2e-3, 3000);
@@ -206,10 +206,10 @@ class TestJogPanel : public QObject {
     const QVector<double> q0 = w.jogPanel()->jointValues();
     const Eigen::VectorXd start = Eigen::Map<const Eigen::VectorXd>(q0.constData(), q0.size());
     const Eigen::VectorXd goal = wb::control::sweepTarget(*w.robot(), start);
-    const auto finished = w.engine()->lastStatus().tasksFinished;
+    const auto finished = w.engine()->lastStatus().motionsFinished;
     QTest::mouseClick(ex->liveButton(), Qt::LeftButton);
     QTRY_VERIFY(QString::fromLatin1(w.engine()->lastStatus().controller) == QLatin1String("nmpc-lm"));
-    QTRY_VERIFY_WITH_TIMEOUT(w.engine()->lastStatus().tasksFinished == finished + 1, 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.engine()->lastStatus().motionsFinished == finished + 1, 20000);
     for (int i = 0; i < 6; ++i)
       QVERIFY2(std::abs(joint(w, i) - goal[i]) < 0.03, qPrintable(QStringLiteral("joint %1: %2 vs %3").arg(i + 1).arg(joint(w, i)).arg(goal[i])));
     QCOMPARE(w.engine()->lastStatus().stop, wb::engine::StopReason::None);

@@ -359,12 +359,12 @@ class TestOperatorSafety : public QObject {
     QTRY_VERIFY(w.trajectoryPanel()->hasError());
     QVERIFY(!jog->runButton()->isEnabled());
     QVERIFY2(jog->runButton()->toolTip().contains(QStringLiteral("error")), qPrintable(jog->runButton()->toolTip()));
-    const auto finished = w.engine()->lastStatus().tasksFinished;
+    const auto finished = w.engine()->lastStatus().motionsFinished;
     emit jog->runTrajectoryRequested();  // even if asked: refused with the reason
     QVERIFY(jog->findChild<QLabel*>(QStringLiteral("lastError"))->text().contains(QStringLiteral("refused")));
     QTest::qWait(300);
     QVERIFY(!w.engine()->moving());
-    QCOMPARE(w.engine()->lastStatus().tasksFinished, finished);
+    QCOMPARE(w.engine()->lastStatus().motionsFinished, finished);
     w.trajectoryPanel()->knotCount()->setValue(6);
     QTRY_VERIFY(!w.trajectoryPanel()->hasError());
     QVERIFY(jog->runButton()->isEnabled());

@@ -88,7 +88,7 @@ std::vector<nmpc::Solver> solversOf(const std::string& name) {
   return {s};
 }
 
-json stepTimesJson(const nmpc::StepTimes& s) {
+json stepTimesJson(const util::Percentiles& s) {
   return {{"p50", s.p50 * 1e6}, {"p99", s.p99 * 1e6}, {"p99_9", s.p999 * 1e6}, {"max", s.max * 1e6}};
 }
 

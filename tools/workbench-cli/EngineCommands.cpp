@@ -32,7 +32,7 @@ struct JitterArgs {
   int load = 0;
 };
 
-json percentilesJson(const engine::Percentiles& p) {
+json percentilesJson(const util::Percentiles& p) {
   return {{"min", p.min}, {"mean", p.mean}, {"p50", p.p50}, {"p99", p.p99}, {"p99_9", p.p999}, {"max", p.max},
           {"count", p.count}};
 }
@@ -45,7 +45,7 @@ std::string us(double s) {
   return o.str();
 }
 
-std::string percentileLine(const engine::Percentiles& p) {
+std::string percentileLine(const util::Percentiles& p) {
   return "min " + us(p.min) + "  p50 " + us(p.p50) + "  p99 " + us(p.p99) + "  p99.9 " + us(p.p999) + "  max " +
          us(p.max) + " us";
 }
@@ -127,9 +127,9 @@ void runEngine(const Output& out, const RunArgs& a) {
   auto runTask = [&](std::shared_ptr<const trajectory::JointTrajectory> tr) {
     eng.post(engine::EngineCommand::run(std::make_shared<engine::FollowTrajectory>(tr)));
     const double budget = tr->endTime() - tr->startTime() + 2.0;
-    const auto before = eng.summary().tasksFinished;
+    const auto before = eng.summary().motionsFinished;
     eng.runCycles(cyclesFor(budget), true);
-    return eng.summary().tasksFinished > before;
+    return eng.summary().motionsFinished > before;
   };
   if (task) {
     Eigen::VectorXd first(model->dof()), qd(model->dof()), qdd(model->dof());

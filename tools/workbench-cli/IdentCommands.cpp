@@ -12,6 +12,7 @@
 #include "ident/PhysicalIdentification.hpp"
 #include "ident/Polynomial.hpp"
 #include "ident/Validation.hpp"
+#include "ident/Workflow.hpp"
 
 namespace wb::cli {
 namespace {
@@ -52,144 +53,117 @@ void parseScan(const std::string& text, int& naLo, int& naHi, int& nbLo, int& nb
 
 void runIdentify(const Output& out, const IdentifyArgs& a) {
   ident::Detrend how;
-  if (a.detrend == "none") how = ident::Detrend::None;
-  else if (a.detrend == "mean") how = ident::Detrend::Mean;
-  else if (a.detrend == "linear") how = ident::Detrend::Linear;
-  else throw UsageError("--detrend: '" + a.detrend + "' is not none, mean or linear");
-  ident::LoadedData loaded, checkLoaded;
+  if (!ident::parseDetrend(a.detrend, how)) throw UsageError("--detrend: '" + a.detrend + "' is not none, mean or linear");
+  if (a.validation.empty() && !(a.split > 0.1 && a.split < 0.95))
+    throw UsageError("--split: the training share must be in (0.1, 0.95)");
+  ident::PreparedData d;
   try {
-    loaded = ident::loadCsv(a.data, a.time, a.input, a.output);
-    if (!a.validation.empty()) checkLoaded = ident::loadCsv(a.validation, a.time, a.input, a.output);
+    const ident::LoadedData loaded = ident::loadCsv(a.data, a.time, a.input, a.output);
+    ident::LoadedData check;
+    if (!a.validation.empty()) check = ident::loadCsv(a.validation, a.time, a.input, a.output);
+    d = ident::prepareData(loaded, a.validation.empty() ? nullptr : &check, a.split, how);
   } catch (const ident::DataError& e) {
     throw UsageError(e.what());
   }
-  json warnings = loaded.warnings;
-  for (const auto& w : checkLoaded.warnings) warnings.push_back(w);
-  double u0 = 0, y0 = 0;
-  ident::IdData all = loaded.data, train, check;
-  if (a.validation.empty()) {
-    if (!(a.split > 0.1 && a.split < 0.95)) throw UsageError("--split: the training share must be in (0.1, 0.95)");
-    std::tie(train, check) = ident::split(all, a.split);
-  } else {
-    train = all;
-    check = checkLoaded.data;
-    if (std::abs(check.dt - train.dt) > 1e-6 * train.dt)
-      throw UsageError("--validation: sampled at " + std::to_string(check.dt) + " s, the data at " + std::to_string(train.dt) + " s");
-  }
-  train = ident::detrend(train, how, &u0, &y0);
-  check.u.array() -= u0;  // the training data's operating point
-  check.y.array() -= y0;
+  const json warnings = d.warnings;
   std::ostringstream t;
   t << std::fixed << std::setprecision(2);
-  for (const auto& w : warnings) t << "warning: " << w.get<std::string>() << "\n";
+  for (const auto& w : d.warnings) t << "warning: " << w << "\n";
 
   if (!a.orderScan.empty()) {
     int naLo, naHi, nbLo, nbHi;
     parseScan(a.orderScan, naLo, naHi, nbLo, nbHi);
-    std::vector<ident::OrderScanRow> rows;
+    std::vector<ident::ScannedOrder> rows;
     try {
-      rows = ident::arxOrderScan(train, naLo, naHi, nbLo, nbHi, a.nk);
+      rows = ident::orderScan(d, naLo, naHi, nbLo, nbHi, a.nk);
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }
     json table = json::array();
     t << "  na  nb  nk   params        loss         AIC         FPE   validation fit %\n";
-    for (const auto& r : rows) {
-      const ident::PolyModel m = ident::fitArx(train, r.na, r.nb, r.nk);
-      const bool stable = ident::isStable(m.A);
-      const double vf = stable ? ident::fitPercent(check.y, m.simulate(check.u, check.y)) : 0.0;
+    for (const auto& s : rows) {
+      const ident::OrderScanRow& r = s.row;
       table.push_back({{"na", r.na}, {"nb", r.nb}, {"nk", r.nk}, {"parameters", r.parameters}, {"loss", r.loss}, {"aic", r.aic},
-                       {"fpe", r.fpe}, {"stable", stable}, {"validation_fit_percent", stable ? json(vf) : json(nullptr)}});
+                       {"fpe", r.fpe}, {"stable", s.stable},
+                       {"validation_fit_percent", s.stable ? json(s.validationFitPercent) : json(nullptr)}});
       char line[160];
-      if (stable)
-        std::snprintf(line, sizeof line, "%4d%4d%4d%9d%12.4e%12.1f%12.4e%19.2f\n", r.na, r.nb, r.nk, r.parameters, r.loss, r.aic, r.fpe, vf);
+      if (s.stable)
+        std::snprintf(line, sizeof line, "%4d%4d%4d%9d%12.4e%12.1f%12.4e%19.2f\n", r.na, r.nb, r.nk, r.parameters, r.loss, r.aic, r.fpe,
+                      s.validationFitPercent);
       else
         std::snprintf(line, sizeof line, "%4d%4d%4d%9d%12.4e%12.1f%12.4e%19s\n", r.na, r.nb, r.nk, r.parameters, r.loss, r.aic, r.fpe,
                       "unstable A");
       t << line;
     }
-    emit(out, {{"command", "identify"}, {"order_scan", table}, {"samples", train.y.size()}, {"warnings", warnings}}, t.str());
+    emit(out, {{"command", "identify"}, {"order_scan", table}, {"samples", d.train.y.size()}, {"warnings", warnings}}, t.str());
     return;
   }
 
-  json result;
-  if (a.model == "nn") {
-    ident::NeuralOptions o;
-    o.epochs = a.epochs;
-    o.hidden.clear();
-    for (double h : parseList(a.hidden, "--hidden")) {
-      if (!(h >= 1 && h <= 512)) throw UsageError("--hidden: layer sizes must be 1..512");
-      o.hidden.push_back(static_cast<int>(h));
-    }
-    ident::NeuralModel nn;
-    try {
-      nn = ident::trainNeural(train, &check, o);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-    const double fit = ident::fitPercent(train.y, nn.simulate(train.u, train.y));
-    const double vfit = ident::fitPercent(check.y, nn.simulate(check.u, check.y));
-    const double osa = ident::fitPercent(check.y, nn.predict(check.u, check.y));
-    json model = ident::toJson(nn);
-    model["u0"] = u0;
-    model["y0"] = y0;
-    result = {{"model", model}, {"fit_percent", fit}, {"validation_fit_percent", vfit}, {"one_step_fit_percent", osa},
-              {"epochs_run", nn.trainLoss.size()}, {"best_epoch", nn.bestEpoch}};
-    t << "neural model " << a.hidden << ": " << nn.trainLoss.size() << " epochs (best " << nn.bestEpoch << "), fit " << fit
-      << " %, validation fit " << vfit << " %, one-step " << osa << " %\n";
-    if (!a.save.empty()) {
-      std::ofstream f(a.save);
-      if (!(f << model.dump(2) << "\n")) throw UsageError("--save: " + a.save + ": cannot be written");
-    }
+  ident::ModelSpec spec;
+  spec.structure = a.model;
+  spec.orders.na = a.na;
+  spec.orders.nb = a.nb;
+  spec.orders.nc = a.nc;
+  spec.orders.nd = a.nd;
+  spec.orders.nf = a.nf;
+  spec.orders.nk = a.nk;
+  spec.neural.epochs = a.epochs;
+  ident::Structure structure;
+  if (a.model != "nn" && !ident::parseStructure(a.model, structure))
+    throw UsageError("--model: '" + a.model + "' is not arx, armax, oe, bj or nn");
+  ident::FittedModel m;
+  try {
+    if (a.model == "nn") spec.neural.hidden = ident::parseHiddenLayers(a.hidden);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--hidden: ") + e.what());
+  }
+  try {
+    m = ident::identify(d, spec);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  const ident::Evaluation ev = ident::evaluate(m, d);
+  const ident::Validation& v = ev.validation;
+  json result = {{"model", ident::toJson(m)},
+                 {"fit_percent", ev.trainFitPercent},
+                 {"validation_fit_percent", v.fitPercent},
+                 {"one_step_fit_percent", v.oneStepFitPercent}};
+  if (m.neural) {
+    const ident::NeuralModel& nn = *m.neural;
+    result["epochs_run"] = nn.trainLoss.size();
+    result["best_epoch"] = nn.bestEpoch;
+    t << "neural model " << a.hidden << ": " << nn.trainLoss.size() << " epochs (best " << nn.bestEpoch << "), fit "
+      << ev.trainFitPercent << " %, validation fit " << v.fitPercent << " %, one-step " << v.oneStepFitPercent << " %\n";
   } else {
-    ident::Structure s;
-    if (!ident::parseStructure(a.model, s)) throw UsageError("--model: '" + a.model + "' is not arx, armax, oe, bj or nn");
-    ident::Orders o;
-    o.na = a.na;
-    o.nb = a.nb;
-    o.nc = a.nc;
-    o.nd = a.nd;
-    o.nf = a.nf;
-    o.nk = a.nk;
-    ident::PolyModel m;
-    ident::PemReport rep;
-    try {
-      m = ident::fitModel(train, s, o, {}, &rep);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-    m.u0 = u0;
-    m.y0 = y0;
-    const ident::Validation v = ident::validate(m, check.u, check.y);
-    result = {{"model", ident::toJson(m)},
-              {"fit_percent", m.fitPercent},
-              {"validation_fit_percent", v.fitPercent},
-              {"one_step_fit_percent", v.oneStepFitPercent},
-              {"residuals", {{"bound_99", v.correlations.bound}, {"auto_outside_share", v.correlations.autoOutside()},
-                             {"cross_outside_share", v.correlations.crossOutside()}, {"auto", v.correlations.auto_},
-                             {"cross", v.correlations.cross}}},
-              {"iterations", rep.iterations}};
-    t << ident::structureName(s) << " (na " << m.orders().na << ", nb " << m.orders().nb << ", nc " << m.orders().nc << ", nd "
-      << m.orders().nd << ", nf " << m.orders().nf << ", nk " << m.nk << "): fit " << m.fitPercent << " %, validation fit "
-      << v.fitPercent << " %, one-step " << v.oneStepFitPercent << " %; residuals outside the 99 % bound: "
+    const ident::PolyModel& p = *m.poly;
+    result["residuals"] = {{"bound_99", v.correlations.bound}, {"auto_outside_share", v.correlations.autoOutside()},
+                           {"cross_outside_share", v.correlations.crossOutside()}, {"auto", v.correlations.auto_},
+                           {"cross", v.correlations.cross}};
+    result["iterations"] = m.iterations;
+    t << ident::structureName(p.structure) << " (na " << p.orders().na << ", nb " << p.orders().nb << ", nc " << p.orders().nc
+      << ", nd " << p.orders().nd << ", nf " << p.orders().nf << ", nk " << p.nk << "): fit " << ev.trainFitPercent
+      << " %, validation fit " << v.fitPercent << " %, one-step " << v.oneStepFitPercent << " %; residuals outside the 99 % bound: "
       << v.correlations.autoOutside() * 100 << " % (auto), " << v.correlations.crossOutside() * 100 << " % (with the input)\n";
-    auto poly = [&](const char* name, const Eigen::VectorXd& p) {
+    auto poly = [&](const char* name, const Eigen::VectorXd& c) {
       t << "  " << name << " =";
-      for (Eigen::Index k = 0; k < p.size(); ++k) t << " " << std::setprecision(6) << p[k];
+      for (Eigen::Index k = 0; k < c.size(); ++k) t << " " << std::setprecision(6) << c[k];
       t << std::setprecision(2) << "\n";
     };
-    poly("A", m.A);
-    poly("B", m.B);
-    if (m.C.size() > 1) poly("C", m.C);
-    if (m.D.size() > 1) poly("D", m.D);
-    if (m.F.size() > 1) poly("F", m.F);
-    if (!a.save.empty()) {
-      std::ofstream f(a.save);
-      if (!(f << ident::toJson(m).dump(2) << "\n")) throw UsageError("--save: " + a.save + ": cannot be written");
+    poly("A", p.A);
+    poly("B", p.B);
+    if (p.C.size() > 1) poly("C", p.C);
+    if (p.D.size() > 1) poly("D", p.D);
+    if (p.F.size() > 1) poly("F", p.F);
+  }
+  if (!a.save.empty()) {
+    try {
+      ident::saveModel(m, a.save);
+    } catch (const ident::DataError& e) {
+      throw UsageError(std::string("--save: ") + e.what());
     }
   }
   result["command"] = "identify";
-  result["samples"] = {{"train", train.y.size()}, {"validation", check.y.size()}};
+  result["samples"] = {{"train", d.train.y.size()}, {"validation", d.check.y.size()}};
   result["warnings"] = warnings;
   if (!a.save.empty()) t << "saved to " << a.save << "\n";
   emit(out, result, t.str());
@@ -295,10 +269,8 @@ link::AxisResponse loadAxisModel(const std::string& spec, const std::string& opt
   } catch (const json::exception& e) {
     throw UsageError(option + ": " + file + ": not JSON (" + e.what() + ")");
   }
-  if (j.is_object() && j.value("type", "") == "nn")
-    throw UsageError(option + ": " + file + ": a neural model does not drive the simulated link; save an arx, armax, oe or bj model");
   try {
-    return ident::toAxisResponse(ident::polyModelFromJson(j), axis - 1, file);
+    return ident::axisResponseFromJson(j, axis - 1, file);
   } catch (const std::exception& e) {
     throw UsageError(option + ": " + file + ": " + e.what());
   }

@@ -19,6 +19,8 @@
 #include "vision/CameraFile.hpp"
 #include "vision/CameraWorker.hpp"
 #include "vision/Fusion.hpp"
+#include "util/Statistics.hpp"
+#include "vision/SceneFile.hpp"
 #include "vision/SyntheticScene.hpp"
 
 namespace wb::cli {
@@ -49,96 +51,18 @@ std::vector<vision::Camera> loadRig(const std::string& list) {
 
 json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
 
-// ---------------------------------------------------------------- scene files
-struct SceneFile {
-  std::string robot = "rv2f";
-  std::vector<double> q;  // empty: ready pose
-  std::vector<vision::SceneSphere> spheres;
-  std::vector<vision::SceneBox> boxes;
-  double noise = 2.0, gain = 1.0;
-  unsigned seed = 1;
-};
-
 Eigen::Vector3d readVec3(const json& j, const std::string& where) {
   if (!j.is_array() || j.size() != 3 || !j[0].is_number() || !j[1].is_number() || !j[2].is_number())
     throw UsageError(where + ": want [x, y, z] in m");
   return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
 }
 
-cv::Scalar readColour(const json& j, const std::string& where, cv::Scalar fallback) {
-  if (j.is_null()) return fallback;
-  if (!j.is_array() || j.size() != 3) throw UsageError(where + ": want [b, g, r] in 0..255");
-  cv::Scalar c;
-  for (int k = 0; k < 3; ++k) {
-    if (!j[k].is_number() || j[k].get<double>() < 0 || j[k].get<double>() > 255) throw UsageError(where + ": want [b, g, r] in 0..255");
-    c[k] = j[k].get<double>();
-  }
-  return c;
-}
-
-SceneFile loadScene(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UsageError("--scene: " + path + ": cannot be read");
-  json j;
+vision::SceneFile loadScene(const std::string& path) {
   try {
-    in >> j;
-  } catch (const json::exception& e) {
-    throw UsageError("--scene: " + path + ": not JSON (" + e.what() + ")");
+    return vision::loadSceneFile(path);
+  } catch (const vision::SceneFileError& e) {
+    throw UsageError(std::string("--scene: ") + e.what());
   }
-  if (!j.is_object()) throw UsageError("--scene: " + path + ": want a JSON object");
-  SceneFile s;
-  const std::string at = "--scene: " + path + ": ";
-  if (j.contains("robot")) {
-    if (!j["robot"].is_string()) throw UsageError(at + "/robot: want a robot name or file");
-    s.robot = j["robot"].get<std::string>();
-  }
-  if (j.contains("q")) {
-    if (!j["q"].is_array()) throw UsageError(at + "/q: want the joints [rad] as an array");
-    for (const auto& v : j["q"]) {
-      if (!v.is_number()) throw UsageError(at + "/q: want numbers");
-      s.q.push_back(v.get<double>());
-    }
-  }
-  if (j.contains("noise")) {
-    if (!j["noise"].is_number() || j["noise"].get<double>() < 0) throw UsageError(at + "/noise: want grey levels >= 0");
-    s.noise = j["noise"].get<double>();
-  }
-  if (j.contains("gain")) {
-    if (!j["gain"].is_number() || !(j["gain"].get<double>() > 0)) throw UsageError(at + "/gain: want a factor > 0");
-    s.gain = j["gain"].get<double>();
-  }
-  if (j.contains("seed")) {
-    if (!j["seed"].is_number_unsigned()) throw UsageError(at + "/seed: want a non-negative integer");
-    s.seed = j["seed"].get<unsigned>();
-  }
-  const json spheres = j.value("spheres", json::array());
-  if (!spheres.is_array()) throw UsageError(at + "/spheres: want an array");
-  for (std::size_t i = 0; i < spheres.size(); ++i) {
-    const std::string w = at + "/spheres/" + std::to_string(i);
-    const json& e = spheres[i];
-    if (!e.is_object() || !e.contains("centre") || !e.contains("radius")) throw UsageError(w + ": want {\"centre\": [x, y, z], \"radius\": r}");
-    vision::SceneSphere sp;
-    sp.centre = readVec3(e["centre"], w + "/centre");
-    if (!e["radius"].is_number() || !(e["radius"].get<double>() > 0)) throw UsageError(w + "/radius: want a radius > 0 m");
-    sp.radius = e["radius"].get<double>();
-    sp.colour = readColour(e.value("colour", json()), w + "/colour", sp.colour);
-    s.spheres.push_back(sp);
-  }
-  const json boxes = j.value("boxes", json::array());
-  if (!boxes.is_array()) throw UsageError(at + "/boxes: want an array");
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
-    const std::string w = at + "/boxes/" + std::to_string(i);
-    const json& e = boxes[i];
-    if (!e.is_object() || !e.contains("centre") || !e.contains("half_size"))
-      throw UsageError(w + ": want {\"centre\": [x, y, z], \"half_size\": [hx, hy, hz]}");
-    vision::SceneBox b;
-    b.centre = readVec3(e["centre"], w + "/centre");
-    b.halfSize = readVec3(e["half_size"], w + "/half_size");
-    if (!(b.halfSize.minCoeff() > 0)) throw UsageError(w + "/half_size: want sizes > 0 m");
-    b.colour = readColour(e.value("colour", json()), w + "/colour", b.colour);
-    s.boxes.push_back(b);
-  }
-  return s;
 }
 
 // ---------------------------------------------------------------- synth
@@ -147,7 +71,7 @@ struct SynthArgs {
 };
 
 void runSynth(const Output& out, const SynthArgs& a) {
-  const SceneFile sf = loadScene(a.scene);
+  const vision::SceneFile sf = loadScene(a.scene);
   const model::RobotModel m = loadRobotOrThrow(sf.robot);
   if (!sf.q.empty() && static_cast<int>(sf.q.size()) != m.dof())
     throw UsageError("--scene: " + a.scene + ": /q: the " + m.name + " has " + std::to_string(m.dof()) + " joints, got " +
@@ -258,21 +182,7 @@ struct BenchArgs {
   std::string method = "scharr-diff";
 };
 
-struct Stats {
-  double median = 0, p99 = 0, mean = 0, max = 0;
-};
-Stats stats(std::vector<double> v) {
-  Stats s;
-  if (v.empty()) return s;
-  std::sort(v.begin(), v.end());
-  s.median = v[v.size() / 2];
-  s.p99 = v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(0.99 * static_cast<double>(v.size()))) - 1)];
-  s.max = v.back();
-  for (double x : v) s.mean += x;
-  s.mean /= static_cast<double>(v.size());
-  return s;
-}
-json toJson(const Stats& s) { return {{"median", s.median}, {"p99", s.p99}, {"mean", s.mean}, {"max", s.max}}; }
+json toJson(const util::Percentiles& s) { return {{"median", s.p50}, {"p99", s.p99}, {"mean", s.mean}, {"max", s.max}}; }
 
 /// A camera of pre-rendered frames at a fixed rate: the pipeline's load without the renderer's.
 class ReplayFrames : public vision::CameraSource {
@@ -341,13 +251,13 @@ void runBench(const Output& out, const BenchArgs& a) {
       blobs.push_back(s.blobs * 1e3);
       total.push_back(s.total() * 1e3);
     }
-    const Stats tot = stats(total);
+    const util::Percentiles tot = util::percentiles(total);
     modes.push_back({{"width", size.width}, {"height", size.height}, {"frames", a.frames},
                      {"objects_per_frame", static_cast<double>(found) / a.frames},
-                     {"stage_ms", {{"table", toJson(stats(table))}, {"mask", toJson(stats(msk))}, {"background", toJson(stats(back))},
-                                   {"change", toJson(stats(change))}, {"blobs", toJson(stats(blobs))}}},
+                     {"stage_ms", {{"table", toJson(util::percentiles(table))}, {"mask", toJson(util::percentiles(msk))}, {"background", toJson(util::percentiles(back))},
+                                   {"change", toJson(util::percentiles(change))}, {"blobs", toJson(util::percentiles(blobs))}}},
                      {"total_ms", toJson(tot)}});
-    t << size.width << "x" << size.height << ": pipeline median " << tot.median << " ms, p99 " << tot.p99 << " ms over "
+    t << size.width << "x" << size.height << ": pipeline median " << tot.p50 << " ms, p99 " << tot.p99 << " ms over "
       << a.frames << " frames (" << static_cast<double>(found) / a.frames << " objects per frame)\n";
   }
 
@@ -401,14 +311,14 @@ void runBench(const Output& out, const BenchArgs& a) {
         worst = std::max(worst, std::abs(x - 20.0));
       }
       sd = std::sqrt(sd / std::max<std::size_t>(1, iv.size()));
-      const Stats pr = stats(process[static_cast<std::size_t>(c)]), pl = stats(pipeline[static_cast<std::size_t>(c)]);
+      const util::Percentiles pr = util::percentiles(process[static_cast<std::size_t>(c)]), pl = util::percentiles(pipeline[static_cast<std::size_t>(c)]);
       const auto st = w.stats();
       jitter.push_back({{"camera", w.camera().name}, {"frames", st.frames}, {"dropped", st.dropped}, {"period_ms", 20.0},
                         {"interval_mean_ms", mean}, {"interval_std_ms", sd}, {"interval_worst_deviation_ms", worst},
                         {"process_ms", toJson(pr)}, {"pipeline_ms", toJson(pl)}});
       t << w.camera().name << " at 50 fps beside another camera: interval " << mean << " ms +- " << sd << " (worst deviation "
-        << worst << " ms), processing median " << pr.median << " ms, p99 " << pr.p99 << " ms (pipeline "
-        << pl.median << " / " << pl.p99 << "), " << st.frames << " frames\n";
+        << worst << " ms), processing median " << pr.p50 << " ms, p99 " << pr.p99 << " ms (pipeline "
+        << pl.p50 << " / " << pl.p99 << "), " << st.frames << " frames\n";
     }
     for (auto& w : workers) w->stop();
   }
@@ -441,9 +351,9 @@ void runOperators(const Output& out, const OperatorArgs& a) {
       n = f(img);
       ms.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() * 1e3);
     }
-    const Stats s = stats(ms);
+    const util::Percentiles s = util::percentiles(ms);
     ops.push_back({{"operator", name}, {"ms", toJson(s)}, {"found", n}});
-    t << std::left << std::setw(16) << name << std::right << std::setw(8) << s.median << std::setw(22) << n << "\n";
+    t << std::left << std::setw(16) << name << std::right << std::setw(8) << s.p50 << std::setw(22) << n << "\n";
   };
   time("harris", grey, [](const cv::Mat& g) { return vision::harrisCorners(g).size(); });
   time("fast", grey, [](const cv::Mat& g) { return vision::fastCorners(g).size(); });

@@ -46,8 +46,12 @@ int main(int argc, char** argv) {
   wb::cli::addVisionCommands(app, out, action);
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
-    for (const auto* sub : app.get_subcommands({})) known |= sub->get_name() == argv[1];
-    if (!known) return fail(std::string("unknown command '") + argv[1] + "' (robots, fk, jacobian, ik, dynamics, fd, integrators, trajectory, run, jitter, experiment; see --help)");
+    std::string names;  // from the commands themselves, so the list is never stale
+    for (const auto* sub : app.get_subcommands({})) {
+      known |= sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) return fail(std::string("unknown command '") + argv[1] + "' (" + names + "; see --help)");
   }
   try {
     app.parse(argc, argv);

@@ -1,20 +1,20 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "engine/JogController.hpp"
+#include "engine/JogMotion.hpp"
 
 #include "kinematics/ForwardKinematics.hpp"
 #include "kinematics/Jacobian.hpp"
 
 namespace wb::engine {
 
-JogController::JogController(const model::RobotModel& m, double deadman)
+JogMotion::JogMotion(const model::RobotModel& m, double deadman)
     : m_(m), deadman_(deadman), target_(Eigen::VectorXd::Zero(m.dof())), qdot_(Eigen::VectorXd::Zero(m.dof())),
       J_(6, m.dof()), ws_(m) {
   twist_.setZero();
 }
 
-void JogController::start(const ControlInput& in) noexcept { target_ = *in.lastCommand; }
+void JogMotion::start(const MotionInput& in) noexcept { target_ = *in.lastCommand; }
 
-void JogController::jogJoint(int axis, double velocity, double now) noexcept {
+void JogMotion::jogJoint(int axis, double velocity, double now) noexcept {
   if (axis < 0 || axis >= m_.dof()) return;
   mode_ = Mode::Joint;
   axis_ = axis;
@@ -22,16 +22,16 @@ void JogController::jogJoint(int axis, double velocity, double now) noexcept {
   lastRefresh_ = now;
 }
 
-void JogController::jogCartesian(const double twist[6], bool toolFrame, double now) noexcept {
+void JogMotion::jogCartesian(const double twist[6], bool toolFrame, double now) noexcept {
   mode_ = Mode::Cartesian;
   for (int i = 0; i < 6; ++i) twist_[i] = twist[i];
   toolFrame_ = toolFrame;
   lastRefresh_ = now;
 }
 
-void JogController::stop() noexcept { mode_ = Mode::Idle; }
+void JogMotion::stop() noexcept { mode_ = Mode::Idle; }
 
-ControlStatus JogController::step(const ControlInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept {
+MotionStatus JogMotion::step(const MotionInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept {
   if (mode_ != Mode::Idle && in.t - lastRefresh_ > deadman_) mode_ = Mode::Idle;  // button released or GUI gone
   qdot_.setZero();
   if (mode_ == Mode::Joint) {
@@ -63,7 +63,7 @@ ControlStatus JogController::step(const ControlInput& in, Eigen::VectorXd& qRef,
   }
   qRef = target_;
   qCmd = target_;
-  return ControlStatus::Running;
+  return MotionStatus::Running;
 }
 
 }  // namespace wb::engine

@@ -1,42 +1,42 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "nmpc/NmpcController.hpp"
+#include "nmpc/NmpcMotion.hpp"
 
 #include <algorithm>
 
 namespace wb::nmpc {
 
 namespace {
-NmpcOptions withRoom(const NmpcControllerOptions& o) {
+NmpcOptions withRoom(const NmpcMotionOptions& o) {
   NmpcOptions n = o.nmpc;
-  if (o.feed) n.sphereCapacity = std::max(n.sphereCapacity, ObstacleSet::kMax);
+  if (o.feed) n.sphereCapacity = std::max(n.sphereCapacity, world::ObstacleSet::kMax);
   return n;
 }
 }  // namespace
 
-NmpcController::NmpcController(std::shared_ptr<const model::RobotModel> m,
+NmpcMotion::NmpcMotion(std::shared_ptr<const model::RobotModel> m,
                                std::shared_ptr<const trajectory::JointTrajectory> ref, std::vector<JointBox> boxes,
-                               std::vector<Sphere> spheres, NmpcControllerOptions opt)
+                               std::vector<Sphere> spheres, NmpcMotionOptions opt)
     : opt_(opt), nmpc_(std::move(m), std::move(ref), std::move(boxes), std::move(spheres), withRoom(opt)) {
   qd_ = qdd_ = Eigen::VectorXd::Zero(nmpc_.reference().dof());
 }
 
-const char* NmpcController::name() const noexcept {
+const char* NmpcMotion::name() const noexcept {
   return nmpc_.options().solver == Solver::Powell ? "nmpc-powell" : "nmpc-lm";
 }
 
-void NmpcController::start(const engine::ControlInput& in) noexcept {
+void NmpcMotion::start(const engine::MotionInput& in) noexcept {
   t0_ = in.t;
   nmpc_.reset();
   if (opt_.nmpc.budget == 0 && opt_.budgetShare > 0) nmpc_.setBudget(opt_.budgetShare * in.dt);
 }
 
-engine::ControlStatus NmpcController::step(const engine::ControlInput& in, Eigen::VectorXd& qRef,
+engine::MotionStatus NmpcMotion::step(const engine::MotionInput& in, Eigen::VectorXd& qRef,
                                            Eigen::VectorXd& qCmd) noexcept {
   const auto& ref = nmpc_.reference();
   const double t = ref.startTime() + (in.t - t0_);
   ref.evaluate(t, qRef, qd_, qdd_);
   if (opt_.feed && opt_.feed->read(set_)) {
-    const int n = std::min(set_.count, ObstacleSet::kMax);
+    const int n = std::min(set_.count, world::ObstacleSet::kMax);
     for (int i = 0; i < n; ++i) {
       const auto& s = set_.spheres[static_cast<std::size_t>(i)];
       fed_[static_cast<std::size_t>(i)] = {Eigen::Vector3d(s[0], s[1], s[2]), s[3]};
@@ -44,7 +44,10 @@ engine::ControlStatus NmpcController::step(const engine::ControlInput& in, Eigen
     nmpc_.cost().setSpheres(fed_.data(), n);
   }
   nmpc_.solve(t, *in.q, *in.qd, qCmd);
-  return t >= ref.endTime() + opt_.settle ? engine::ControlStatus::Finished : engine::ControlStatus::Running;
+  const double after = t - ref.endTime();
+  if (after < opt_.settle) return engine::MotionStatus::Running;
+  const bool arrived = opt_.arrival <= 0 || (*in.q - qRef).cwiseAbs().maxCoeff() <= opt_.arrival;
+  return arrived || after >= opt_.maxSettle ? engine::MotionStatus::Finished : engine::MotionStatus::Running;
 }
 
 }  // namespace wb::nmpc

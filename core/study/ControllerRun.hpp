@@ -11,14 +11,14 @@
 #include "control/TrackingSimulation.hpp"
 #include "nmpc/Nmpc.hpp"
 
-namespace wb::nmpc {
+namespace wb::study {
 
 struct ControllerRunRequest {
   std::string robot = "puma560";    ///< a built-in name or a robot file
   std::string controller = "pd";    ///< one of controllerNames()
   double bandwidth = 25;            ///< rad/s, the closed loops of the tracking controllers
-  Horizon horizon = Horizon::short20ms();
-  std::vector<Sphere> spheres;      ///< for the NMPC
+  nmpc::Horizon horizon = nmpc::Horizon::short20ms();
+  std::vector<nmpc::Sphere> spheres;      ///< for the NMPC
   double speed = 0.5;               ///< share of the joint limits the sweep uses
   double dt = 1e-3;                 ///< control period [s]
   double settle = 0.5;              ///< s after the sweep
@@ -40,4 +40,4 @@ std::vector<std::string> controllerNames();
 /// Throws std::invalid_argument (unknown robot or controller, bad option) or control::GainError.
 ControllerRun runController(const ControllerRunRequest& req);
 
-}  // namespace wb::nmpc
+}  // namespace wb::study

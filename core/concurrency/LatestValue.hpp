@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <type_traits>
 
-namespace wb::engine {
+namespace wb::concurrency {
 
 template <class T>
 class LatestValue {
@@ -38,4 +38,4 @@ class LatestValue {
   std::uint8_t front_ = 2;                // reader's slot
 };
 
-}  // namespace wb::engine
+}  // namespace wb::concurrency

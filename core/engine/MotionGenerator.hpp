@@ -6,10 +6,10 @@
 
 namespace wb::engine {
 
-enum class ControlStatus { Running, Finished, Fault };
+enum class MotionStatus { Running, Finished, Fault };
 
 /// The measured state and time of one cycle.
-struct ControlInput {
+struct MotionInput {
   double t = 0;                   ///< s since the run started
   double dt = 0;                  ///< the period, s
   const Eigen::VectorXd* q = nullptr;    ///< measured position
@@ -17,26 +17,26 @@ struct ControlInput {
   const Eigen::VectorXd* lastCommand = nullptr;  ///< what safety let through last cycle
 };
 
-class Controller {
+class MotionGenerator {
  public:
-  virtual ~Controller() = default;
+  virtual ~MotionGenerator() = default;
   virtual const char* name() const noexcept = 0;
   /// Called in the cycle when this controller takes over. No allocation.
-  virtual void start(const ControlInput& in) noexcept = 0;
+  virtual void start(const MotionInput& in) noexcept = 0;
   /// One cycle: the reference and the position target to command. No allocation, no throw.
-  virtual ControlStatus step(const ControlInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept = 0;
+  virtual MotionStatus step(const MotionInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept = 0;
 };
 
 /// Holds the last commanded position.
-class HoldPosition final : public Controller {
+class HoldPosition final : public MotionGenerator {
  public:
   explicit HoldPosition(int dof) : hold_(Eigen::VectorXd::Zero(dof)) {}
   const char* name() const noexcept override { return "hold"; }
-  void start(const ControlInput& in) noexcept override { hold_ = *in.lastCommand; }
-  ControlStatus step(const ControlInput&, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept override {
+  void start(const MotionInput& in) noexcept override { hold_ = *in.lastCommand; }
+  MotionStatus step(const MotionInput&, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept override {
     qRef = hold_;
     qCmd = hold_;
-    return ControlStatus::Running;
+    return MotionStatus::Running;
   }
 
  private:

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "nmpc/ControllerRun.hpp"
+#include "study/ControllerRun.hpp"
 
 #include <stdexcept>
 
@@ -7,10 +7,8 @@
 #include "model/RobotLoader.hpp"
 #include "nmpc/NmpcTorque.hpp"
 #include "nmpc/TimedTorque.hpp"
-#include "trajectory/JointMove.hpp"
 
-namespace wb::nmpc {
-
+namespace wb::study {
 
 std::vector<std::string> controllerNames() {
   return {"pd",  "pid", "pd+gravity", "feedforward", "computed-torque-pd", "computed-torque-pid", "lqr",
@@ -28,18 +26,18 @@ ControllerRun runController(const ControllerRunRequest& req) {
   out.plant = motors ? "motors+friction" : "rigid";
   out.start = m->readyPose();
   out.target = control::sweepTarget(*m, out.start);
-  std::shared_ptr<const trajectory::JointTrajectory> ref = trajectory::jointMove(*m, out.start, out.target, req.speed);
+  std::shared_ptr<const trajectory::JointTrajectory> ref = control::sweepReference(*m, out.start, req.speed);
   const double duration = ref->endTime() - ref->startTime() + req.settle;
 
   std::unique_ptr<control::TorqueController> c;
-  Nmpc* nmpc = nullptr;
+  nmpc::Nmpc* optimiser = nullptr;  // the NMPC's, for its step times and cost
   if (req.controller == "nmpc-powell" || req.controller == "nmpc-lm") {
-    NmpcOptions o;
-    o.solver = req.controller == "nmpc-lm" ? Solver::LevenbergMarquardt : Solver::Powell;
+    nmpc::NmpcOptions o;
+    o.solver = req.controller == "nmpc-lm" ? nmpc::Solver::LevenbergMarquardt : nmpc::Solver::Powell;
     o.horizon = req.horizon;
     o.lookahead = req.horizon.length;
-    auto t = std::make_unique<NmpcTorque>(m, ref, std::vector<JointBox>{}, req.spheres, o);
-    nmpc = &t->nmpc();
+    auto t = std::make_unique<nmpc::NmpcTorque>(m, ref, std::vector<nmpc::JointBox>{}, req.spheres, o);
+    optimiser = &t->nmpc();
     c = std::move(t);
   } else {
     for (auto& candidate : control::makeControllers(*m, out.start, req.bandwidth, motors))
@@ -54,12 +52,12 @@ ControllerRun runController(const ControllerRunRequest& req) {
   t.recordEvery = std::max(1, static_cast<int>(std::lround(5e-3 / req.dt)));  // a sample every ~5 ms
   t.cancel = req.cancel;
   t.progress = req.progress;
-  TimedTorque timed(*c, nmpc, t.recordEvery, static_cast<std::size_t>(duration / req.dt / t.recordEvery) + 2);
+  nmpc::TimedTorque timed(*c, optimiser, t.recordEvery, static_cast<std::size_t>(duration / req.dt / t.recordEvery) + 2);
   out.result = control::simulateTracking(*m, timed, *ref, duration, t);
   out.stepSeconds = std::move(timed.seconds);
   out.cost = std::move(timed.cost);
   if (!req.spheres.empty()) {
-    ArmSegments arm(*m);
+    nmpc::ArmSegments arm(*m);
     out.clearance.reserve(out.result.q.size());
     for (const auto& q : out.result.q) {
       arm.update(q);
@@ -71,4 +69,4 @@ ControllerRun runController(const ControllerRunRequest& req) {
   return out;
 }
 
-}  // namespace wb::nmpc
+}  // namespace wb::study

@@ -5,9 +5,9 @@
 // no allocation on either side; a slow camera never stalls the cycle.
 #include <array>
 
-#include "engine/LatestValue.hpp"
+#include "concurrency/LatestValue.hpp"
 
-namespace wb::nmpc {
+namespace wb::world {
 
 struct ObstacleSet {
   static constexpr int kMax = 8;
@@ -16,6 +16,6 @@ struct ObstacleSet {
   std::array<std::array<double, 4>, kMax> spheres{};  ///< x, y, z, radius [m], base frame
 };
 
-using ObstacleFeed = engine::LatestValue<ObstacleSet>;
+using ObstacleFeed = concurrency::LatestValue<ObstacleSet>;
 
-}  // namespace wb::nmpc
+}  // namespace wb::world

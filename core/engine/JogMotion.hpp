@@ -6,18 +6,18 @@
 #include <Eigen/Core>
 #include <Eigen/Cholesky>
 
-#include "engine/Controller.hpp"
+#include "engine/MotionGenerator.hpp"
 #include "kinematics/KinematicsWorkspace.hpp"
 #include "model/RobotModel.hpp"
 
 namespace wb::engine {
 
-class JogController final : public Controller {
+class JogMotion final : public MotionGenerator {
  public:
-  explicit JogController(const model::RobotModel& m, double deadman = 0.3);
+  explicit JogMotion(const model::RobotModel& m, double deadman = 0.3);
   const char* name() const noexcept override { return "jog"; }
-  void start(const ControlInput& in) noexcept override;
-  ControlStatus step(const ControlInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept override;
+  void start(const MotionInput& in) noexcept override;
+  MotionStatus step(const MotionInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept override;
 
   /// Joint jog: velocity (rad/s or m/s) of one axis; the others stand still.
   void jogJoint(int axis, double velocity, double now) noexcept;

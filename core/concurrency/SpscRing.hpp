@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-namespace wb::engine {
+namespace wb::concurrency {
 
 template <class T>
 class SpscRing {
@@ -23,7 +23,7 @@ class SpscRing {
   std::size_t capacity() const { return slots_.size(); }
 
   /// Producer: false (and nothing changes) when the ring is full.
-  bool tryPush(T v) noexcept {
+  [[nodiscard]] bool tryPush(T v) noexcept {
     const std::size_t head = head_.load(std::memory_order_relaxed);
     if (head - tail_.load(std::memory_order_acquire) == slots_.size()) return false;
     slots_[head & mask_] = std::move(v);
@@ -32,7 +32,7 @@ class SpscRing {
   }
   /// Consumer: false when empty. The slot is left moved-from (a shared_ptr is released here,
   /// on the consumer's thread).
-  bool tryPop(T& out) noexcept {
+  [[nodiscard]] bool tryPop(T& out) noexcept {
     const std::size_t tail = tail_.load(std::memory_order_relaxed);
     if (tail == head_.load(std::memory_order_acquire)) return false;
     out = std::move(slots_[tail & mask_]);
@@ -48,4 +48,4 @@ class SpscRing {
   alignas(64) std::atomic<std::size_t> tail_{0};
 };
 
-}  // namespace wb::engine
+}  // namespace wb::concurrency
