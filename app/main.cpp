@@ -14,7 +14,80 @@
 #include "qt/EngineController.hpp"
 #include "qt/Logging.hpp"
 
+namespace {
+
+// The command line, described once: the window's start and `--help` / `--version`, which
+// must work without a display (man pages, a terminal on a server).
+struct Options {
+  QCommandLineOption robotOpt{QStringLiteral("robot"),
+                              QStringLiteral("Shipped robot name or robot .json file (default: the last one, else rv2f)."),
+                              QStringLiteral("name|file")};
+  QCommandLineOption shotOpt{QStringLiteral("screenshot"),
+                             QStringLiteral("Save a PNG of the window once it has rendered, then quit."),
+                             QStringLiteral("file")};
+  QCommandLineOption jointsOpt{QStringLiteral("joints"),
+                               QStringLiteral("Initial joint values q1,...,qn [rad, m] (with --screenshot: the pose shown)."),
+                               QStringLiteral("q")};
+  QCommandLineOption resetOpt{QStringLiteral("reset-layout"), QStringLiteral("Forget the saved window layout.")};
+  QCommandLineOption panelOpt{QStringLiteral("panel"),
+                              QStringLiteral("Bring docked panels to the front: joints, trajectory, jog, spline_errors, jitter, controllers, cameras, identification, servo, io, encoders "
+                                             "(comma-separated)."),
+                              QStringLiteral("names")};
+  QCommandLineOption linkOpt{QStringLiteral("link"),
+                             QStringLiteral("Start the engine on: sim (default, the built-in simulated arm), "
+                                            "melfa://HOST[:PORT] (a MELFA controller or melfa-sim), or none."),
+                             QStringLiteral("link"), QStringLiteral("sim")};
+  QCommandLineOption periodOpt{QStringLiteral("period-ms"),
+                               QStringLiteral("Engine cycle period in ms: 3.5 (CR800-R/D, default) or 7.11 (CR750, CR800-Q)."),
+                               QStringLiteral("ms"), QStringLiteral("3.5")};
+  QCommandLineOption sizeOpt{QStringLiteral("size"), QStringLiteral("Window size in pixels, e.g. 1600x1200."),
+                             QStringLiteral("WxH")};
+  QCommandLineOption camerasOpt{QStringLiteral("cameras"),
+                                QStringLiteral("Start the cameras: synthetic (default, three rendered views of the cell) or none; "
+                                               "other sources are chosen in the Cameras panel."),
+                                QStringLiteral("synthetic|none"), QStringLiteral("synthetic")};
+  QCommandLineOption livenessOpt{QStringLiteral("liveness-ms"),
+                                 QStringLiteral("Stop motion the window started when the window stops answering for this "
+                                                "long, in ms (default 500; 0 turns the check off)."),
+                                 QStringLiteral("ms"), QStringLiteral("500")};
+  QCommandLineOption verboseOpt{QStringLiteral("verbose"),
+                                QStringLiteral("Log what the engine, links, cameras and plugins do (wb.* categories) on stderr.")};
+
+  void describe(QCommandLineParser& cli) const {
+    cli.setApplicationDescription(QStringLiteral(
+        "Tracking Workbench: trajectory tracking for the MELFA RV-2F, Stanford arm, IRp-6 and Puma 560.\n"
+        "Starts on the built-in simulated robot."));
+    cli.addHelpOption();
+    cli.addVersionOption();
+    cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt, livenessOpt, verboseOpt});
+  }
+};
+
+void nameTheApplication() {
+  QCoreApplication::setOrganizationName(QStringLiteral("TrackingWorkbench"));
+  QCoreApplication::setApplicationName(QStringLiteral("workbench"));
+  QCoreApplication::setApplicationVersion(QStringLiteral(WB_VERSION));
+}
+
+bool asksForHelpOrVersion(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const QByteArray a(argv[i]);
+    if (a == "-h" || a == "--help" || a == "--help-all" || a == "-?" || a == "-v" || a == "--version") return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (asksForHelpOrVersion(argc, argv)) {  // no window, so no display needed
+    QCoreApplication core(argc, argv);
+    nameTheApplication();
+    QCommandLineParser cli;
+    Options().describe(cli);
+    cli.process(core);  // prints and exits
+    return 0;
+  }
   // VTK's widget needs its OpenGL format set before the application exists.
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   // Qt's own dialogs, not the platform's: the E-STOP guard puts its button above them.
@@ -23,67 +96,28 @@ int main(int argc, char** argv) {
   QApplication::setAttribute(Qt::AA_EnableHighDpiScaling);
   QApplication::setAttribute(Qt::AA_UseHighDpiPixmaps);
   QApplication app(argc, argv);
-  QApplication::setOrganizationName(QStringLiteral("TrackingWorkbench"));
-  QApplication::setApplicationName(QStringLiteral("workbench"));
-  QApplication::setApplicationVersion(QStringLiteral(WB_VERSION));
+  nameTheApplication();
 
   QCommandLineParser cli;
-  cli.setApplicationDescription(QStringLiteral(
-      "Tracking Workbench: trajectory tracking for the MELFA RV-2F, Stanford arm, IRp-6 and Puma 560.\n"
-      "Starts on the built-in simulated robot."));
-  cli.addHelpOption();
-  cli.addVersionOption();
-  QCommandLineOption robotOpt(QStringLiteral("robot"),
-                              QStringLiteral("Shipped robot name or robot .json file (default: the last one, else rv2f)."),
-                              QStringLiteral("name|file"));
-  QCommandLineOption shotOpt(QStringLiteral("screenshot"),
-                             QStringLiteral("Save a PNG of the window once it has rendered, then quit."),
-                             QStringLiteral("file"));
-  QCommandLineOption jointsOpt(QStringLiteral("joints"),
-                               QStringLiteral("Initial joint values q1,...,qn [rad, m] (with --screenshot: the pose shown)."),
-                               QStringLiteral("q"));
-  QCommandLineOption resetOpt(QStringLiteral("reset-layout"), QStringLiteral("Forget the saved window layout."));
-  QCommandLineOption panelOpt(QStringLiteral("panel"),
-                              QStringLiteral("Bring docked panels to the front: joints, trajectory, jog, spline_errors, jitter, controllers, cameras, identification, servo, io, encoders "
-                                             "(comma-separated)."),
-                              QStringLiteral("names"));
-  QCommandLineOption linkOpt(QStringLiteral("link"),
-                             QStringLiteral("Start the engine on: sim (default, the built-in simulated arm), "
-                                            "melfa://HOST[:PORT] (a MELFA controller or melfa-sim), or none."),
-                             QStringLiteral("link"), QStringLiteral("sim"));
-  QCommandLineOption periodOpt(QStringLiteral("period-ms"),
-                               QStringLiteral("Engine cycle period in ms: 3.5 (CR800-R/D, default) or 7.11 (CR750, CR800-Q)."),
-                               QStringLiteral("ms"), QStringLiteral("3.5"));
-  QCommandLineOption sizeOpt(QStringLiteral("size"), QStringLiteral("Window size in pixels, e.g. 1600x1200."),
-                             QStringLiteral("WxH"));
-  QCommandLineOption camerasOpt(QStringLiteral("cameras"),
-                                QStringLiteral("Start the cameras: synthetic (default, three rendered views of the cell) or none; "
-                                               "other sources are chosen in the Cameras panel."),
-                                QStringLiteral("synthetic|none"), QStringLiteral("synthetic"));
-  QCommandLineOption livenessOpt(QStringLiteral("liveness-ms"),
-                                 QStringLiteral("Stop motion the window started when the window stops answering for this "
-                                                "long, in ms (default 500; 0 turns the check off)."),
-                                 QStringLiteral("ms"), QStringLiteral("500"));
-  QCommandLineOption verboseOpt(QStringLiteral("verbose"),
-                                QStringLiteral("Log what the engine, links, cameras and plugins do (wb.* categories) on stderr."));
-  cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt, livenessOpt, verboseOpt});
+  const Options o;
+  o.describe(cli);
   cli.process(app);
-  if (cli.isSet(verboseOpt)) wb::coreqt::enableVerboseLogging();
+  if (cli.isSet(o.verboseOpt)) wb::coreqt::enableVerboseLogging();
 
-  if (cli.isSet(resetOpt)) QSettings().remove(QStringLiteral("window"));
+  if (cli.isSet(o.resetOpt)) QSettings().remove(QStringLiteral("window"));
   wb::app::MainWindow window;
   const QString last = QSettings().value(QStringLiteral("robot/last"), QStringLiteral("rv2f")).toString();
-  const QString robot = cli.isSet(robotOpt) ? cli.value(robotOpt) : last;
-  if (!window.loadRobot(robot, cli.isSet(shotOpt))) {
-    if (cli.isSet(robotOpt)) {
+  const QString robot = cli.isSet(o.robotOpt) ? cli.value(o.robotOpt) : last;
+  if (!window.loadRobot(robot, cli.isSet(o.shotOpt))) {
+    if (cli.isSet(o.robotOpt)) {
       std::fprintf(stderr, "workbench: cannot load robot '%s'\n", qPrintable(robot));
-      if (cli.isSet(shotOpt)) return 2;
+      if (cli.isSet(o.shotOpt)) return 2;
     }
     if (!window.loadRobot(QStringLiteral("rv2f"))) return 2;
   }
-  if (cli.isSet(jointsOpt)) {
+  if (cli.isSet(o.jointsOpt)) {
     QVector<double> q;
-    for (const QString& s : cli.value(jointsOpt).split(QLatin1Char(','))) {
+    for (const QString& s : cli.value(o.jointsOpt).split(QLatin1Char(','))) {
       bool ok = false;
       q.push_back(s.toDouble(&ok));
       if (!ok) {
@@ -100,13 +134,13 @@ int main(int argc, char** argv) {
     window.publishJoints(window.jointPanel()->jointValues());  // the panel clamps to the limits
     window.setSimulatedStart(window.jointPanel()->jointValues());
   }
-  if (cli.isSet(panelOpt)) {
+  if (cli.isSet(o.panelOpt)) {
     const QStringList known{QStringLiteral("joints"), QStringLiteral("trajectory"), QStringLiteral("jog"),
                             QStringLiteral("spline_errors"), QStringLiteral("jitter"),
                             QStringLiteral("controllers"), QStringLiteral("cameras"),
                             QStringLiteral("identification"), QStringLiteral("servo"), QStringLiteral("io"),
                             QStringLiteral("encoders")};
-    for (const QString& name : cli.value(panelOpt).split(QLatin1Char(','))) {
+    for (const QString& name : cli.value(o.panelOpt).split(QLatin1Char(','))) {
       if (!known.contains(name)) {
         std::fprintf(stderr, "workbench: --panel: '%s' is not one of %s\n", qPrintable(name), qPrintable(known.join(QStringLiteral(", "))));
         return 2;
@@ -115,37 +149,37 @@ int main(int argc, char** argv) {
     }
   }
   bool periodOk = false;
-  const double periodMs = cli.value(periodOpt).toDouble(&periodOk);
+  const double periodMs = cli.value(o.periodOpt).toDouble(&periodOk);
   if (!periodOk || !(periodMs >= 0.2 && periodMs <= 100)) {
-    std::fprintf(stderr, "workbench: --period-ms: '%s' is not a period between 0.2 and 100 ms\n", qPrintable(cli.value(periodOpt)));
+    std::fprintf(stderr, "workbench: --period-ms: '%s' is not a period between 0.2 and 100 ms\n", qPrintable(cli.value(o.periodOpt)));
     return 2;
   }
   bool livenessOk = false;
-  const double livenessMs = cli.value(livenessOpt).toDouble(&livenessOk);
+  const double livenessMs = cli.value(o.livenessOpt).toDouble(&livenessOk);
   if (!livenessOk || !(livenessMs >= 0 && livenessMs <= 60000)) {
     std::fprintf(stderr, "workbench: --liveness-ms: '%s' is not a time between 0 and 60000 ms\n",
-                 qPrintable(cli.value(livenessOpt)));
+                 qPrintable(cli.value(o.livenessOpt)));
     return 2;
   }
   window.engine()->setLivenessTimeout(livenessMs * 1e-3);
-  const QString link = cli.value(linkOpt);
+  const QString link = cli.value(o.linkOpt);
   if (link != QLatin1String("none") && !window.connectEngine(link, periodMs * 1e-3)) {
     std::fprintf(stderr, "workbench: --link %s: not connected (see the Jog panel)\n", qPrintable(link));
-    if (cli.isSet(shotOpt) && link != QLatin1String("sim")) return 2;
+    if (cli.isSet(o.shotOpt) && link != QLatin1String("sim")) return 2;
   }
-  const QString cameras = cli.value(camerasOpt);
+  const QString cameras = cli.value(o.camerasOpt);
   if (cameras != QLatin1String("synthetic") && cameras != QLatin1String("none")) {
     std::fprintf(stderr, "workbench: --cameras: '%s' is not synthetic or none\n", qPrintable(cameras));
     return 2;
   }
   if (cameras == QLatin1String("synthetic") && !window.startVision())
     std::fprintf(stderr, "workbench: cameras not started (see the Cameras panel)\n");
-  if (cli.isSet(sizeOpt)) {
-    const QStringList wh = cli.value(sizeOpt).split(QLatin1Char('x'));
+  if (cli.isSet(o.sizeOpt)) {
+    const QStringList wh = cli.value(o.sizeOpt).split(QLatin1Char('x'));
     bool okW = false, okH = false;
     const int w = wh.size() == 2 ? wh[0].toInt(&okW) : 0, h = wh.size() == 2 ? wh[1].toInt(&okH) : 0;
     if (!okW || !okH || w < 400 || h < 300 || w > 8000 || h > 8000) {
-      std::fprintf(stderr, "workbench: --size: '%s' is not WxH in pixels (at least 400x300)\n", qPrintable(cli.value(sizeOpt)));
+      std::fprintf(stderr, "workbench: --size: '%s' is not WxH in pixels (at least 400x300)\n", qPrintable(cli.value(o.sizeOpt)));
       return 2;
     }
     window.setInitialSize(QSize(w, h));
@@ -153,8 +187,8 @@ int main(int argc, char** argv) {
   QObject::connect(&app, &QApplication::aboutToQuit, &window, &wb::app::MainWindow::saveLayout);
   window.show();
 
-  if (cli.isSet(shotOpt)) {
-    const QString file = cli.value(shotOpt);
+  if (cli.isSet(o.shotOpt)) {
+    const QString file = cli.value(o.shotOpt);
     QTimer::singleShot(1500, &window, [&window, file] {
       window.armView()->grabView();  // make sure the 3D view has rendered
       const bool ok = window.grab().save(file);

@@ -73,3 +73,13 @@ add_test(NAME workbench_verbose_logs
 set_tests_properties(workbench_verbose_logs PROPERTIES LABELS "widgets;xcb"
   PASS_REGULAR_EXPRESSION "wb\\.engine: engine running on sim.*liveness 0\\.5 s"
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config-verbose" TIMEOUT 60)
+
+# --help and --version need no display (a terminal on a server, help2man): no X, no platform.
+add_test(NAME workbench_help_without_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=QT_QPA_PLATFORM
+  $<TARGET_FILE:workbench> --help)
+set_tests_properties(workbench_help_without_display PROPERTIES LABELS "widgets;offscreen" TIMEOUT 30
+  PASS_REGULAR_EXPRESSION "--liveness-ms <ms>.*--verbose")
+add_test(NAME workbench_version_without_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=QT_QPA_PLATFORM
+  $<TARGET_FILE:workbench> --version)
+set_tests_properties(workbench_version_without_display PROPERTIES LABELS "widgets;offscreen" TIMEOUT 30
+  PASS_REGULAR_EXPRESSION "^workbench [0-9]+\\.[0-9]+\\.[0-9]+")
