@@ -72,7 +72,7 @@ class EncoderMonitor {
   ~EncoderMonitor();
   /// Opens the source (every serial port, or checks the capture) and starts the thread;
   /// false with `error` naming what is wrong, nothing started.
-  bool start(MonitorSource src, std::vector<AxisScale> scales, std::string& error);
+  [[nodiscard]] bool start(MonitorSource src, std::vector<AxisScale> scales, std::string& error);
   void stop();
   bool running() const { return thread_.joinable(); }
   concurrency::LatestValue<Snapshot>& snapshots() { return out_; }

@@ -17,7 +17,7 @@ class SerialPort {
   SerialPort& operator=(const SerialPort&) = delete;
   ~SerialPort() { close(); }
 
-  bool open(const std::string& device, int baud, std::string& error);
+  [[nodiscard]] bool open(const std::string& device, int baud, std::string& error);
   void close() noexcept;
   bool isOpen() const noexcept { return fd_ >= 0; }
   /// All `n` bytes, or false.

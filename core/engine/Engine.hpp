@@ -54,7 +54,7 @@ class Engine {
   Engine& operator=(const Engine&) = delete;
 
   /// Open the link and read the arm's position. False with `error` set.
-  bool open(std::string& error);
+  [[nodiscard]] bool open(std::string& error);
   /// Run the cycle on its own thread until stop() or the link is lost.
   void start();
   /// Stop the thread (if any), close the link.

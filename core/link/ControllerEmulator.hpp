@@ -44,7 +44,7 @@ class ControllerEmulator {
   void advance() noexcept;
   /// Let an axis answer as an identified model (see AxisResponse); false and a sentence when
   /// it does not fit (axis, sample time against the period, orders). Call before reset().
-  bool setAxisResponse(const AxisResponse& r, std::string& error);
+  [[nodiscard]] bool setAxisResponse(const AxisResponse& r, std::string& error);
   int identifiedAxes() const { return static_cast<int>(identifiedCount_); }
 
   /// The Mxt command filter (the robot program's `Mxt 1,1,<ms>`; the maker recommends 10 ms):

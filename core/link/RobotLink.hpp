@@ -44,7 +44,7 @@ class RobotLink {
  public:
   virtual ~RobotLink() = default;
   /// Connect and read the current position into `initial`. False with `error` set on failure.
-  virtual bool open(LinkFeedback& initial, std::string& error) = 0;
+  [[nodiscard]] virtual bool open(LinkFeedback& initial, std::string& error) = 0;
   /// Wait up to timeoutNs for this cycle's feedback.
   virtual LinkResult receive(LinkFeedback& fb, std::int64_t timeoutNs) noexcept = 0;
   virtual LinkResult send(const LinkCommand& cmd) noexcept = 0;

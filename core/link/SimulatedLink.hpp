@@ -28,7 +28,7 @@ class SimulatedLink final : public RobotLink {
   void setIoWindow(std::uint16_t top) noexcept override { io_.setWindow(top); }
   bool writeOutputs(const IoWrite& w) noexcept override { return io_.requestWrite(w); }
   /// An axis answering as an identified model (before open).
-  bool setAxisResponse(const AxisResponse& r, std::string& error) { return emu_.setAxisResponse(r, error); }
+  [[nodiscard]] bool setAxisResponse(const AxisResponse& r, std::string& error) { return emu_.setAxisResponse(r, error); }
 
  private:
   void fill(LinkFeedback& fb) const noexcept;

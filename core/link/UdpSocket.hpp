@@ -27,7 +27,7 @@ class UdpSocket {
   UdpSocket& operator=(const UdpSocket&) = delete;
 
   /// Bind to local (port 0: any free port). False with `error` set.
-  bool open(const UdpAddress& local, std::string& error);
+  [[nodiscard]] bool open(const UdpAddress& local, std::string& error);
   void close() noexcept;
   bool isOpen() const { return fd_ >= 0; }
   UdpAddress localAddress() const;

@@ -15,7 +15,7 @@ NmpcOptions withRoom(const NmpcMotionOptions& o) {
 
 NmpcMotion::NmpcMotion(std::shared_ptr<const model::RobotModel> m,
                                std::shared_ptr<const trajectory::JointTrajectory> ref, std::vector<JointBox> boxes,
-                               std::vector<Sphere> spheres, NmpcMotionOptions opt)
+                               std::vector<Sphere> spheres, const NmpcMotionOptions& opt)
     : opt_(opt), nmpc_(std::move(m), std::move(ref), std::move(boxes), std::move(spheres), withRoom(opt)) {
   qd_ = qdd_ = Eigen::VectorXd::Zero(nmpc_.reference().dof());
 }

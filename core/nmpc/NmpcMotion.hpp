@@ -31,7 +31,7 @@ struct NmpcMotionOptions {
 class NmpcMotion final : public engine::MotionGenerator {
  public:
   NmpcMotion(std::shared_ptr<const model::RobotModel> m, std::shared_ptr<const trajectory::JointTrajectory> ref,
-                 std::vector<JointBox> boxes, std::vector<Sphere> spheres, NmpcMotionOptions opt);
+                 std::vector<JointBox> boxes, std::vector<Sphere> spheres, const NmpcMotionOptions& opt);
   const char* name() const noexcept override;
   void start(const engine::MotionInput& in) noexcept override;
   engine::MotionStatus step(const engine::MotionInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept override;

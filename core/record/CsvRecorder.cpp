@@ -36,7 +36,14 @@ void appendInt(std::string& b, long long v) {
 }  // namespace
 
 CsvRecorder::CsvRecorder() = default;
-CsvRecorder::~CsvRecorder() { close("the recorder was destroyed"); }
+CsvRecorder::~CsvRecorder() {
+  // A destructor must not throw: the sidecar is best effort (its JSON refuses a path or name
+  // that is not UTF-8), and the CSV is flushed and closed before it is written.
+  try {
+    close("the recorder was destroyed");
+  } catch (...) {
+  }
+}
 
 std::string CsvRecorder::header(int dof, bool pose) {
   std::string h = "t_s,engine_t_s";

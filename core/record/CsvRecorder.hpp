@@ -43,7 +43,7 @@ class CsvRecorder {
   CsvRecorder& operator=(const CsvRecorder&) = delete;
 
   /// Create the CSV and its sidecar. False with `error` naming the file and the reason.
-  bool open(const std::string& path, const RunInfo& info, std::string& error);
+  [[nodiscard]] bool open(const std::string& path, const RunInfo& info, std::string& error);
   /// No allocation once the line buffer has grown to a flush interval's worth.
   void write(const engine::CycleSample& s);
   /// Hand the buffered lines to the operating system.

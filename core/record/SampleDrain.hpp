@@ -31,7 +31,7 @@ class SampleDrain {
   void drainOnce();
 
   /// Start (or switch) recording to `path`; thread-safe. False with `error`.
-  bool startRecording(const std::string& path, const RunInfo& info, std::string& error);
+  [[nodiscard]] bool startRecording(const std::string& path, const RunInfo& info, std::string& error);
   /// Close the recording; `reason` goes into its sidecar.
   void stopRecording(const std::string& reason = "stopped by the user");
   bool recording() const;

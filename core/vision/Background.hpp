@@ -53,7 +53,7 @@ class BackgroundModel {
 
   /// Buffers of the edge filter, kept between frames: OpenCV reuses an output of the same
   /// size and type, so a running camera allocates (and page-faults) nothing per frame.
-  struct EdgeBuffers {
+  struct EdgeBuffers {  // NOLINT(bugprone-reserved-identifier): names the implicit copy's index of ch[3]
     cv::Mat dx, dy, ax, ay, sum, ch[3], out;
   };
   static const cv::Mat& scharrEdges(const cv::Mat& bgr, EdgeBuffers& b);

@@ -29,7 +29,7 @@ Eigen::Vector2d Camera::normalised(const Eigen::Vector2d& px) const {
   Eigen::Vector2d p = target;
   // Fixed point p = target - (distort(p) - p); converges for the mild distortion of real lenses.
   for (int i = 0; i < 30; ++i) {
-    const Eigen::Vector2d next = target - (distort(dist, p) - p);
+    Eigen::Vector2d next = target - (distort(dist, p) - p);
     if ((next - p).squaredNorm() < 1e-24) return next;
     p = next;
   }

@@ -82,10 +82,10 @@ class CameraSource {
   virtual std::string describe() const = 0;
   /// Start delivering; false and a sentence in `error` when it cannot (a missing or busy
   /// device, an unreadable file). Never hangs.
-  virtual bool open(std::string& error) = 0;
+  [[nodiscard]] virtual bool open(std::string& error) = 0;
   /// The next frame (BGR, 8 bit), pacing itself to the source's rate; false and a sentence
   /// in `error` at the end of a file that does not loop, or when the device fails.
-  virtual bool grab(cv::Mat& bgr, std::string& error) = 0;
+  [[nodiscard]] virtual bool grab(cv::Mat& bgr, std::string& error) = 0;
   /// The empty scene, when the source knows it (synthetic); otherwise false and the camera
   /// takes its first frame as the background.
   virtual bool background(cv::Mat& /*bgr*/) { return false; }

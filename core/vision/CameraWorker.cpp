@@ -29,7 +29,7 @@ bool scaleCamera(const Camera& c, int width, int height, Camera& out) {
 CameraWorker::CameraWorker(std::unique_ptr<CameraSource> source, Camera camera, const model::RobotModel& robot,
                            std::shared_ptr<const SharedScene> scene, PipelineOptions pipeline)
     : source_(std::move(source)), configured_(camera), camera_(std::move(camera)), scene_(std::move(scene)), silhouette_(robot),
-      pipeline_(pipeline) {}
+      pipeline_(std::move(pipeline)) {}
 
 CameraWorker::~CameraWorker() { stop(); }
 

@@ -44,7 +44,7 @@ class CameraWorker {
   CameraWorker& operator=(const CameraWorker&) = delete;
 
   /// Open the source and start the thread; false and the source's message if it cannot open.
-  bool start(std::string& error);
+  [[nodiscard]] bool start(std::string& error);
   void stop();
   bool running() const { return running_.load(); }
 
@@ -66,7 +66,7 @@ class CameraWorker {
 
  private:
   void run();
-  bool prepare(const cv::Mat& bgr, std::string& error);
+  [[nodiscard]] bool prepare(const cv::Mat& bgr, std::string& error);
 
   std::unique_ptr<CameraSource> source_;
   const Camera configured_;

@@ -62,6 +62,7 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
   for (std::size_t i = 0; i < views.size(); ++i) used[i].assign(views[i].blobs.size(), false);
   auto observations = [&](const std::vector<Member>& g) {
     std::vector<Observation> obs;
+    obs.reserve(g.size());
     for (const auto& m : g) obs.push_back({views[m.view].camera, views[m.view].blobs[m.blob].centroid});
     return obs;
   };
@@ -118,6 +119,7 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
 
 world::ObstacleSet toObstacleSet(const std::vector<FusedObject>& objects, double stamp, double margin) {
   std::vector<const FusedObject*> order;
+  order.reserve(objects.size());
   for (const auto& o : objects) order.push_back(&o);
   std::stable_sort(order.begin(), order.end(), [](const FusedObject* a, const FusedObject* b) { return a->confidence > b->confidence; });
   world::ObstacleSet set;

@@ -27,7 +27,7 @@ double pixelRadius(const Camera& c, double r, double depth) { return c.K(0, 0) *
 }  // namespace
 
 SyntheticScene::SyntheticScene(const model::RobotModel& m, SceneOptions opt, unsigned seed)
-    : m_(m), opt_(opt), rng_(seed == 0 ? 1 : seed), ws_(m), q_(m.readyPose()) {}
+    : m_(m), opt_(std::move(opt)), rng_(seed == 0 ? 1 : seed), ws_(m), q_(m.readyPose()) {}
 
 void SyntheticScene::setPose(const Eigen::VectorXd& q) {
   if (q.size() == m_.dof()) q_ = q;
@@ -83,6 +83,7 @@ cv::Mat SyntheticScene::render(const Camera& c) {
     } else {
       const auto& b = boxes_[static_cast<std::size_t>(it.index)];
       std::vector<Eigen::Vector3d> corners;
+      corners.reserve(8);
       for (int k = 0; k < 8; ++k)
         corners.push_back(b.centre + Eigen::Vector3d((k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1).cwiseProduct(b.halfSize));
       fillProjected(c, img, corners, b.colour);

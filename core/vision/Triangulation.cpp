@@ -35,6 +35,7 @@ std::optional<Triangulation> triangulate(const std::vector<Observation>& views) 
   Triangulation out;
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   std::vector<Ray> rays;
+  rays.reserve(views.size());
   for (const auto& v : views) rays.push_back(v.camera->ray(v.pixel));
   for (std::size_t i = 0; i < rays.size(); ++i)
     for (std::size_t j = i + 1; j < rays.size(); ++j)

@@ -16,7 +16,7 @@ VisionRig::~VisionRig() { stop(); }
 
 void VisionRig::addCamera(std::unique_ptr<CameraSource> source, Camera camera, PipelineOptions pipeline) {
   stop();
-  workers_.push_back(std::make_unique<CameraWorker>(std::move(source), std::move(camera), robot_, scene_, pipeline));
+  workers_.push_back(std::make_unique<CameraWorker>(std::move(source), std::move(camera), robot_, scene_, std::move(pipeline)));
 }
 
 bool VisionRig::start(std::string& error) {

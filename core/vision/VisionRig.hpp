@@ -44,7 +44,7 @@ class VisionRig {
   void addCamera(std::unique_ptr<CameraSource> source, Camera camera, PipelineOptions pipeline = {});
   /// Start every camera and the fusion; cameras that cannot open are reported in `error`
   /// (one line each) and left stopped. False if fewer than two cameras run.
-  bool start(std::string& error);
+  [[nodiscard]] bool start(std::string& error);
   void stop();
   bool running() const { return running_.load(); }
 
