@@ -34,7 +34,8 @@ void CameraPlugins::load() {
       QObject* obj = loader.instance();
       auto* f = obj ? qobject_cast<coreqt::CameraSourceFactory*>(obj) : nullptr;
       if (!f) {
-        qCWarning(coreqt::lcPlugins).noquote() << dir.absoluteFilePath(file) << (obj ? "is not a camera source plugin" : qPrintable(loader.errorString()));
+        qCWarning(coreqt::lcPlugins).noquote()
+            << dir.absoluteFilePath(file) << (obj ? "is not a camera source plugin" : qPrintable(loader.errorString()));
         errors_ << QStringLiteral("%1: %2").arg(dir.absoluteFilePath(file),
                                                 obj ? QStringLiteral("not a camera source plugin") : loader.errorString());
         continue;

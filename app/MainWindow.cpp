@@ -108,8 +108,8 @@ void MainWindow::buildDocks() {
   servoPanel_ = new widgets::ServoMonitorPanel;
   ioPanel_ = new widgets::IoPanel;
   encoderPanel_ = new widgets::EncoderPanel;
-  QWidget* panels[] = {jointPanel_, trajectoryPanel_, jogPanel_,     splineErrorPanel_, jitterPanel_, explorerPanel_,
-                       cameraPanel_, identPanel_,     servoPanel_,   ioPanel_,          encoderPanel_};
+  QWidget* panels[] = {jointPanel_,  trajectoryPanel_, jogPanel_,   splineErrorPanel_, jitterPanel_, explorerPanel_,
+                       cameraPanel_, identPanel_,      servoPanel_, ioPanel_,          encoderPanel_};
   static_assert(std::size(kDocks) == 11, "a panel per dock");
   // The left column runs the full height; the bottom docks share the width right of it.
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
@@ -192,7 +192,8 @@ void MainWindow::buildToolbar() {
   }
   stopState_ = new QToolButton;
   stopState_->setObjectName(QStringLiteral("stopState"));
-  stopState_->setStyleSheet(QStringLiteral("QToolButton { background: #ffb300; color: black; font-weight: bold; padding: 4px 12px; }"));
+  stopState_->setStyleSheet(
+      QStringLiteral("QToolButton { background: #ffb300; color: black; font-weight: bold; padding: 4px 12px; }"));
   connect(stopState_, &QToolButton::clicked, this,
           [this] { engine_->post(engine::EngineCommand::simple(engine::EngineCommand::Type::ResetStop)); });
   stopStateAction_ = tools->addWidget(stopState_);
@@ -238,7 +239,8 @@ void MainWindow::wireEngine() {
   connect(ioPanel_, &widgets::IoPanel::windowChanged, this,
           [this](int top) { engine_->post(engine::EngineCommand::ioWindow(static_cast<std::uint16_t>(top))); });
   connect(ioPanel_, &widgets::IoPanel::writeRequested, this, [this](const link::IoWrite& w) {
-    if (!engine_->post(engine::EngineCommand::writeOutputs(w))) statusBar()->showMessage(tr("I/O write not sent: not connected"), 5000);
+    if (!engine_->post(engine::EngineCommand::writeOutputs(w)))
+      statusBar()->showMessage(tr("I/O write not sent: not connected"), 5000);
   });
   for (const auto& dir : util::resourceSearchPath("WB_IO_PATH", "io")) {
     QString err;
@@ -365,8 +367,8 @@ void MainWindow::showStopped(const QString& reason, bool canReset) {
   stopState_->setText(canReset ? tr("STOPPED — Reset") : tr("STOPPED"));
   stopState_->setEnabled(canReset);
   stopState_->setToolTip(tr("%1%2").arg(reason, canReset ? tr("\nClick to acknowledge: the arm holds its position and "
-                                                                "accepts motion commands again")
-                                                          : QString()));
+                                                              "accepts motion commands again")
+                                                         : QString()));
   stopLabel_->setText(tr("STOPPED: %1").arg(reason));
   stopLabel_->setVisible(stopped);
   armView_->setStopBanner(stopped ? tr("STOPPED — %1").arg(reason) : QString());
@@ -400,7 +402,8 @@ bool MainWindow::applyIdentifiedAxis(int axis, const QString& modelJson) {
   try {
     const auto r = ident::axisResponseFromJson(nlohmann::json::parse(modelJson.toStdString()), axis - 1,
                                                tr("identified in the workbench").toStdString());
-    how = engine_->applySimAxis(r, [this](QString& why) { return connectEngine(QStringLiteral("sim"), kDefaultPeriod, &why); }, error);
+    how = engine_->applySimAxis(
+        r, [this](QString& why) { return connectEngine(QStringLiteral("sim"), kDefaultPeriod, &why); }, error);
   } catch (const std::exception& e) {
     error = QString::fromStdString(e.what());
   }
@@ -430,7 +433,8 @@ bool MainWindow::connectEngine(const QString& spec, double period, QString* why)
   disconnectEngine();
   QString error;
   Eigen::VectorXd start;
-  if (robot_ && simStart_.size() == robot_->dof()) start = Eigen::Map<const Eigen::VectorXd>(simStart_.constData(), simStart_.size());
+  if (robot_ && simStart_.size() == robot_->dof())
+    start = Eigen::Map<const Eigen::VectorXd>(simStart_.constData(), simStart_.size());
   if (!robot_ || !engine_->connectLink(spec, robot_, period, error, start)) {
     jogPanel_->setError(error);
     statusBar()->showMessage(tr("Not connected: %1").arg(error), 10000);
@@ -481,7 +485,8 @@ void MainWindow::runTrajectory() {
   };
   if (!stopReason_.isEmpty()) return refuse(tr("the engine is stopped (%1)").arg(stopReason_));
   if (trajectoryPanel_->hasError())
-    return refuse(tr("the Trajectory panel shows an error (%1); the path drawn is the last valid one").arg(trajectoryPanel_->errorText()));
+    return refuse(
+        tr("the Trajectory panel shows an error (%1); the path drawn is the last valid one").arg(trajectoryPanel_->errorText()));
   const auto traj = trajectoryPanel_->currentTrajectory();
   if (!traj) return refuse(tr("no trajectory for the chosen method"));
   if (traj->dof() != robot_->dof()) return refuse(tr("the trajectory was computed for another robot"));
@@ -525,7 +530,8 @@ void MainWindow::toggleRecording(bool on) {
   }
   const QString path = widgets::saveFileName(
       this, QStringLiteral("recording"), tr("Record to"),
-      QStringLiteral("run-%1.csv").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))), tr("CSV (*.csv)"));
+      QStringLiteral("run-%1.csv").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))),
+      tr("CSV (*.csv)"));
   QString error;
   if (path.isEmpty() || !engine_->startRecording(path, error)) {
     if (!path.isEmpty()) jogPanel_->setError(error);
@@ -576,7 +582,8 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
   armSource_->poll();  // show the new robot at once, not at the next tick
   if (reconnectSim_) connectEngine(QStringLiteral("sim"));
   reconnectSim_ = false;
-  qCInfo(coreqt::lcUi).noquote() << "robot" << QString::fromStdString(robot_->name) << "from" << QString::fromStdString(robot_->filePath);
+  qCInfo(coreqt::lcUi).noquote() << "robot" << QString::fromStdString(robot_->name) << "from"
+                                 << QString::fromStdString(robot_->filePath);
   QString notes;
   for (const auto& n : robot_->importNotes) notes += QStringLiteral("; ") + QString::fromStdString(n);
   statusBar()->showMessage(tr("Loaded %1 (%2 joints) from %3%4")
@@ -684,13 +691,14 @@ void MainWindow::closeEvent(QCloseEvent* e) {
 }
 
 QString MainWindow::shortcutsText() {
-  return tr("Esc\tE-STOP: stop commanding motion, wherever the focus is (also in dialogs and menus)\n"
-            "Ctrl+O\tOpen a robot file (JSON or URDF)\n"
-            "Ctrl+Q\tQuit (asks first while the arm moves)\n"
-            "F1\tThis list\n\n"
-            "3D view: left drag orbits, middle drag pans, right drag or the wheel zooms.\n"
-            "Joint sliders on a connected arm: drag the handle and let go to move; a spin box moves "
-            "on Enter or when you leave it. Clicks on the groove, arrow keys and the wheel do not move the arm.");
+  return tr(
+      "Esc\tE-STOP: stop commanding motion, wherever the focus is (also in dialogs and menus)\n"
+      "Ctrl+O\tOpen a robot file (JSON or URDF)\n"
+      "Ctrl+Q\tQuit (asks first while the arm moves)\n"
+      "F1\tThis list\n\n"
+      "3D view: left drag orbits, middle drag pans, right drag or the wheel zooms.\n"
+      "Joint sliders on a connected arm: drag the handle and let go to move; a spin box moves "
+      "on Enter or when you leave it. Clicks on the groove, arrow keys and the wheel do not move the arm.");
 }
 
 QString MainWindow::aboutText() {

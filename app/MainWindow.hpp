@@ -20,7 +20,7 @@ class QToolButton;
 namespace wb::coreqt {
 class ArmStateSource;
 class EngineController;
-}
+}  // namespace wb::coreqt
 namespace wb::widgets {
 class ArmView;
 class CameraPanel;

@@ -69,8 +69,8 @@ VisionBridge::VisionBridge(widgets::CameraPanel* panel, widgets::ArmView* view, 
     QVector<QVector3D> f;
     const Eigen::Vector3d o = c.centre();
     f << QVector3D(float(o.x()), float(o.y()), float(o.z()));
-    for (const auto& px : {Eigen::Vector2d(0, 0), Eigen::Vector2d(c.width, 0), Eigen::Vector2d(c.width, c.height),
-                           Eigen::Vector2d(0, c.height)}) {
+    for (const auto& px :
+         {Eigen::Vector2d(0, 0), Eigen::Vector2d(c.width, 0), Eigen::Vector2d(c.width, c.height), Eigen::Vector2d(0, c.height)}) {
       const Eigen::Vector3d p = o + 0.3 * c.ray(px).dir;
       f << QVector3D(float(p.x()), float(p.y()), float(p.z()));
     }
@@ -179,7 +179,8 @@ bool VisionBridge::start(const QVector<widgets::CameraChoice>& requested, QStrin
 
 void VisionBridge::setPose(const QVector<double>& q) {
   pose_ = q;
-  if (rig_ && robot_ && q.size() == robot_->dof()) rig_->scene()->setPose(Eigen::Map<const Eigen::VectorXd>(q.constData(), q.size()));
+  if (rig_ && robot_ && q.size() == robot_->dof())
+    rig_->scene()->setPose(Eigen::Map<const Eigen::VectorXd>(q.constData(), q.size()));
 }
 
 void VisionBridge::setSyntheticObstacles(const QVector<QVector4D>& spheres) {

@@ -23,16 +23,17 @@ struct Options {
                               QStringLiteral("Shipped robot name or robot .json file (default: the last one, else rv2f)."),
                               QStringLiteral("name|file")};
   QCommandLineOption shotOpt{QStringLiteral("screenshot"),
-                             QStringLiteral("Save a PNG of the window once it has rendered, then quit."),
-                             QStringLiteral("file")};
+                             QStringLiteral("Save a PNG of the window once it has rendered, then quit."), QStringLiteral("file")};
   QCommandLineOption jointsOpt{QStringLiteral("joints"),
                                QStringLiteral("Initial joint values q1,...,qn [rad, m] (with --screenshot: the pose shown)."),
                                QStringLiteral("q")};
   QCommandLineOption resetOpt{QStringLiteral("reset-layout"), QStringLiteral("Forget the saved window layout.")};
-  QCommandLineOption panelOpt{QStringLiteral("panel"),
-                              QStringLiteral("Bring docked panels to the front: joints, trajectory, jog, spline_errors, jitter, controllers, cameras, identification, servo, io, encoders "
-                                             "(comma-separated)."),
-                              QStringLiteral("names")};
+  QCommandLineOption panelOpt{
+      QStringLiteral("panel"),
+      QStringLiteral(
+          "Bring docked panels to the front: joints, trajectory, jog, spline_errors, jitter, controllers, cameras, identification, servo, io, encoders "
+          "(comma-separated)."),
+      QStringLiteral("names")};
   QCommandLineOption linkOpt{QStringLiteral("link"),
                              QStringLiteral("Start the engine on: sim (default, the built-in simulated arm), "
                                             "melfa://HOST[:PORT] (a MELFA controller or melfa-sim), or none."),
@@ -43,23 +44,26 @@ struct Options {
   QCommandLineOption sizeOpt{QStringLiteral("size"), QStringLiteral("Window size in pixels, e.g. 1600x1200."),
                              QStringLiteral("WxH")};
   QCommandLineOption camerasOpt{QStringLiteral("cameras"),
-                                QStringLiteral("Start the cameras: synthetic (default, three rendered views of the cell) or none; "
-                                               "other sources are chosen in the Cameras panel."),
+                                QStringLiteral(
+                                    "Start the cameras: synthetic (default, three rendered views of the cell) or none; "
+                                    "other sources are chosen in the Cameras panel."),
                                 QStringLiteral("synthetic|none"), QStringLiteral("synthetic")};
   QCommandLineOption livenessOpt{QStringLiteral("liveness-ms"),
                                  QStringLiteral("Stop motion the window started when the window stops answering for this "
                                                 "long, in ms (default 500; 0 turns the check off)."),
                                  QStringLiteral("ms"), QStringLiteral("500")};
   QCommandLineOption verboseOpt{QStringLiteral("verbose"),
-                                QStringLiteral("Log what the engine, links, cameras and plugins do (wb.* categories) on stderr.")};
+                                QStringLiteral(
+                                    "Log what the engine, links, cameras and plugins do (wb.* categories) on stderr.")};
 
   void describe(QCommandLineParser& cli) const {
-    cli.setApplicationDescription(QStringLiteral(
-        "Tracking Workbench: trajectory tracking for the MELFA RV-2F, Stanford arm, IRp-6 and Puma 560.\n"
-        "Starts on the built-in simulated robot."));
+    cli.setApplicationDescription(
+        QStringLiteral("Tracking Workbench: trajectory tracking for the MELFA RV-2F, Stanford arm, IRp-6 and Puma 560.\n"
+                       "Starts on the built-in simulated robot."));
     cli.addHelpOption();
     cli.addVersionOption();
-    cli.addOptions({robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt, livenessOpt, verboseOpt});
+    cli.addOptions(
+        {robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt, livenessOpt, verboseOpt});
   }
 };
 
@@ -135,14 +139,14 @@ int main(int argc, char** argv) {
     window.setSimulatedStart(window.jointPanel()->jointValues());
   }
   if (cli.isSet(o.panelOpt)) {
-    const QStringList known{QStringLiteral("joints"), QStringLiteral("trajectory"), QStringLiteral("jog"),
-                            QStringLiteral("spline_errors"), QStringLiteral("jitter"),
-                            QStringLiteral("controllers"), QStringLiteral("cameras"),
-                            QStringLiteral("identification"), QStringLiteral("servo"), QStringLiteral("io"),
-                            QStringLiteral("encoders")};
+    const QStringList known{
+        QStringLiteral("joints"), QStringLiteral("trajectory"),  QStringLiteral("jog"),     QStringLiteral("spline_errors"),
+        QStringLiteral("jitter"), QStringLiteral("controllers"), QStringLiteral("cameras"), QStringLiteral("identification"),
+        QStringLiteral("servo"),  QStringLiteral("io"),          QStringLiteral("encoders")};
     for (const QString& name : cli.value(o.panelOpt).split(QLatin1Char(','))) {
       if (!known.contains(name)) {
-        std::fprintf(stderr, "workbench: --panel: '%s' is not one of %s\n", qPrintable(name), qPrintable(known.join(QStringLiteral(", "))));
+        std::fprintf(stderr, "workbench: --panel: '%s' is not one of %s\n", qPrintable(name),
+                     qPrintable(known.join(QStringLiteral(", "))));
         return 2;
       }
       window.raisePanel(name);
@@ -151,7 +155,8 @@ int main(int argc, char** argv) {
   bool periodOk = false;
   const double periodMs = cli.value(o.periodOpt).toDouble(&periodOk);
   if (!periodOk || !(periodMs >= 0.2 && periodMs <= 100)) {
-    std::fprintf(stderr, "workbench: --period-ms: '%s' is not a period between 0.2 and 100 ms\n", qPrintable(cli.value(o.periodOpt)));
+    std::fprintf(stderr, "workbench: --period-ms: '%s' is not a period between 0.2 and 100 ms\n",
+                 qPrintable(cli.value(o.periodOpt)));
     return 2;
   }
   bool livenessOk = false;

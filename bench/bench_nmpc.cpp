@@ -56,8 +56,8 @@ int main() {
   const double kdlNs = kdlForwardDynamicsNs(rv2f);
   std::printf("peer: one KDL ChainFdSolver_RNE solve of the RV-2F = %.0f ns (median)\n\n", kdlNs);
   std::printf("NMPC step time on nmpc-obstacles (RV-2F, 3.5 ms cycles, 5 repetitions pooled)\n");
-  std::printf("%-9s %-8s %-8s %9s %9s %9s %9s %8s %12s\n", "obstacles", "horizon", "solver", "p50 [us]", "p99 [us]",
-              "p99.9[us]", "max [us]", "evals", "p99.9/KDL-FD");
+  std::printf("%-9s %-8s %-8s %9s %9s %9s %9s %8s %12s\n", "obstacles", "horizon", "solver", "p50 [us]", "p99 [us]", "p99.9[us]",
+              "max [us]", "evals", "p99.9/KDL-FD");
   for (auto kind : {nmpc::ObstacleKind::JointBoxes, nmpc::ObstacleKind::Spheres})
     for (const char* h : {"none", "20ms", "90ms"})
       for (auto solver : {nmpc::Solver::Powell, nmpc::Solver::LevenbergMarquardt}) {
@@ -74,8 +74,8 @@ int main() {
         }
         const util::Percentiles s = util::percentiles(pooled);
         std::printf("%-9s %-8s %-8s %9.1f %9.1f %9.1f %9.1f %8d %11.0fx\n",
-                    kind == nmpc::ObstacleKind::JointBoxes ? "boxes" : "spheres", h, nmpc::solverName(solver),
-                    s.p50 * 1e6, s.p99 * 1e6, s.p999 * 1e6, s.max * 1e6, evals, s.p999 * 1e9 / kdlNs);
+                    kind == nmpc::ObstacleKind::JointBoxes ? "boxes" : "spheres", h, nmpc::solverName(solver), s.p50 * 1e6,
+                    s.p99 * 1e6, s.p999 * 1e6, s.max * 1e6, evals, s.p999 * 1e9 / kdlNs);
       }
 
   std::printf("\ntracking controllers, median step (Puma 560 with motors, 6 joints)\n");

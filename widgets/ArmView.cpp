@@ -92,7 +92,6 @@ void setChainPoints(const kinematics::KinematicsWorkspace& ws, int n, vtkPoints*
 
 }  // namespace
 
-
 ArmView::ArmView(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -119,14 +118,16 @@ ArmView::ArmView(QWidget* parent) : QWidget(parent) {
 
   ghostLabel_ = new QLabel(tr("PREVIEW — the arm does not move"), this);
   ghostLabel_->setObjectName(QStringLiteral("previewLabel"));
-  ghostLabel_->setStyleSheet(QStringLiteral("background: rgba(30, 90, 160, 200); color: white; font-weight: bold; padding: 4px 10px"));
+  ghostLabel_->setStyleSheet(
+      QStringLiteral("background: rgba(30, 90, 160, 200); color: white; font-weight: bold; padding: 4px 10px"));
   ghostLabel_->adjustSize();
   ghostLabel_->hide();
   stopLabel_ = new QLabel(this);
   stopLabel_->setObjectName(QStringLiteral("stopBanner"));
   stopLabel_->setAlignment(Qt::AlignCenter);
   stopLabel_->setWordWrap(true);
-  stopLabel_->setStyleSheet(QStringLiteral("background: rgba(198, 40, 40, 230); color: white; font-weight: bold; font-size: 15px; padding: 6px"));
+  stopLabel_->setStyleSheet(
+      QStringLiteral("background: rgba(198, 40, 40, 230); color: white; font-weight: bold; font-size: 15px; padding: 6px"));
   stopLabel_->hide();
   setAutoFillBackground(true);
   setMinimumSize(240, 180);
@@ -277,8 +278,8 @@ void ArmView::rebuildScene() {
   auto discActor = vtkSmartPointer<vtkActor>::New();
   discActor->SetMapper(discMapper);
   discActor->GetProperty()->SetColor(0.35, 0.37, 0.40);
-  const Eigen::Vector3d discCentre =
-      pedestal_ > 0 ? Eigen::Vector3d(model_->base.p - 0.5 * pedestal_ * up_) : Eigen::Vector3d(model_->base.p + 0.01 * scale_ * up_);
+  const Eigen::Vector3d discCentre = pedestal_ > 0 ? Eigen::Vector3d(model_->base.p - 0.5 * pedestal_ * up_)
+                                                   : Eigen::Vector3d(model_->base.p + 0.01 * scale_ * up_);
   discActor->SetUserMatrix(toVtk(cylinderAlong(up_, discCentre)));
   renderer_->AddActor(discActor);
 

@@ -236,9 +236,7 @@ bool CameraPanel::showEdges() const { return edges_->isChecked(); }
 bool CameraPanel::showCorners() const { return corners_->isChecked(); }
 bool CameraPanel::showChange() const { return change_->isChecked(); }
 
-QImage CameraPanel::renderedView(int i) const {
-  return i >= 0 && i < images_.size() ? images_[i]->composed() : QImage();
-}
+QImage CameraPanel::renderedView(int i) const { return i >= 0 && i < images_.size() ? images_[i]->composed() : QImage(); }
 
 void CameraPanel::refreshOverlays() {
   emit overlaysChanged(edges_->isChecked(), corners_->isChecked());

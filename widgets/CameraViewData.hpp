@@ -13,12 +13,12 @@ namespace wb::widgets {
 
 struct CameraViewData {
   QString name, source;
-  QImage image;                  ///< the frame (RGB888)
-  QImage armMask, edges, change; ///< Grayscale8 overlays; null when not computed
-  QVector<QRectF> boxes;         ///< detected objects (px)
-  QVector<QPointF> centroids;    ///< their centroids (px)
-  QVector<QPointF> corners;      ///< FAST corners (px), when asked for
-  QVector<QPointF> fused;        ///< the fused obstacles' centres projected into this view (px)
+  QImage image;                   ///< the frame (RGB888)
+  QImage armMask, edges, change;  ///< Grayscale8 overlays; null when not computed
+  QVector<QRectF> boxes;          ///< detected objects (px)
+  QVector<QPointF> centroids;     ///< their centroids (px)
+  QVector<QPointF> corners;       ///< FAST corners (px), when asked for
+  QVector<QPointF> fused;         ///< the fused obstacles' centres projected into this view (px)
   double fps = 0, processMs = 0;
   quint64 frames = 0, dropped = 0;
   bool running = false;
@@ -28,7 +28,7 @@ struct CameraViewData {
 
 /// A fused obstacle as the panel lists it.
 struct FusedObstacleData {
-  QVector4D sphere;     ///< centre x, y, z and radius [m]
+  QVector4D sphere;  ///< centre x, y, z and radius [m]
   int cameras = 0;
   double residualPx = 0;
   bool stale = false;

@@ -44,8 +44,8 @@ namespace {
 QVector<QVector4D> toVec4(const std::vector<nmpc::Sphere>& list) {
   QVector<QVector4D> v;
   for (const auto& s : list)
-    v.push_back(QVector4D(static_cast<float>(s.centre.x()), static_cast<float>(s.centre.y()),
-                          static_cast<float>(s.centre.z()), static_cast<float>(s.radius)));
+    v.push_back(QVector4D(static_cast<float>(s.centre.x()), static_cast<float>(s.centre.y()), static_cast<float>(s.centre.z()),
+                          static_cast<float>(s.radius)));
   return v;
 }
 }  // namespace
@@ -120,8 +120,9 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
   side->addLayout(runRow);
   live_ = new QPushButton(tr("Run NMPC live on the engine"), this);
   live_->setObjectName(QStringLiteral("explorerLive"));
-  live_->setToolTip(tr("The NMPC as the engine's controller on the connected arm: a sweep from where it stands, "
-                       "budget 15 % of the period"));
+  live_->setToolTip(
+      tr("The NMPC as the engine's controller on the connected arm: a sweep from where it stands, "
+         "budget 15 % of the period"));
   side->addWidget(live_);
   progress_ = new QProgressBar(this);
   progress_->setRange(0, 100);
@@ -186,7 +187,8 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
       return;
     }
     const QVector<QVector4D> v = toVec4(list);
-    const QString solver = controller_->currentText() == QLatin1String("nmpc-lm") ? QStringLiteral("lm") : QStringLiteral("powell");
+    const QString solver = controller_->currentText() == QLatin1String("nmpc-lm") ? QStringLiteral("lm")
+                                                                                  : QStringLiteral("powell");
     message_->setText(tr("NMPC (%1) handed to the engine; watch the arm, the Jog and the Jitter panels.").arg(solver));
     emit runLiveRequested(solver, horizon_->currentData().toString(), v);
   });
@@ -197,11 +199,12 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
   connect(periodMs_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double) { updateHint(); });
   connect(png, &QPushButton::clicked, this, [this] {
     const QString f = saveFileName(this, QStringLiteral("export"), tr("Export plots"), QStringLiteral("controller.png"),
-                                                   tr("Images (*.png *.svg *.pdf)"));
+                                   tr("Images (*.png *.svg *.pdf)"));
     if (!f.isEmpty() && !exportPlot(f)) message_->setText(tr("Could not write %1 (png, svg or pdf)").arg(f));
   });
   connect(csv, &QPushButton::clicked, this, [this] {
-    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export data"), QStringLiteral("controller.csv"), tr("CSV (*.csv)"));
+    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export data"), QStringLiteral("controller.csv"),
+                                   tr("CSV (*.csv)"));
     if (!f.isEmpty() && !exportCsv(f)) message_->setText(tr("Could not write %1 (is there a run?)").arg(f));
   });
   updateHint();
@@ -252,7 +255,9 @@ std::vector<nmpc::Sphere> ControllerExplorerPanel::spheres(QString* error) const
       v[c] = item ? item->text().toDouble(&ok) : 0.0;
       if (!ok || !std::isfinite(v[c]) || (c == 3 && v[c] <= 0)) {
         if (error)
-          *error = tr("sphere %1: %2 must be %3").arg(r + 1).arg(QLatin1String(fields[c]))
+          *error = tr("sphere %1: %2 must be %3")
+                       .arg(r + 1)
+                       .arg(QLatin1String(fields[c]))
                        .arg(c == 3 ? tr("a number > 0 (m)") : tr("a number (m)"));
         return {};
       }
@@ -273,9 +278,9 @@ void ControllerExplorerPanel::updateHint() {
   horizon_->setEnabled(nmpc);
   spheres_->setEnabled(nmpc);
   live_->setEnabled(nmpc && liveAvailable_);
-  live_->setToolTip(!nmpc             ? tr("Only the NMPC runs live on the engine")
-                    : liveAvailable_ ? tr("The NMPC as the engine's controller on the connected arm: a sweep from "
-                                          "where it stands, budget 15 % of the period")
+  live_->setToolTip(!nmpc                ? tr("Only the NMPC runs live on the engine")
+                    : liveAvailable_     ? tr("The NMPC as the engine's controller on the connected arm: a sweep from "
+                                                  "where it stands, budget 15 % of the period")
                     : liveWhy_.isEmpty() ? tr("Connect the engine first (Jog dock)")
                                          : liveWhy_);
   bandwidth_->setEnabled(!nmpc);
@@ -284,8 +289,7 @@ void ControllerExplorerPanel::updateHint() {
             .arg(c == QLatin1String("nmpc-lm") ? tr("Levenberg–Marquardt, warm-started") : tr("Powell, appendix D settings"));
   } else {
     h = tr("kp = wn² m, kd = 2 wn m per joint (critically damped).");
-    if (c.contains(QLatin1String("pid")))
-      h += tr(" ki = kp wn / 5: Routh–Hurwitz kd kp > m ki holds (2 wn³ m² > wn³ m² / 5).");
+    if (c.contains(QLatin1String("pid"))) h += tr(" ki = kp wn / 5: Routh–Hurwitz kd kp > m ki holds (2 wn³ m² > wn³ m² / 5).");
     const double wdt = wn * dt;
     h += tr(" wn·dt = %1").arg(wdt, 0, 'f', 3);
     h += wdt > 0.3 ? tr(" — too coarse: the sampled loop may ring or go unstable; lower wn or the period.")
@@ -343,8 +347,9 @@ void ControllerExplorerPanel::finish(const QString& error) {
     const auto& r = last_->result;
     const double k = angleScale(*last_);
     auto angle = [k](double v) { return k == 1 ? fixed(v, 4) + tr(" rad|m") : fixed(v * k, 3) + QStringLiteral("°"); };
-    QString m = tr("%1 on %2 (%3): ").arg(QString::fromStdString(last_->controller), QString::fromStdString(last_->robot),
-                                         QString::fromStdString(last_->plant));
+    QString m = tr("%1 on %2 (%3): ")
+                    .arg(QString::fromStdString(last_->controller), QString::fromStdString(last_->robot),
+                         QString::fromStdString(last_->plant));
     if (r.diverged) {
       // No final error: there is no end state to speak of, only when it blew up.
       m += tr("diverged at t = %1 s: the loop is unstable (max error before that %2); the plots stop there, clipped.")
@@ -434,9 +439,7 @@ void ControllerExplorerPanel::redraw() {
   for (auto* p : plots()) p->replot();
 }
 
-bool ControllerExplorerPanel::exportPlot(const QString& file) {
-  return exportPlots(plots(), {1, 1, 1, 1}, file, true);
-}
+bool ControllerExplorerPanel::exportPlot(const QString& file) { return exportPlots(plots(), {1, 1, 1, 1}, file, true); }
 
 bool ControllerExplorerPanel::exportCsv(const QString& file) const {
   if (!last_) return false;

@@ -60,8 +60,8 @@ class ControllerExplorerPanel : public QWidget {
   void setLiveAvailable(bool on, const QString& why = QString());
   QPushButton* liveButton() const { return live_; }
 
-  bool exportPlot(const QString& file);        ///< png, svg or pdf
-  bool exportCsv(const QString& file) const;   ///< the last run
+  bool exportPlot(const QString& file);       ///< png, svg or pdf
+  bool exportCsv(const QString& file) const;  ///< the last run
 
  public slots:
   /// Start a run (refused with a message while one runs or the input is bad).

@@ -29,7 +29,7 @@ namespace {
 enum Col { kId, kCount, kAbsolute, kAngle, kRate, kController, kDiff, kGood, kBadCheck, kBadFrame, kSkipped, kTimedOut, kCols };
 constexpr double kDeg = 180.0 / M_PI;
 const QColor kAxisColours[8] = {QColor(21, 101, 192), QColor(239, 108, 0), QColor(46, 125, 50), QColor(198, 40, 40),
-                                QColor(106, 27, 154), QColor(0, 131, 143), QColor(93, 64, 55), QColor(120, 120, 120)};
+                                QColor(106, 27, 154), QColor(0, 131, 143), QColor(93, 64, 55),  QColor(120, 120, 120)};
 }  // namespace
 
 EncoderPanel::EncoderPanel(QWidget* parent) : QWidget(parent), monitor_(std::make_unique<encoder::EncoderMonitor>()) {
@@ -45,7 +45,8 @@ EncoderPanel::EncoderPanel(QWidget* parent) : QWidget(parent), monitor_(std::mak
   auto* browse = new QPushButton(tr("…"), this);
   browse->setToolTip(tr("Choose a capture file"));
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString f = openFileName(this, QStringLiteral("capture"), tr("Encoder capture"), tr("Captures (*.txt *.cap);;All files (*)"));
+    const QString f = openFileName(this, QStringLiteral("capture"), tr("Encoder capture"),
+                                   tr("Captures (*.txt *.cap);;All files (*)"));
     if (!f.isEmpty()) {
       what_->setText(f);
       kind_->setCurrentIndex(1);
@@ -53,9 +54,9 @@ EncoderPanel::EncoderPanel(QWidget* parent) : QWidget(parent), monitor_(std::mak
   });
   auto placeholder = [this] {
     const QString k = kind_->currentData().toString();
-    what_->setPlaceholderText(k == QLatin1String("serial") ? tr("/dev/ttyUSB0,/dev/ttyUSB1,… (one bus per axis, 2.5 Mbit/s)")
+    what_->setPlaceholderText(k == QLatin1String("serial")   ? tr("/dev/ttyUSB0,/dev/ttyUSB1,… (one bus per axis, 2.5 Mbit/s)")
                               : k == QLatin1String("replay") ? tr("capture file (workbench-cli encoder generate writes one)")
-                                                               : tr("no input needed: 6 axes with garbage, drops and corruption"));
+                                                             : tr("no input needed: 6 axes with garbage, drops and corruption"));
   };
   connect(kind_, qOverload<int>(&QComboBox::currentIndexChanged), this, placeholder);
   placeholder();
@@ -90,7 +91,8 @@ EncoderPanel::EncoderPanel(QWidget* parent) : QWidget(parent), monitor_(std::mak
   table_ = new QTableWidget(6, kCols, this);
   table_->setObjectName(QStringLiteral("encoderTable"));
   table_->setHorizontalHeaderLabels({tr("ID"), tr("IC"), tr("counts"), tr("angle [°]"), tr("rate [°/s]"), tr("controller [°]"),
-                                     tr("diff [°]"), tr("frames"), tr("bad check"), tr("bad frame"), tr("skipped B"), tr("timed out")});
+                                     tr("diff [°]"), tr("frames"), tr("bad check"), tr("bad frame"), tr("skipped B"),
+                                     tr("timed out")});
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   table_->verticalHeader()->setDefaultSectionSize(21);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -120,10 +122,12 @@ void EncoderPanel::setRobot(const model::RobotModel& m) {
   for (const auto& j : m.joints) gear_.push_back(j.motor ? j.motor->gearRatio : 1.0);
   bool assumed = false;
   for (const auto& s : scales_) assumed = assumed || s.assumed;
-  scaleNote_->setText(assumed ? tr("Angles: %1 gives no encoder resolution, so one wrap of the 26-bit count (2²⁶) is taken as one "
-                                   "motor turn, through each axis's gear ratio (1 without motor data). Give `encoder.counts_per_turn` "
-                                   "in the robot file for true angles.").arg(QString::fromStdString(m.name))
-                              : tr("Angles through the robot file's encoder resolution and gear ratios."));
+  scaleNote_->setText(
+      assumed ? tr("Angles: %1 gives no encoder resolution, so one wrap of the 26-bit count (2²⁶) is taken as one "
+                   "motor turn, through each axis's gear ratio (1 without motor data). Give `encoder.counts_per_turn` "
+                   "in the robot file for true angles.")
+                    .arg(QString::fromStdString(m.name))
+              : tr("Angles through the robot file's encoder resolution and gear ratios."));
   offset_.fill(0);
   haveSample_ = false;
 }
@@ -202,14 +206,16 @@ void EncoderPanel::alignToController() {
     return;
   }
   for (int i = 0; i < snap_.axes && i < lastSample_.dof; ++i)
-    offset_[static_cast<std::size_t>(i)] = lastSample_.q[static_cast<std::size_t>(i)] - snap_.axis[static_cast<std::size_t>(i)].angle;
+    offset_[static_cast<std::size_t>(i)] = lastSample_.q[static_cast<std::size_t>(i)] -
+                                           snap_.axis[static_cast<std::size_t>(i)].angle;
   refresh();
 }
 
 double EncoderPanel::difference(int i) const {
   if (!haveSample_ || i < 0 || i >= snap_.axes || i >= lastSample_.dof || !snap_.axis[static_cast<std::size_t>(i)].valid)
     return std::nan("");
-  return snap_.axis[static_cast<std::size_t>(i)].angle + offset_[static_cast<std::size_t>(i)] - lastSample_.q[static_cast<std::size_t>(i)];
+  return snap_.axis[static_cast<std::size_t>(i)].angle + offset_[static_cast<std::size_t>(i)] -
+         lastSample_.q[static_cast<std::size_t>(i)];
 }
 
 void EncoderPanel::poll() {
@@ -272,8 +278,8 @@ void EncoderPanel::refresh() {
     bad += s.axis[static_cast<std::size_t>(i)].counters.badChecksum + s.axis[static_cast<std::size_t>(i)].counters.badFrame;
     lost += s.axis[static_cast<std::size_t>(i)].counters.timedOut;
   }
-  QString st = s.error[0] ? tr("stopped: %1").arg(QString::fromLatin1(s.error))
-               : s.finished ? tr("replay finished")
+  QString st = s.error[0]            ? tr("stopped: %1").arg(QString::fromLatin1(s.error))
+               : s.finished          ? tr("replay finished")
                : monitor_->running() ? tr("reading")
                                      : tr("stopped");
   if (s.axes > 0) st += tr(" · %1 s · %2 frames, %3 refused, %4 timed out").arg(fixed(s.time, 2)).arg(good).arg(bad).arg(lost);

@@ -135,7 +135,8 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent) {
   connect(source_, qOverload<int>(&QComboBox::currentIndexChanged), sourceStack_, &QStackedWidget::setCurrentIndex);
   connect(excite_, &QPushButton::clicked, this, &IdentificationPanel::runExcitation);
   connect(browse, &QPushButton::clicked, this, [this] {
-    const QString p = openFileName(this, QStringLiteral("ident-data"), tr("Identification data"), tr("CSV (*.csv);;All files (*)"));
+    const QString p = openFileName(this, QStringLiteral("ident-data"), tr("Identification data"),
+                                   tr("CSV (*.csv);;All files (*)"));
     if (p.isEmpty()) return;
     file_->setText(p);
     const QStringList cols = csvHeader(p);
@@ -157,7 +158,8 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent) {
   auto* mf = new QFormLayout(modelBox);
   structure_ = new QComboBox;
   structure_->setObjectName(QStringLiteral("identStructure"));
-  structure_->addItems({QStringLiteral("arx"), QStringLiteral("armax"), QStringLiteral("oe"), QStringLiteral("bj"), QStringLiteral("nn")});
+  structure_->addItems(
+      {QStringLiteral("arx"), QStringLiteral("armax"), QStringLiteral("oe"), QStringLiteral("bj"), QStringLiteral("nn")});
   mf->addRow(tr("Structure"), structure_);
   auto spin = [](int lo, int hi, int v, const char* name) {
     auto* s = new QSpinBox;
@@ -173,7 +175,8 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent) {
   nf_ = spin(0, 10, 2, "identNf");
   nk_ = spin(0, 10, 1, "identNk");
   auto* orders = new QHBoxLayout;
-  for (auto [label, box] : std::vector<std::pair<const char*, QSpinBox*>>{{"na", na_}, {"nb", nb_}, {"nc", nc_}, {"nd", nd_}, {"nf", nf_}, {"nk", nk_}}) {
+  for (auto [label, box] : std::vector<std::pair<const char*, QSpinBox*>>{
+           {"na", na_}, {"nb", nb_}, {"nc", nc_}, {"nd", nd_}, {"nf", nf_}, {"nk", nk_}}) {
     orders->addWidget(new QLabel(QString::fromLatin1(label)));
     orders->addWidget(box);
   }
@@ -227,7 +230,8 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent) {
   side->addLayout(actions);
   side->addStretch(1);
   connect(save_, &QPushButton::clicked, this, [this] {
-    const QString p = saveFileName(this, QStringLiteral("model"), tr("Save model"), QStringLiteral("axis-model.json"), tr("JSON (*.json)"));
+    const QString p = saveFileName(this, QStringLiteral("model"), tr("Save model"), QStringLiteral("axis-model.json"),
+                                   tr("JSON (*.json)"));
     if (!p.isEmpty()) saveModel(p);
   });
   connect(apply_, &QPushButton::clicked, this, [this] {
@@ -247,8 +251,8 @@ IdentificationPanel::IdentificationPanel(QWidget* parent) : QWidget(parent) {
   tabs->addTab(lossPlot_, tr("NN loss"));
   models_ = new QTableWidget(0, 6);
   models_->setObjectName(QStringLiteral("identModels"));
-  models_->setHorizontalHeaderLabels({tr("model"), tr("orders"), tr("fit [%]"), tr("validation fit [%]"), tr("one-step [%]"),
-                                      tr("residuals white")});
+  models_->setHorizontalHeaderLabels(
+      {tr("model"), tr("orders"), tr("fit [%]"), tr("validation fit [%]"), tr("one-step [%]"), tr("residuals white")});
   models_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   models_->verticalHeader()->hide();
   models_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -385,7 +389,9 @@ bool IdentificationPanel::fit() {
     }
     spec.neural.cancel = task_->cancelFlag();
     const int epochs = spec.neural.epochs;
-    spec.neural.progress = [p = task_->progress(), epochs](int epoch, double, double) { *p = static_cast<double>(epoch) / epochs; };
+    spec.neural.progress = [p = task_->progress(), epochs](int epoch, double, double) {
+      *p = static_cast<double>(epoch) / epochs;
+    };
   } else {
     spec.orders.na = na_->value();
     spec.orders.nb = nb_->value();
@@ -451,8 +457,10 @@ void IdentificationPanel::addModelRow() {
     orders = sizes.join(QStringLiteral("-")) + tr(", %1 epochs").arg(model_->neural->trainLoss.size());
   }
   const auto& c = eval_.validation.correlations;
-  const QStringList cells{structure_->currentText() + QStringLiteral(" (") + dataLabel_ + QStringLiteral(")"), orders,
-                          fixed(eval_.trainFitPercent, 2), fixed(eval_.validation.fitPercent, 2),
+  const QStringList cells{structure_->currentText() + QStringLiteral(" (") + dataLabel_ + QStringLiteral(")"),
+                          orders,
+                          fixed(eval_.trainFitPercent, 2),
+                          fixed(eval_.validation.fitPercent, 2),
                           fixed(eval_.validation.oneStepFitPercent, 2),
                           tr("%1 % of lags outside").arg(100 * c.autoOutside(), 0, 'f', 0)};
   for (int k = 0; k < cells.size(); ++k) models_->setItem(r, k, new QTableWidgetItem(cells[k]));
@@ -468,9 +476,9 @@ bool IdentificationPanel::orderScan() {
     scan_->setRowCount(static_cast<int>(rows.size()));
     for (int r = 0; r < static_cast<int>(rows.size()); ++r) {
       const auto& s = rows[static_cast<std::size_t>(r)];
-      const QStringList cells{QString::number(s.row.na), QString::number(s.row.nb), QString::number(s.row.parameters),
-                              fixed(s.row.aic, 1), QString::number(s.row.fpe, 'e', 3),
-                              s.stable ? fixed(s.validationFitPercent, 2) : tr("unstable")};
+      const QStringList cells{QString::number(s.row.na),          QString::number(s.row.nb),
+                              QString::number(s.row.parameters),  fixed(s.row.aic, 1),
+                              QString::number(s.row.fpe, 'e', 3), s.stable ? fixed(s.validationFitPercent, 2) : tr("unstable")};
       for (int k = 0; k < cells.size(); ++k) scan_->setItem(r, k, new QTableWidgetItem(cells[k]));
     }
     message_->setText(tr("Order scan: the least AIC is na %1, nb %2").arg(rows[0].row.na).arg(rows[0].row.nb));
@@ -522,7 +530,8 @@ void IdentificationPanel::redraw() {
     addCurve(corrPlot_, tr("residual autocorrelation"), lag, c.auto_, QColor(30, 90, 200), false);
     addCurve(corrPlot_, tr("input-residual cross-correlation"), lagC, c.cross, QColor(200, 120, 20), false);
     addCurve(corrPlot_, tr("99 % bound"), {-double(c.maxLag), double(c.maxLag)}, {c.bound, c.bound}, Qt::gray, true);
-    auto* lower = addCurve(corrPlot_, tr("-99 % bound"), {-double(c.maxLag), double(c.maxLag)}, {-c.bound, -c.bound}, Qt::gray, true);
+    auto* lower = addCurve(corrPlot_, tr("-99 % bound"), {-double(c.maxLag), double(c.maxLag)}, {-c.bound, -c.bound}, Qt::gray,
+                           true);
     lower->setItemAttribute(QwtPlotItem::Legend, false);  // "99 % bound" names the pair
   }
   if (model_ && model_->neural) {

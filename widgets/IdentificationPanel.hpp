@@ -45,7 +45,8 @@ class IdentificationPanel : public QWidget {
   /// different run). False and a message when the options are refused.
   bool runExcitation();
   /// Load a CSV (and optionally a validation CSV) with the chosen columns.
-  bool loadFiles(const QString& data, const QString& validation, const QString& time, const QString& input, const QString& output);
+  bool loadFiles(const QString& data, const QString& validation, const QString& time, const QString& input,
+                 const QString& output);
   /// Fit the chosen structure on a worker thread; emits fitFinished.
   bool fit();
   void cancel();
@@ -92,7 +93,7 @@ class IdentificationPanel : public QWidget {
   ident::PreparedData data_;
   QString dataLabel_;
   std::optional<ident::FittedModel> model_, pending_;  // the current one and the one a fit makes
-  ident::Evaluation eval_;                            // the current model's
+  ident::Evaluation eval_;                             // the current model's
 };
 
 }  // namespace wb::widgets

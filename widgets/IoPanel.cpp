@@ -127,8 +127,7 @@ void IoPanel::addSamples(const std::vector<engine::CycleSample>& batch) {
       const bool first = !state_.outputsValid && it->io.outputsValid;
       state_ = it->io;
       if (first) {  // start the staged values from what the controller has
-        for (int r = 0; r < 16; ++r)
-          static_cast<QCheckBox*>(table_->cellWidget(r, kNew))->setChecked((state_.outputs >> r) & 1u);
+        for (int r = 0; r < 16; ++r) static_cast<QCheckBox*>(table_->cellWidget(r, kNew))->setChecked((state_.outputs >> r) & 1u);
       }
       break;
     }
@@ -148,8 +147,9 @@ void IoPanel::refresh() {
     show(kOut, state_.outputsValid, (state_.outputs >> r) & 1u);
   }
   if (connected_ && state_.writeId) status_->setText(statusText());
-  else if (connected_) status_->setText(here && state_.inputsValid ? tr("reading bits %1..%2").arg(top_->value()).arg(top_->value() + 15)
-                                                                  : tr("waiting for the controller's I/O report"));
+  else if (connected_)
+    status_->setText(here && state_.inputsValid ? tr("reading bits %1..%2").arg(top_->value()).arg(top_->value() + 15)
+                                                : tr("waiting for the controller's I/O report"));
 }
 
 QString IoPanel::statusText() const {
@@ -180,8 +180,11 @@ bool IoPanel::writeOutputs() {
     w.mask = static_cast<std::uint16_t>(w.mask | (1u << r));
     if (want) w.data = static_cast<std::uint16_t>(w.data | (1u << r));
     const QString name = names_.outputs.value(w.top + r);
-    changes << tr("output %1%2: %3 → %4").arg(w.top + r).arg(name.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(name))
-                   .arg(have ? 1 : 0).arg(want ? 1 : 0);
+    changes << tr("output %1%2: %3 → %4")
+                   .arg(w.top + r)
+                   .arg(name.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(name))
+                   .arg(have ? 1 : 0)
+                   .arg(want ? 1 : 0);
   }
   if (!w.mask) {
     status_->setText(tr("no output differs from what the controller reports: nothing written"));

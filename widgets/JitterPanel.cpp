@@ -99,11 +99,12 @@ JitterPanel::JitterPanel(QWidget* parent) : QWidget(parent) {
   connect(window_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double) { redraw(); });
   connect(png, &QPushButton::clicked, this, [this] {
     const QString f = saveFileName(this, QStringLiteral("export"), tr("Export plot"), QStringLiteral("jitter.png"),
-                                                   tr("Images (*.png *.svg *.pdf)"));
+                                   tr("Images (*.png *.svg *.pdf)"));
     if (!f.isEmpty()) exportPlot(f);
   });
   connect(csv, &QPushButton::clicked, this, [this] {
-    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export data"), QStringLiteral("jitter.csv"), tr("CSV (*.csv)"));
+    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export data"), QStringLiteral("jitter.csv"),
+                                   tr("CSV (*.csv)"));
     if (!f.isEmpty()) exportCsv(f);
   });
   fillTable();
@@ -153,8 +154,10 @@ void JitterPanel::redraw() {
         double wMin = 1e300, wMax = -1e300, cMin = 1e300, cMax = -1e300, tc = it->t;
         bool any = false;
         for (; it != points_.end() && (it->t < end || col == columns - 1); ++it) {
-          wMin = std::min(wMin, it->wakeUs); wMax = std::max(wMax, it->wakeUs);
-          cMin = std::min(cMin, it->computeUs); cMax = std::max(cMax, it->computeUs);
+          wMin = std::min(wMin, it->wakeUs);
+          wMax = std::max(wMax, it->wakeUs);
+          cMin = std::min(cMin, it->computeUs);
+          cMax = std::max(cMax, it->computeUs);
           any = true;
         }
         if (!any) continue;

@@ -87,7 +87,8 @@ JogPanel::JogPanel(QWidget* parent) : QWidget(parent) {
       return;
     }
     const QString kind = link_->currentData().toString();
-    const QString spec = kind == QLatin1String("sim") ? QStringLiteral("sim") : QStringLiteral("melfa://") + address_->text().trimmed();
+    const QString spec = kind == QLatin1String("sim") ? QStringLiteral("sim")
+                                                      : QStringLiteral("melfa://") + address_->text().trimmed();
     emit connectRequested(spec, period_->currentData().toDouble());
   });
 
@@ -340,9 +341,9 @@ void JogPanel::applyEnabled() {
   record_->setEnabled(connected_);
   const bool run = motion && trajectoryAvailable_;
   run_->setEnabled(run);
-  run_->setToolTip(run ? tr("Move to the start of the Trajectory panel's current approximation, then follow it")
-                       : !motion ? why
-                                 : trajectoryWhy_);
+  run_->setToolTip(run       ? tr("Move to the start of the Trajectory panel's current approximation, then follow it")
+                   : !motion ? why
+                             : trajectoryWhy_);
 }
 
 void JogPanel::setJointValues(const QVector<double>& q) {

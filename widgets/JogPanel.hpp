@@ -80,8 +80,7 @@ class JogPanel : public QWidget {
   const model::RobotModel* robot_ = nullptr;
   QComboBox *link_ = nullptr, *period_ = nullptr, *speed_ = nullptr, *frame_ = nullptr;
   QLineEdit* address_ = nullptr;
-  QPushButton *connect_ = nullptr, *estop_ = nullptr, *reset_ = nullptr, *home_ = nullptr, *run_ = nullptr,
-              *record_ = nullptr;
+  QPushButton *connect_ = nullptr, *estop_ = nullptr, *reset_ = nullptr, *home_ = nullptr, *run_ = nullptr, *record_ = nullptr;
   QCheckBox* step_ = nullptr;
   QDoubleSpinBox* stepSize_ = nullptr;
   QLabel *state_ = nullptr, *error_ = nullptr, *stop_ = nullptr;

@@ -78,8 +78,8 @@ void JointPanel::setRobot(const model::RobotModel& m) {
     row.spin->setObjectName(QStringLiteral("spin_%1").arg(i));
     auto* range = new QLabel(QStringLiteral("[%1, %2]%3").arg(lo, 0, 'f', 1).arg(hi, 0, 'f', 1).arg(unit), this);
     range->setStyleSheet(QStringLiteral("color: gray"));
-    const QString tip = tr("%1 (%2), range %3").arg(QString::fromStdString(j.name),
-                                                     j.revolute() ? tr("revolute") : tr("prismatic"), range->text());
+    const QString tip = tr("%1 (%2), range %3")
+                            .arg(QString::fromStdString(j.name), j.revolute() ? tr("revolute") : tr("prismatic"), range->text());
     row.slider->setToolTip(tip);
     row.spin->setToolTip(tip);
     tips_.push_back(tip);

@@ -10,7 +10,6 @@ namespace wb::widgets {
 
 /// `rows` stacks the plots instead (each row the full width). False for an unknown suffix
 /// or a file that cannot be written.
-bool exportPlots(const std::vector<QwtPlot*>& plots, const std::vector<double>& widths, const QString& file,
-                 bool rows = false);
+bool exportPlots(const std::vector<QwtPlot*>& plots, const std::vector<double>& widths, const QString& file, bool rows = false);
 
 }  // namespace wb::widgets

@@ -22,8 +22,8 @@ QwtPlot* makePlot(QWidget* parent, const QString& name, const QString& yTitle, c
   return p;
 }
 
-QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, const std::vector<double>& x, const std::vector<double>& y, const QColor& colour,
-              bool dashed, QwtPlot::Axis axis) {
+QwtPlotCurve* addCurve(QwtPlot* plot, const QString& title, const std::vector<double>& x, const std::vector<double>& y,
+                       const QColor& colour, bool dashed, QwtPlot::Axis axis) {
   auto* c = new QwtPlotCurve(title);
   c->setPen(colour, dashed ? 1.0 : 1.4, dashed ? Qt::DashLine : Qt::SolidLine);
   c->setRenderHint(QwtPlotItem::RenderAntialiased);

@@ -15,7 +15,7 @@
 namespace wb::widgets {
 
 struct ScopePoint {
-  double t = 0;                                         ///< s (engine time)
+  double t = 0;  ///< s (engine time)
   std::array<std::array<double, 8>, link::kMonitorSlots> v{};
 };
 
@@ -23,12 +23,12 @@ enum class ScopeMode : std::uint8_t { Roll, Auto, Normal, Single };
 enum class ScopeEdge : std::uint8_t { Rising, Falling };
 
 struct ScopeSettings {
-  double window = 2.0;      ///< s shown
+  double window = 2.0;  ///< s shown
   ScopeMode mode = ScopeMode::Roll;
   int triggerSlot = 0, triggerAxis = 0;
-  double level = 0;         ///< in the slot's unit
+  double level = 0;  ///< in the slot's unit
   ScopeEdge edge = ScopeEdge::Rising;
-  double preTrigger = 0.25; ///< share of the window before the trigger
+  double preTrigger = 0.25;  ///< share of the window before the trigger
 };
 
 class ScopeCapture {
@@ -66,7 +66,7 @@ class ScopeCapture {
   mutable bool rollDirty_ = false;  // rolling: the frame is cut from the history when asked for
   link::MonitorTypes types_{};
   bool frozen_ = false, stopped_ = false, frameTriggered_ = false;
-  bool pending_ = false;        // a trigger seen, waiting for its post-trigger part
+  bool pending_ = false;  // a trigger seen, waiting for its post-trigger part
   double pendingAt_ = 0, frameTrigger_ = 0;
   double lastTriggerOrFrame_ = 0;  // auto mode: when the last triggered frame came
   std::uint64_t serial_ = 0, triggers_ = 0;

@@ -42,7 +42,7 @@ QString withUnit(std::uint16_t type, int axis, double v) {
 
 QColor axisColour(int slot, int axis) {
   static const QColor base[8] = {QColor(21, 101, 192), QColor(239, 108, 0), QColor(46, 125, 50), QColor(198, 40, 40),
-                                 QColor(106, 27, 154), QColor(0, 131, 143), QColor(93, 64, 55), QColor(120, 120, 120)};
+                                 QColor(106, 27, 154), QColor(0, 131, 143), QColor(93, 64, 55),  QColor(120, 120, 120)};
   QColor c = base[axis % 8];
   return slot == 0 ? c : slot == 1 ? c.lighter(135) : c.darker(140);
 }
@@ -92,7 +92,10 @@ ServoMonitorPanel::ServoMonitorPanel(QWidget* parent) : QWidget(parent) {
       auto* cb = new QCheckBox(QStringLiteral("J%1").arg(a + 1), slotBox);
       cb->setObjectName(QStringLiteral("show_%1_%2").arg(k + 1).arg(a + 1));
       cb->setChecked(k < 2 && a < 3);
-      connect(cb, &QCheckBox::toggled, this, [this] { drawnSerial_ = ~0ull; redraw(); });
+      connect(cb, &QCheckBox::toggled, this, [this] {
+        drawnSerial_ = ~0ull;
+        redraw();
+      });
       show_[static_cast<std::size_t>(k)][static_cast<std::size_t>(a)] = cb;
       sg->addWidget(cb, k, 2 + a);
     }
@@ -140,26 +143,31 @@ ServoMonitorPanel::ServoMonitorPanel(QWidget* parent) : QWidget(parent) {
   tg->addWidget(pre_, 2, 3);
   for (QObject* w : {static_cast<QObject*>(mode_), static_cast<QObject*>(trigChannel_), static_cast<QObject*>(edge_)})
     connect(static_cast<QComboBox*>(w), qOverload<int>(&QComboBox::currentIndexChanged), this, &ServoMonitorPanel::applySettings);
-  for (auto* s : {level_, window_, pre_}) connect(s, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ServoMonitorPanel::applySettings);
+  for (auto* s : {level_, window_, pre_})
+    connect(s, qOverload<double>(&QDoubleSpinBox::valueChanged), this, &ServoMonitorPanel::applySettings);
   side->addWidget(trig);
 
   auto* buttons = new QHBoxLayout;
   freeze_ = new QPushButton(tr("Freeze"), this);
   freeze_->setObjectName(QStringLiteral("freeze"));
   freeze_->setCheckable(true);
-  connect(freeze_, &QPushButton::toggled, this, [this](bool on) { scope_.setFrozen(on); redraw(); });
+  connect(freeze_, &QPushButton::toggled, this, [this](bool on) {
+    scope_.setFrozen(on);
+    redraw();
+  });
   arm_ = new QPushButton(tr("Re-arm"), this);
   arm_->setToolTip(tr("Clear the capture; a single shot waits for the next trigger"));
   connect(arm_, &QPushButton::clicked, this, &ServoMonitorPanel::clear);
   auto* png = new QPushButton(tr("Export plot…"), this);
   connect(png, &QPushButton::clicked, this, [this] {
     const QString f = saveFileName(this, QStringLiteral("export"), tr("Export the scope"), QStringLiteral("servo-monitor.png"),
-                                                   tr("Images (*.png *.svg *.pdf)"));
+                                   tr("Images (*.png *.svg *.pdf)"));
     if (!f.isEmpty() && !exportPlot(f)) state_->setText(tr("Cannot write %1 (png, svg or pdf)").arg(f));
   });
   auto* csv = new QPushButton(tr("Export CSV…"), this);
   connect(csv, &QPushButton::clicked, this, [this] {
-    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export the frame"), QStringLiteral("servo-monitor.csv"), tr("CSV (*.csv)"));
+    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export the frame"), QStringLiteral("servo-monitor.csv"),
+                                   tr("CSV (*.csv)"));
     if (!f.isEmpty() && !exportCsv(f)) state_->setText(tr("Cannot write %1").arg(f));
   });
   for (auto* b : {freeze_, arm_, png, csv}) buttons->addWidget(b);
@@ -191,13 +199,15 @@ void ServoMonitorPanel::setAxisCount(int n) {
 void ServoMonitorPanel::setMonitorTypes(const link::MonitorTypes& t) {
   for (int k = 0; k < link::kMonitorSlots; ++k) {
     QSignalBlocker b(typeBox_[static_cast<std::size_t>(k)]);
-    typeBox_[static_cast<std::size_t>(k)]->setCurrentIndex(typeBox_[static_cast<std::size_t>(k)]->findData(static_cast<int>(t[static_cast<std::size_t>(k)])));
+    typeBox_[static_cast<std::size_t>(k)]->setCurrentIndex(
+        typeBox_[static_cast<std::size_t>(k)]->findData(static_cast<int>(t[static_cast<std::size_t>(k)])));
   }
 }
 
 link::MonitorTypes ServoMonitorPanel::monitorTypes() const {
   link::MonitorTypes t{};
-  for (int k = 0; k < link::kMonitorSlots; ++k) t[static_cast<std::size_t>(k)] = static_cast<std::uint16_t>(typeBox_[static_cast<std::size_t>(k)]->currentData().toInt());
+  for (int k = 0; k < link::kMonitorSlots; ++k)
+    t[static_cast<std::size_t>(k)] = static_cast<std::uint16_t>(typeBox_[static_cast<std::size_t>(k)]->currentData().toInt());
   return t;
 }
 
@@ -262,8 +272,13 @@ void ServoMonitorPanel::redraw() {
   if (scope_.frozen()) st = tr("frozen");
   else if (s.mode == ScopeMode::Roll) st = tr("rolling");
   else if (scope_.stopped()) st = tr("single shot captured (Re-arm for another)");
-  else st = tr("armed: %1 on slot %2 J%3 %4 %5").arg(edge_->currentText()).arg(s.triggerSlot + 1).arg(s.triggerAxis + 1)
-              .arg(s.edge == ScopeEdge::Rising ? QStringLiteral("↑") : QStringLiteral("↓")).arg(s.level);
+  else
+    st = tr("armed: %1 on slot %2 J%3 %4 %5")
+             .arg(edge_->currentText())
+             .arg(s.triggerSlot + 1)
+             .arg(s.triggerAxis + 1)
+             .arg(s.edge == ScopeEdge::Rising ? QStringLiteral("↑") : QStringLiteral("↓"))
+             .arg(s.level);
   st += tr(" · %1 triggers · %2 points").arg(scope_.triggers()).arg(f.size());
   state_->setText(st);
   if (scope_.frameSerial() == drawnSerial_) return;
@@ -294,7 +309,8 @@ void ServoMonitorPanel::redraw() {
   if (scope_.frameTriggered()) {
     triggerMarker_->setValue(0, s.level);
     triggerMarker_->setYAxis(QString::fromLatin1(link::monitorUnit(types[static_cast<std::size_t>(s.triggerSlot)])) == leftUnit
-                                 ? QwtPlot::yLeft : QwtPlot::yRight);
+                                 ? QwtPlot::yLeft
+                                 : QwtPlot::yRight);
     triggerMarker_->attach(plot_);
   } else {
     triggerMarker_->detach();
@@ -332,14 +348,20 @@ void ServoMonitorPanel::updateCursorText() {
     QStringList vals;
     for (int k = 0; k < link::kMonitorSlots; ++k)
       for (int a = 0; a < axes_; ++a)
-        if (show_[static_cast<std::size_t>(k)][static_cast<std::size_t>(a)]->isChecked() && scope_.types()[static_cast<std::size_t>(k)])
-          vals << QStringLiteral("%1 = %2").arg(channelName(k, a), withUnit(scope_.types()[static_cast<std::size_t>(k)], a,
-                                                                             f[at[static_cast<std::size_t>(c)]].v[static_cast<std::size_t>(k)][static_cast<std::size_t>(a)]));
-    parts << tr("cursor %1 at %2 s: %3").arg(c + 1).arg(fixed(f[at[static_cast<std::size_t>(c)]].t, 4), vals.join(QStringLiteral(", ")));
+        if (show_[static_cast<std::size_t>(k)][static_cast<std::size_t>(a)]->isChecked() &&
+            scope_.types()[static_cast<std::size_t>(k)])
+          vals << QStringLiteral("%1 = %2").arg(
+              channelName(k, a),
+              withUnit(scope_.types()[static_cast<std::size_t>(k)], a,
+                       f[at[static_cast<std::size_t>(c)]].v[static_cast<std::size_t>(k)][static_cast<std::size_t>(a)]));
+    parts << tr("cursor %1 at %2 s: %3")
+                 .arg(c + 1)
+                 .arg(fixed(f[at[static_cast<std::size_t>(c)]].t, 4), vals.join(QStringLiteral(", ")));
   }
   if (cursorSet_[0] && cursorSet_[1]) {
     const double dt = f[at[1]].t - f[at[0]].t;
-    parts << tr("Δt = %1 ms").arg(fixed(dt * 1e3, 2)) + (std::abs(dt) > 1e-9 ? tr(" (%1 Hz)").arg(fixed(1.0 / std::abs(dt), 2)) : QString());
+    parts << tr("Δt = %1 ms").arg(fixed(dt * 1e3, 2)) +
+                 (std::abs(dt) > 1e-9 ? tr(" (%1 Hz)").arg(fixed(1.0 / std::abs(dt), 2)) : QString());
   }
   cursorLabel_->setText(parts.join(QStringLiteral("\n")));
 }
@@ -366,7 +388,10 @@ bool ServoMonitorPanel::exportCsv(const QString& file) const {
     for (int a = 0; a < axes_; ++a) {
       const QString unit = QString::fromLatin1(link::monitorUnit(types[static_cast<std::size_t>(k)]));
       out << ",slot" << k + 1 << "_J" << a + 1 << "_" << link::melfa::dataTypeName(types[static_cast<std::size_t>(k)])
-          << (unit.isEmpty() ? QString() : QStringLiteral("_") + QString(unit).replace(QStringLiteral(", "), QStringLiteral("_")).replace(QLatin1Char('%'), QStringLiteral("pct")));
+          << (unit.isEmpty() ? QString()
+                             : QStringLiteral("_") + QString(unit)
+                                                         .replace(QStringLiteral(", "), QStringLiteral("_"))
+                                                         .replace(QLatin1Char('%'), QStringLiteral("pct")));
     }
   out << "\n";
   out.setRealNumberPrecision(10);

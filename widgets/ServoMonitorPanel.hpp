@@ -45,7 +45,7 @@ class ServoMonitorPanel : public QWidget {
   const ScopeCapture& capture() const { return scope_; }
   QwtPlot* plot() const { return plot_; }
   int curveCount() const;
-  bool exportPlot(const QString& file);   ///< png, svg or pdf
+  bool exportPlot(const QString& file);  ///< png, svg or pdf
   bool exportCsv(const QString& file) const;
 
  public slots:

@@ -58,7 +58,8 @@ SplineErrorPanel::SplineErrorPanel(QWidget* parent) : QWidget(parent) {
   });
   layout->addWidget(plot_, 1);
   table_ = new QTableWidget(0, 5, this);
-  table_->setHorizontalHeaderLabels({tr("method"), tr("max error [mm]"), tr("RMS [mm]"), tr("t of max [s]"), tr("limit violations")});
+  table_->setHorizontalHeaderLabels(
+      {tr("method"), tr("max error [mm]"), tr("RMS [mm]"), tr("t of max [s]"), tr("limit violations")});
   table_->horizontalHeader()->setStretchLastSection(true);
   table_->verticalHeader()->hide();
   table_->setMaximumHeight(125);
@@ -68,11 +69,12 @@ SplineErrorPanel::SplineErrorPanel(QWidget* parent) : QWidget(parent) {
   connect(joint_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { rebuild(); });
   connect(png, &QPushButton::clicked, this, [this] {
     const QString f = saveFileName(this, QStringLiteral("export"), tr("Export plot"), QStringLiteral("spline-errors.png"),
-                                                   tr("PNG (*.png);;SVG (*.svg);;PDF (*.pdf)"));
+                                   tr("PNG (*.png);;SVG (*.svg);;PDF (*.pdf)"));
     if (!f.isEmpty()) exportPlot(f);
   });
   connect(csv, &QPushButton::clicked, this, [this] {
-    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export data"), QStringLiteral("spline-errors.csv"), tr("CSV (*.csv)"));
+    const QString f = saveFileName(this, QStringLiteral("export"), tr("Export data"), QStringLiteral("spline-errors.csv"),
+                                   tr("CSV (*.csv)"));
     if (!f.isEmpty()) exportCsv(f);
   });
 }
@@ -124,10 +126,10 @@ void SplineErrorPanel::rebuild() {
     const int row = table_->rowCount();
     table_->insertRow(row);
     QString viol;
-    for (const auto& v : s.violations) viol += QStringLiteral("%1 %2; ").arg(QString::fromStdString(v.jointName), QString::fromStdString(v.kind));
+    for (const auto& v : s.violations)
+      viol += QStringLiteral("%1 %2; ").arg(QString::fromStdString(v.jointName), QString::fromStdString(v.kind));
     const QStringList cells{QString::fromLatin1(trajectory::methodName(e.method)), fixed(1e3 * s.maxError, 3),
-                            fixed(1e3 * s.rmsError, 3), fixed(s.timeOfMax, 3),
-                            viol.isEmpty() ? tr("none") : viol};
+                            fixed(1e3 * s.rmsError, 3), fixed(s.timeOfMax, 3), viol.isEmpty() ? tr("none") : viol};
     for (int col = 0; col < cells.size(); ++col) {
       auto* item = new QTableWidgetItem(cells[col]);
       if (col == 0) item->setForeground(methodColor(e.method));

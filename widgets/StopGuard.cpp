@@ -50,7 +50,8 @@ void StopGuard::addTwins(QWidget* modal) {
     twin->setFocusPolicy(Qt::NoFocus);
     twin->setObjectName(QStringLiteral("estopTwin"));
     twin->setToolTip(tr("Stop commanding motion now (Esc); works while this dialog is open"));
-    twin->setStyleSheet(QStringLiteral("QPushButton { background: #c62828; color: white; font-weight: bold; border: 2px solid #7f0000; }"));
+    twin->setStyleSheet(
+        QStringLiteral("QPushButton { background: #c62828; color: white; font-weight: bold; border: 2px solid #7f0000; }"));
     twin->setGeometry(QRect(b->mapToGlobal(QPoint(0, 0)), b->size().expandedTo(QSize(80, 28))));
     connect(twin, &QPushButton::clicked, this, [this] { emit stopRequested(QStringLiteral("E-STOP (over a dialog)")); });
     twin->show();

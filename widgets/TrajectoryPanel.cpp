@@ -120,8 +120,8 @@ TrajectoryPanel::TrajectoryPanel(QWidget* parent) : QWidget(parent) {
   showFieldsFor(QStringLiteral("line"));
 }
 
-QDoubleSpinBox* TrajectoryPanel::addField(QFormLayout* form, const QString& key, const QString& label, double lo,
-                                          double hi, double step, const QString& unit) {
+QDoubleSpinBox* TrajectoryPanel::addField(QFormLayout* form, const QString& key, const QString& label, double lo, double hi,
+                                          double step, const QString& unit) {
   auto* s = new QDoubleSpinBox(this);
   s->setRange(lo, hi);
   s->setDecimals(3);
@@ -143,7 +143,8 @@ void TrajectoryPanel::showFieldsFor(const QString& type) {
     bool show = key == QLatin1String("duration");
     if (type == QLatin1String("line")) show |= vec == QLatin1String("start") || vec == QLatin1String("end");
     if (type == QLatin1String("helix"))
-      show |= vec == QLatin1String("centre") || key == QLatin1String("a") || key == QLatin1String("b") || key == QLatin1String("pitch");
+      show |= vec == QLatin1String("centre") || key == QLatin1String("a") || key == QLatin1String("b") ||
+              key == QLatin1String("pitch");
     if (type == QLatin1String("ellipse"))
       show |= vec == QLatin1String("centre") || vec == QLatin1String("u") || vec == QLatin1String("v") ||
               key == QLatin1String("a") || key == QLatin1String("b");
@@ -182,7 +183,9 @@ void TrajectoryPanel::applyPreset(int index) {
     };
     set3("start", p.path.start), set3("end", p.path.end), set3("centre", p.path.centre);
     set3("u", p.path.u), set3("v", p.path.v);
-    for (auto [key, val] : {std::pair<const char*, double>{"a", p.path.a}, {"b", p.path.b}, {"pitch", p.path.pitch},
+    for (auto [key, val] : {std::pair<const char*, double>{"a", p.path.a},
+                            {"b", p.path.b},
+                            {"pitch", p.path.pitch},
                             {"duration", p.path.duration}}) {
       QDoubleSpinBox* s = fields_.value(QString::fromLatin1(key));
       const QSignalBlocker b(s);
@@ -194,7 +197,8 @@ void TrajectoryPanel::applyPreset(int index) {
     recompute();
   } catch (const std::exception& e) {
     loading_ = false;
-    message_->setText(tr("<span style='color:#c00'>Preset not loaded: %1</span>").arg(QString::fromStdString(e.what()).toHtmlEscaped()));
+    message_->setText(
+        tr("<span style='color:#c00'>Preset not loaded: %1</span>").arg(QString::fromStdString(e.what()).toHtmlEscaped()));
   }
 }
 
@@ -219,7 +223,8 @@ void TrajectoryPanel::recompute() {
   trajectory::StudyRequest req;
   req.path = spec();
   req.knots = knots_->value();
-  if (!trajectory::parsePlacement(placement_->currentText().toStdString(), req.placement)) return;  // the combo holds only known names
+  if (!trajectory::parsePlacement(placement_->currentText().toStdString(), req.placement))
+    return;  // the combo holds only known names
   req.methods.clear();
   for (trajectory::Method m : trajectory::allMethods())
     if (methods_.value(static_cast<int>(m))->isChecked()) req.methods.push_back(m);

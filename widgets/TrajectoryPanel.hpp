@@ -60,8 +60,8 @@ class TrajectoryPanel : public QWidget {
   void playbackEnded();
 
  private:
-  QDoubleSpinBox* addField(QFormLayout* form, const QString& key, const QString& label, double lo, double hi,
-                           double step, const QString& unit);
+  QDoubleSpinBox* addField(QFormLayout* form, const QString& key, const QString& label, double lo, double hi, double step,
+                           const QString& unit);
   void showFieldsFor(const QString& type);
   trajectory::PathSpec spec() const;
   void showFrame(double t);

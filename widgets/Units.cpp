@@ -10,7 +10,8 @@ QString fixed(double v, int decimals) {
   if (!std::isfinite(v)) return std::isnan(v) ? QStringLiteral("nan") : v > 0 ? QStringLiteral("inf") : QStringLiteral("-inf");
   QString s = QString::number(v, 'f', decimals);
   // Only a minus followed by zeros is a negative zero (e.g. -0.004 at 2 decimals).
-  if (s.startsWith(QLatin1Char('-')) && std::all_of(s.begin() + 1, s.end(), [](QChar c) { return c == QLatin1Char('0') || c == QLatin1Char('.'); }))
+  if (s.startsWith(QLatin1Char('-')) &&
+      std::all_of(s.begin() + 1, s.end(), [](QChar c) { return c == QLatin1Char('0') || c == QLatin1Char('.'); }))
     s.remove(0, 1);
   return s;
 }

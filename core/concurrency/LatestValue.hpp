@@ -33,9 +33,9 @@ class LatestValue {
  private:
   static constexpr std::uint8_t kIndex = 0x3, kFresh = 0x4;
   std::array<T, 3> slots_{};
-  std::uint8_t back_ = 0;                 // writer's slot
-  std::atomic<std::uint8_t> middle_{1};   // exchanged slot (+ fresh flag)
-  std::uint8_t front_ = 2;                // reader's slot
+  std::uint8_t back_ = 0;                // writer's slot
+  std::atomic<std::uint8_t> middle_{1};  // exchanged slot (+ fresh flag)
+  std::uint8_t front_ = 2;               // reader's slot
 };
 
 }  // namespace wb::concurrency

@@ -35,8 +35,8 @@ std::shared_ptr<const trajectory::JointTrajectory> sweepReference(const model::R
   return trajectory::jointMove(m, start, sweepTarget(m, start), speed);
 }
 
-std::vector<std::unique_ptr<TorqueController>> makeControllers(const model::RobotModel& m, const Eigen::VectorXd& q0,
-                                                               double wn, bool modelMotors) {
+std::vector<std::unique_ptr<TorqueController>> makeControllers(const model::RobotModel& m, const Eigen::VectorXd& q0, double wn,
+                                                               bool modelMotors) {
   const int n = m.dof();
   dynamics::DynamicsOptions model;
   model.motors = modelMotors;

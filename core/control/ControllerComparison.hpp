@@ -15,10 +15,10 @@
 namespace wb::control {
 
 struct ComparisonOptions {
-  double bandwidth = 25;   ///< wn of the closed loops [rad/s]
-  double dt = 1e-3;        ///< control period [s]
-  double settle = 1.0;     ///< s after the reference ends
-  double speed = 0.5;      ///< share of the joint limits the sweep uses
+  double bandwidth = 25;  ///< wn of the closed loops [rad/s]
+  double dt = 1e-3;       ///< control period [s]
+  double settle = 1.0;    ///< s after the reference ends
+  double speed = 0.5;     ///< share of the joint limits the sweep uses
 };
 
 struct ComparisonEntry {

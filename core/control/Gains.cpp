@@ -30,8 +30,8 @@ void checkGains(const JointGains& g, int n, const Eigen::VectorXd& inertia, cons
   };
   if (g.kp.size() != n || g.kd.size() != n || (g.ki.size() != 0 && g.ki.size() != n)) {
     std::ostringstream s;
-    s << what << ": expected " << n << " gains per kind (kp " << g.kp.size() << ", kd " << g.kd.size() << ", ki "
-      << g.ki.size() << ")";
+    s << what << ": expected " << n << " gains per kind (kp " << g.kp.size() << ", kd " << g.kd.size() << ", ki " << g.ki.size()
+      << ")";
     throw GainError(s.str());
   }
   for (int j = 0; j < n; ++j) {
@@ -43,8 +43,8 @@ void checkGains(const JointGains& g, int n, const Eigen::VectorXd& inertia, cons
     const double m = inertia.size() == n ? inertia[j] : 1.0;
     if (ki > 0 && !(g.kd[j] * g.kp[j] > m * ki)) {
       std::ostringstream s;
-      s << "unstable PID: Routh-Hurwitz needs kd*kp > m*ki, got " << g.kd[j] << "*" << g.kp[j] << " = "
-        << g.kd[j] * g.kp[j] << " <= " << m << "*" << ki << " = " << m * ki;
+      s << "unstable PID: Routh-Hurwitz needs kd*kp > m*ki, got " << g.kd[j] << "*" << g.kp[j] << " = " << g.kd[j] * g.kp[j]
+        << " <= " << m << "*" << ki << " = " << m * ki;
       fail(j, s.str());
     }
   }

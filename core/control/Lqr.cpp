@@ -43,7 +43,8 @@ Lqr::Lqr(const model::RobotModel& m, const Eigen::VectorXd& q0, const Eigen::Mat
     : m_(m), opt_(model), ws_(m) {
   const int n = m.dof();
   if (q0.size() != n) throw GainError("LQR: the operating point needs " + std::to_string(n) + " joint values");
-  if (Q.rows() != 2 * n || Q.cols() != 2 * n) throw GainError("LQR: Q must be " + std::to_string(2 * n) + " x " + std::to_string(2 * n));
+  if (Q.rows() != 2 * n || Q.cols() != 2 * n)
+    throw GainError("LQR: Q must be " + std::to_string(2 * n) + " x " + std::to_string(2 * n));
   if (R.rows() != n || R.cols() != n) throw GainError("LQR: R must be " + std::to_string(n) + " x " + std::to_string(n));
   if ((Q - Q.transpose()).cwiseAbs().maxCoeff() > 1e-12 * (1 + Q.cwiseAbs().maxCoeff()))
     throw GainError("LQR: Q must be symmetric");
@@ -60,8 +61,8 @@ Lqr::Lqr(const model::RobotModel& m, const Eigen::VectorXd& q0, const Eigen::Mat
   abscissa_ = (A - B * K_).eigenvalues().real().maxCoeff();
   if (!care.converged || !(abscissa_ < 0)) {
     std::ostringstream s;
-    s << "LQR: the Riccati solution does not stabilise the linearised arm (residual " << residual_
-      << ", closed-loop abscissa " << abscissa_ << "); check that Q weighs every joint";
+    s << "LQR: the Riccati solution does not stabilise the linearised arm (residual " << residual_ << ", closed-loop abscissa "
+      << abscissa_ << "); check that Q weighs every joint";
     throw GainError(s.str());
   }
   x_ = Eigen::VectorXd::Zero(2 * n);

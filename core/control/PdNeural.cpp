@@ -9,7 +9,8 @@
 namespace wb::control {
 
 PdNeural::PdNeural(int n, PdNeuralGains g) : g_(std::move(g)) {
-  if (g_.lambda.size() != n || g_.kv.size() != n) throw GainError("PD+neural: lambda and kv need " + std::to_string(n) + " values");
+  if (g_.lambda.size() != n || g_.kv.size() != n)
+    throw GainError("PD+neural: lambda and kv need " + std::to_string(n) + " values");
   for (int i = 0; i < n; ++i) {
     if (!(g_.lambda[i] > 0)) throw GainError("PD+neural: joint " + std::to_string(i + 1) + ": lambda must be > 0");
     if (!(g_.kv[i] > 0)) throw GainError("PD+neural: joint " + std::to_string(i + 1) + ": kv must be > 0");

@@ -13,14 +13,14 @@
 namespace wb::control {
 
 struct PdNeuralGains {
-  Eigen::VectorXd lambda;  ///< 1/s, > 0
-  Eigen::VectorXd kv;      ///< N m s/rad, > 0 (PD part: Kv r = Kv e' + Kv Lambda e)
-  int hidden = 20;         ///< neurons
+  Eigen::VectorXd lambda;        ///< 1/s, > 0
+  Eigen::VectorXd kv;            ///< N m s/rad, > 0 (PD part: Kv r = Kv e' + Kv Lambda e)
+  int hidden = 20;               ///< neurons
   Eigen::VectorXd learningRate;  ///< F per joint (scale it with the joint's inertia), >= 0
-  double kappa = 0.01;     ///< e-modification
-  double robust = 0;       ///< kr [N m]
-  double delta = 0.01;     ///< width of the smooth sign [rad/s]
-  std::uint32_t seed = 1;  ///< input weights V
+  double kappa = 0.01;           ///< e-modification
+  double robust = 0;             ///< kr [N m]
+  double delta = 0.01;           ///< width of the smooth sign [rad/s]
+  std::uint32_t seed = 1;        ///< input weights V
 };
 
 class PdNeural final : public TorqueController {

@@ -18,8 +18,8 @@ void setLink(model::CompiledJoint& j, double mass, const Eigen::Vector3d& com, c
 }  // namespace
 
 Regressor::Regressor(const model::RobotModel& m, bool actuation, double smoothVelocity)
-    : n_(m.dof()), p_(Regressor::kPerLink * m.dof() + (actuation ? Regressor::kPerJoint * m.dof() : 0)),
-      actuation_(actuation), eps_(smoothVelocity), ws_(m) {
+    : n_(m.dof()), p_(Regressor::kPerLink * m.dof() + (actuation ? Regressor::kPerJoint * m.dof() : 0)), actuation_(actuation),
+      eps_(smoothVelocity), ws_(m) {
   model::RobotModel blank = m;
   for (auto& j : blank.chain.joints) setLink(j, 0, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Zero());
   const Eigen::Matrix3d I3 = Eigen::Matrix3d::Identity();
@@ -47,8 +47,8 @@ Regressor::Regressor(const model::RobotModel& m, bool actuation, double smoothVe
   sum_ = t0_ = t1_ = t2_ = t3_ = colMass_ = zero_;
 }
 
-void Regressor::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& v,
-                        const Eigen::VectorXd& a, Eigen::MatrixXd& Y) noexcept {
+void Regressor::compute(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& v, const Eigen::VectorXd& a,
+                        Eigen::MatrixXd& Y) noexcept {
   sum_ = qd + v;
   for (int k = 0; k < n_; ++k) {
     for (int p = 0; p < kPerLink; ++p) {

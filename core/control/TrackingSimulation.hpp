@@ -13,9 +13,9 @@
 namespace wb::control {
 
 struct TrackingOptions {
-  double dt = 1e-3;        ///< control period [s]
+  double dt = 1e-3;         ///< control period [s]
   sim::PlantOptions plant;  ///< the simulated robot (rigid, motors, friction...)
-  int recordEvery = 1;     ///< keep every k-th sample
+  int recordEvery = 1;      ///< keep every k-th sample
   /// Optional, for a run on a worker thread: set to stop early; progress in [0, 1] written back.
   const std::atomic<bool>* cancel = nullptr;
   std::atomic<double>* progress = nullptr;

@@ -5,8 +5,8 @@
 
 namespace wb::dynamics {
 
-void dissipativeTorque(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& qd,
-                       const DynamicsOptions& opt, Eigen::Ref<Eigen::VectorXd> out) noexcept {
+void dissipativeTorque(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& qd, const DynamicsOptions& opt,
+                       Eigen::Ref<Eigen::VectorXd> out) noexcept {
   for (int i = 0; i < m.dof(); ++i) {
     double t = 0;
     if (const auto& mo = m.joints[i].motor) {

@@ -13,8 +13,8 @@ struct DynamicsOptions {
 };
 
 /// Torque lost to friction (and motor damping, with motors) at velocity qd, to subtract from tau.
-void dissipativeTorque(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& qd,
-                       const DynamicsOptions& opt, Eigen::Ref<Eigen::VectorXd> out) noexcept;
+void dissipativeTorque(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& qd, const DynamicsOptions& opt,
+                       Eigen::Ref<Eigen::VectorXd> out) noexcept;
 
 /// Add Rm^2 Am on D's diagonal (the rotor inertias seen from the joints).
 void addReflectedInertia(const model::RobotModel& m, Eigen::Ref<Eigen::MatrixXd> D) noexcept;

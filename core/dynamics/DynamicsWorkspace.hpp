@@ -18,8 +18,8 @@ struct Wrench {
 /// Everything the dynamics algorithms write, sized once for one model (no allocation later).
 struct DynamicsWorkspace {
   explicit DynamicsWorkspace(const model::RobotModel& m)
-      : kin(m), n(m.dof()), relR(n), relP(n), compMass(n), compH(n), compI(n), force(n), moment(n), D(n, n), rhs(n),
-        tmp(n), llt(n), com(n), dD(n, Eigen::MatrixXd::Zero(n, n)), Jv(n, Eigen::MatrixXd::Zero(3, n)),
+      : kin(m), n(m.dof()), relR(n), relP(n), compMass(n), compH(n), compI(n), force(n), moment(n), D(n, n), rhs(n), tmp(n),
+        llt(n), com(n), dD(n, Eigen::MatrixXd::Zero(n, n)), Jv(n, Eigen::MatrixXd::Zero(3, n)),
         Jw(n, Eigen::MatrixXd::Zero(3, n)), dJv(3, n), dJw(3, n), Iwl(n) {}
 
   kinematics::KinematicsWorkspace kin;

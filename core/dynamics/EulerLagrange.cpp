@@ -83,8 +83,7 @@ void massMatrixDerivatives(const model::RobotModel& m, DynamicsWorkspace& ws) no
         Eigen::Vector3d dv = Eigen::Vector3d::Zero(), dw = Eigen::Vector3d::Zero();
         if (i <= l) {
           const Eigen::Vector3d dz = (revK && k < i) ? Eigen::Vector3d(Z[k].cross(Z[i])) : Eigen::Vector3d::Zero();
-          const Eigen::Vector3d dp =
-              k < i ? (revK ? Eigen::Vector3d(Z[k].cross(P[i] - P[k])) : Z[k]) : Eigen::Vector3d::Zero();
+          const Eigen::Vector3d dp = k < i ? (revK ? Eigen::Vector3d(Z[k].cross(P[i] - P[k])) : Z[k]) : Eigen::Vector3d::Zero();
           if (m.joints[i].revolute()) {
             dv = dz.cross(c - P[i]) + Z[i].cross(dc - dp);
             dw = dz;
@@ -110,8 +109,7 @@ void massMatrixDerivatives(const model::RobotModel& m, DynamicsWorkspace& ws) no
 }
 
 void coriolisMatrix(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& q,
-                    const Eigen::Ref<const Eigen::VectorXd>& qd, DynamicsWorkspace& ws,
-                    Eigen::Ref<Eigen::MatrixXd> C) noexcept {
+                    const Eigen::Ref<const Eigen::VectorXd>& qd, DynamicsWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> C) noexcept {
   linkJacobians(m, q, ws);
   massMatrixDerivatives(m, ws);
   const int n = m.dof();

@@ -24,8 +24,7 @@ void massMatrixDerivatives(const model::RobotModel& m, DynamicsWorkspace& ws) no
 /// C(q, qd) from the Christoffel symbols c_ijk = (dD_kj/dq_i + dD_ki/dq_j - dD_ij/dq_k) / 2,
 /// C_kj = sum_i c_ijk qd_i, so that Ddot - 2C is skew-symmetric. Computes what it needs.
 void coriolisMatrix(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& q,
-                    const Eigen::Ref<const Eigen::VectorXd>& qd, DynamicsWorkspace& ws,
-                    Eigen::Ref<Eigen::MatrixXd> C) noexcept;
+                    const Eigen::Ref<const Eigen::VectorXd>& qd, DynamicsWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> C) noexcept;
 
 /// Ddot = sum_k dD/dq_k qd_k (after massMatrixDerivatives).
 void massMatrixRate(const DynamicsWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& qd,

@@ -10,8 +10,8 @@
 
 namespace wb::dynamics {
 
-void outputMap(const model::RobotModel& m, OutputMap h, const Eigen::Ref<const Eigen::VectorXd>& q,
-               DynamicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> y, Eigen::Ref<Eigen::MatrixXd> J) noexcept {
+void outputMap(const model::RobotModel& m, OutputMap h, const Eigen::Ref<const Eigen::VectorXd>& q, DynamicsWorkspace& ws,
+               Eigen::Ref<Eigen::VectorXd> y, Eigen::Ref<Eigen::MatrixXd> J) noexcept {
   if (h == OutputMap::Joints) {
     y = q;
     J.setIdentity();

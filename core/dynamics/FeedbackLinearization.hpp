@@ -18,8 +18,8 @@ void outputBiasAcceleration(const model::RobotModel& m, OutputMap h, const Eigen
                             Eigen::Ref<Eigen::VectorXd> out) noexcept;
 
 /// h(q) and J_h(q).
-void outputMap(const model::RobotModel& m, OutputMap h, const Eigen::Ref<const Eigen::VectorXd>& q,
-               DynamicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> y, Eigen::Ref<Eigen::MatrixXd> J) noexcept;
+void outputMap(const model::RobotModel& m, OutputMap h, const Eigen::Ref<const Eigen::VectorXd>& q, DynamicsWorkspace& ws,
+               Eigen::Ref<Eigen::VectorXd> y, Eigen::Ref<Eigen::MatrixXd> J) noexcept;
 
 /// Preallocated feedback-linearising controller (rigid model, no friction).
 class FeedbackLinearization {

@@ -70,8 +70,7 @@ void gravityTorque(const model::RobotModel& m, const Eigen::Ref<const Eigen::Vec
 }
 
 void coriolisVector(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& q,
-                    const Eigen::Ref<const Eigen::VectorXd>& qd, DynamicsWorkspace& ws,
-                    Eigen::Ref<Eigen::VectorXd> c) noexcept {
+                    const Eigen::Ref<const Eigen::VectorXd>& qd, DynamicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> c) noexcept {
   ws.tmp.setZero();
   inverseDynamics(m, q, qd, ws.tmp, Eigen::Vector3d::Zero(), ws, c);
 }

@@ -25,7 +25,6 @@ void gravityTorque(const model::RobotModel& m, const Eigen::Ref<const Eigen::Vec
 
 /// c = C(q, qd) qd (Coriolis and centrifugal torques, no gravity).
 void coriolisVector(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& q,
-                    const Eigen::Ref<const Eigen::VectorXd>& qd, DynamicsWorkspace& ws,
-                    Eigen::Ref<Eigen::VectorXd> c) noexcept;
+                    const Eigen::Ref<const Eigen::VectorXd>& qd, DynamicsWorkspace& ws, Eigen::Ref<Eigen::VectorXd> c) noexcept;
 
 }  // namespace wb::dynamics

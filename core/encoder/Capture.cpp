@@ -22,7 +22,8 @@ std::vector<Transfer> readCapture(std::istream& in, const std::string& name) {
     std::string dir;
     if (!(s >> t.time >> t.axis >> dir) || (dir != ">" && dir != "<"))
       throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": want '<time s> <axis> <'>' or '<'> <hex bytes>'");
-    if (t.axis < 1 || t.axis > 16) throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": axis " + std::to_string(t.axis) + " is not 1..16");
+    if (t.axis < 1 || t.axis > 16)
+      throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": axis " + std::to_string(t.axis) + " is not 1..16");
     if (!out.empty() && t.time < out.back().time)
       throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": time goes backwards");
     t.request = dir == ">";
@@ -133,7 +134,8 @@ std::vector<AxisReplay> replay(const std::vector<Transfer>& ts, int axes, double
     parsers[i].poll(1e300);
     out[i].counters = parsers[i].counters();
     if (out[i].time.size() > 1)
-      out[i].rate = static_cast<double>(out[i].absolute.back() - out[i].absolute.front()) / (out[i].time.back() - out[i].time.front());
+      out[i].rate = static_cast<double>(out[i].absolute.back() - out[i].absolute.front()) /
+                    (out[i].time.back() - out[i].time.front());
   }
   return out;
 }

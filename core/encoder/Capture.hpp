@@ -35,14 +35,14 @@ void writeCapture(std::ostream& out, const std::vector<Transfer>& t);
 
 struct GeneratorOptions {
   int axes = 6;
-  double duration = 1.0;          ///< s
-  double requestRate = 4000;      ///< requests per second and bus
-  double byteTime = 4e-6;         ///< s per byte at 2.5 Mbit/s 8N1
-  double turnsPerSecond = 0.7;    ///< peak motor speed of the motion (a sine per axis)
-  double garbageRate = 0.0;       ///< share of replies preceded by a burst of garbage
-  double dropRate = 0.0;          ///< share of replies losing one byte
-  double corruptRate = 0.0;       ///< share of replies with one byte changed
-  double silenceRate = 0.0;       ///< share of requests never answered
+  double duration = 1.0;        ///< s
+  double requestRate = 4000;    ///< requests per second and bus
+  double byteTime = 4e-6;       ///< s per byte at 2.5 Mbit/s 8N1
+  double turnsPerSecond = 0.7;  ///< peak motor speed of the motion (a sine per axis)
+  double garbageRate = 0.0;     ///< share of replies preceded by a burst of garbage
+  double dropRate = 0.0;        ///< share of replies losing one byte
+  double corruptRate = 0.0;     ///< share of replies with one byte changed
+  double silenceRate = 0.0;     ///< share of requests never answered
   unsigned seed = 1;
 };
 

@@ -21,16 +21,17 @@ struct IdReply {
 };
 
 struct PulseReply {
-  std::uint32_t count = 0;      ///< IC, 0 .. 2^26 - 1
-  std::uint8_t d4 = 0;          ///< carried as received (status bits in the maker's notes)
+  std::uint32_t count = 0;  ///< IC, 0 .. 2^26 - 1
+  std::uint8_t d4 = 0;      ///< carried as received (status bits in the maker's notes)
   std::uint8_t timer = 0;
-  std::uint8_t counter = 0;     ///< the encoder's frame counter (+4 per frame)
+  std::uint8_t counter = 0;  ///< the encoder's frame counter (+4 per frame)
 };
 
 /// IC from the data bytes.
 constexpr std::uint32_t countFromBytes(std::uint8_t d0, std::uint8_t d1, std::uint8_t d2, std::uint8_t d3) {
   return ((static_cast<std::uint32_t>(d3) << 20) | (static_cast<std::uint32_t>(d2 & 0x0F) << 16) |
-          (static_cast<std::uint32_t>(d1) << 8) | d0) >> 2;
+          (static_cast<std::uint32_t>(d1) << 8) | d0) >>
+         2;
 }
 
 std::uint8_t xorOf(const std::uint8_t* bytes, std::size_t n) noexcept;

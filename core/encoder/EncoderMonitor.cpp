@@ -207,7 +207,8 @@ void EncoderMonitor::runSerial() {
         if (!(fds[i].revents & POLLIN)) continue;
         const long got = axes_[i].port->read(buf, sizeof buf, 0);
         if (got < 0) {
-          publish(at, false, "axis " + std::to_string(i + 1) + ": " + axes_[i].port->device() + " stopped answering (read error)");
+          publish(at, false,
+                  "axis " + std::to_string(i + 1) + ": " + axes_[i].port->device() + " stopped answering (read error)");
           return;
         }
         axes_[i].parser.feed(buf, static_cast<std::size_t>(got), at);

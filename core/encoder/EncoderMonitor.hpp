@@ -23,12 +23,12 @@ namespace wb::encoder {
 constexpr int kMaxAxes = 8;
 
 struct AxisReading {
-  bool valid = false;          ///< a frame has come
-  double time = 0;             ///< s since the start, of the newest frame
-  std::uint32_t count = 0;     ///< IC, the raw 26-bit count
-  std::int64_t absolute = 0;   ///< counts since the first reading, turns counted
-  double angle = 0;            ///< rad (or m) since the first reading, at the joint
-  double rate = 0;             ///< rad/s (filtered over about 20 ms)
+  bool valid = false;         ///< a frame has come
+  double time = 0;            ///< s since the start, of the newest frame
+  std::uint32_t count = 0;    ///< IC, the raw 26-bit count
+  std::int64_t absolute = 0;  ///< counts since the first reading, turns counted
+  double angle = 0;           ///< rad (or m) since the first reading, at the joint
+  double rate = 0;            ///< rad/s (filtered over about 20 ms)
   std::uint16_t id = 0;
   bool haveId = false;
   std::uint64_t requests = 0;
@@ -37,11 +37,11 @@ struct AxisReading {
 
 struct Snapshot {
   int axes = 0;
-  double time = 0;             ///< s since the start
+  double time = 0;  ///< s since the start
   bool running = false;
-  bool finished = false;       ///< a replay that reached its end
+  bool finished = false;  ///< a replay that reached its end
   std::array<AxisReading, kMaxAxes> axis{};
-  char error[200] = {};        ///< why the source stopped, when it did
+  char error[200] = {};  ///< why the source stopped, when it did
 };
 
 /// Counts per joint revolution for each axis, from a robot file (see model::Joint::encoder).
@@ -57,7 +57,7 @@ struct MonitorSource {
   // Replay
   std::vector<Transfer> capture;
   int axes = 6;
-  double speed = 1.0;      ///< 1 = the capture's own pace
+  double speed = 1.0;  ///< 1 = the capture's own pace
   bool loop = false;
   // Serial: one device per axis, in axis order
   std::vector<std::string> devices;

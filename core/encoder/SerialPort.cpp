@@ -23,7 +23,8 @@ bool SerialPort::open(const std::string& device, int baud, std::string& error) {
   }
   struct stat st {};
   if (::stat(device.c_str(), &st) != 0) {
-    error = what + ": " + (errno == ENOENT ? std::string("no such device (is the RS-485 adapter plugged in?)") : std::strerror(errno));
+    error = what + ": " +
+            (errno == ENOENT ? std::string("no such device (is the RS-485 adapter plugged in?)") : std::strerror(errno));
     return false;
   }
   if (!S_ISCHR(st.st_mode)) {
@@ -33,12 +34,13 @@ bool SerialPort::open(const std::string& device, int baud, std::string& error) {
   const int fd = ::open(device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     const int e = errno;
-    error = what + ": " + (e == EACCES ? std::string("permission denied (is the user in the 'dialout' group?)")
-                           : e == EBUSY ? std::string("busy (another program has it open)")
-                                        : std::strerror(e));
+    error = what + ": " +
+            (e == EACCES  ? std::string("permission denied (is the user in the 'dialout' group?)")
+             : e == EBUSY ? std::string("busy (another program has it open)")
+                          : std::strerror(e));
     return false;
   }
-  termios2 t {};
+  termios2 t{};
   if (::ioctl(fd, TCGETS2, &t) != 0) {
     error = what + ": not a serial port (" + std::strerror(errno) + ")";
     ::close(fd);
@@ -54,7 +56,7 @@ bool SerialPort::open(const std::string& device, int baud, std::string& error) {
   t.c_ospeed = static_cast<speed_t>(baud);
   t.c_cc[VMIN] = 0;
   t.c_cc[VTIME] = 0;
-  termios2 back {};
+  termios2 back{};
   if (::ioctl(fd, TCSETS2, &t) != 0 || ::ioctl(fd, TCGETS2, &back) != 0) {
     error = what + ": the driver refused " + std::to_string(baud) + " bit/s 8N1 (" + std::strerror(errno) + ")";
     ::close(fd);

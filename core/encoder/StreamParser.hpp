@@ -22,7 +22,7 @@ struct ParsedFrame {
   std::uint8_t command = 0;  ///< kCommandPulse or kCommandId
   PulseReply pulse;
   IdReply id;
-  double time = 0;           ///< s, when its last byte arrived
+  double time = 0;  ///< s, when its last byte arrived
 };
 
 class StreamParser {

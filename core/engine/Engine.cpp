@@ -35,8 +35,7 @@ std::string tryRealtime() {
 
 Engine::Engine(std::shared_ptr<const model::RobotModel> model, std::unique_ptr<link::RobotLink> link, EngineConfig cfg)
     : model_(std::move(model)), link_(std::move(link)), cfg_(cfg), n_(model_ ? model_->dof() : 0),
-      dt_(link_ ? link_->period() : 0), periodNs_(static_cast<std::int64_t>(dt_ * 1e9 + 0.5)),
-      safety_([&] {
+      dt_(link_ ? link_->period() : 0), periodNs_(static_cast<std::int64_t>(dt_ * 1e9 + 0.5)), safety_([&] {
         if (!model_ || !link_) throw std::invalid_argument("engine: needs a robot model and a link");
         if (link_->dof() != model_->dof())
           throw std::invalid_argument("engine: the link has " + std::to_string(link_->dof()) + " joints, the robot " +
@@ -153,7 +152,10 @@ void Engine::release(std::shared_ptr<MotionGenerator> c) noexcept {
     if (p && returns_.tryPush(std::move(p))) p.reset();
   if (returns_.tryPush(std::move(c))) return;
   for (auto& p : pending_)
-    if (!p) { p = std::move(c); return; }
+    if (!p) {
+      p = std::move(c);
+      return;
+    }
   // Both full means the GUI stopped collecting for a long time: only then free here.
 }
 
@@ -177,7 +179,10 @@ void Engine::drainCommands(const MotionInput& in) noexcept {
     }
     switch (c.type) {
       case T::RunMotion:
-        if (c.motion) { MotionGenerator* raw = c.motion.get(); switchTo(raw, std::move(c.motion), in); }
+        if (c.motion) {
+          MotionGenerator* raw = c.motion.get();
+          switchTo(raw, std::move(c.motion), in);
+        }
         break;
       case T::JogJoint:
         switchTo(&jog_, nullptr, in);
@@ -262,8 +267,7 @@ void Engine::cycle(std::int64_t scheduled, std::int64_t woke) noexcept {
   } else {
     ++silentCycles_;
   }
-  if (stop_ == StopReason::None && allowed > 0 && moving_ && silentCycles_ > allowed)
-    enterStop(StopReason::GuiUnresponsive);
+  if (stop_ == StopReason::None && allowed > 0 && moving_ && silentCycles_ > allowed) enterStop(StopReason::GuiUnresponsive);
   // 4. controller
   if (stop_ == StopReason::None) {
     const MotionStatus cs = active_->step(in, qRef_, desired_);

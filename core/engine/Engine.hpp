@@ -26,12 +26,12 @@
 namespace wb::engine {
 
 struct EngineConfig {
-  bool virtualTime = false;      ///< simulated clock: no sleeping, timings read 0
-  bool realtime = true;          ///< try SCHED_FIFO and mlockall (says once if not permitted)
-  int watchdogCycles = 25;       ///< cycles without feedback before a stop
-  double softMargin = 0.01;      ///< fraction of each joint range kept free at both ends
-  double followingError = 0.5;   ///< rad (or m): measured vs commanded before a stop
-  double receiveShare = 0.75;    ///< share of the period the receive may wait (the rest is for compute)
+  bool virtualTime = false;              ///< simulated clock: no sleeping, timings read 0
+  bool realtime = true;                  ///< try SCHED_FIFO and mlockall (says once if not permitted)
+  int watchdogCycles = 25;               ///< cycles without feedback before a stop
+  double softMargin = 0.01;              ///< fraction of each joint range kept free at both ends
+  double followingError = 0.5;           ///< rad (or m): measured vs commanded before a stop
+  double receiveShare = 0.75;            ///< share of the period the receive may wait (the rest is for compute)
   std::size_t sampleCapacity = 1 << 15;  ///< ~1.9 min at 286 Hz: the reader (draining every few ms) has ample time
 };
 

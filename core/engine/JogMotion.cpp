@@ -7,8 +7,8 @@
 namespace wb::engine {
 
 JogMotion::JogMotion(const model::RobotModel& m, double deadman)
-    : m_(m), deadman_(deadman), target_(Eigen::VectorXd::Zero(m.dof())), qdot_(Eigen::VectorXd::Zero(m.dof())),
-      J_(6, m.dof()), ws_(m) {
+    : m_(m), deadman_(deadman), target_(Eigen::VectorXd::Zero(m.dof())), qdot_(Eigen::VectorXd::Zero(m.dof())), J_(6, m.dof()),
+      ws_(m) {
   twist_.setZero();
 }
 

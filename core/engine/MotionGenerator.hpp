@@ -10,10 +10,10 @@ enum class MotionStatus { Running, Finished, Fault };
 
 /// The measured state and time of one cycle.
 struct MotionInput {
-  double t = 0;                   ///< s since the run started
-  double dt = 0;                  ///< the period, s
-  const Eigen::VectorXd* q = nullptr;    ///< measured position
-  const Eigen::VectorXd* qd = nullptr;   ///< measured velocity
+  double t = 0;                                  ///< s since the run started
+  double dt = 0;                                 ///< the period, s
+  const Eigen::VectorXd* q = nullptr;            ///< measured position
+  const Eigen::VectorXd* qd = nullptr;           ///< measured velocity
   const Eigen::VectorXd* lastCommand = nullptr;  ///< what safety let through last cycle
 };
 

@@ -13,8 +13,12 @@ SafetyLimits SafetyLimits::fromModel(const model::RobotModel& m, double margin, 
                                      double defaultAcceleration) {
   const int n = m.dof();
   SafetyLimits s;
-  s.hardMin.resize(n); s.hardMax.resize(n); s.softMin.resize(n); s.softMax.resize(n);
-  s.velocity.resize(n); s.acceleration.resize(n);
+  s.hardMin.resize(n);
+  s.hardMax.resize(n);
+  s.softMin.resize(n);
+  s.softMax.resize(n);
+  s.velocity.resize(n);
+  s.acceleration.resize(n);
   for (int i = 0; i < n; ++i) {
     const auto& l = m.joints[static_cast<std::size_t>(i)].limits;
     s.hardMin[i] = l.min;
@@ -70,23 +74,47 @@ std::uint16_t SafetyFilter::apply(const Eigen::VectorXd& desired, Eigen::VectorX
       d = 0;
       flags |= kNonFinite;
     }
-    if (d > vStep) { d = vStep; flags |= kClampVelocity; }
-    if (d < -vStep) { d = -vStep; flags |= kClampVelocity; }
+    if (d > vStep) {
+      d = vStep;
+      flags |= kClampVelocity;
+    }
+    if (d < -vStep) {
+      d = -vStep;
+      flags |= kClampVelocity;
+    }
     const double lo = lastStep_[i] - aStep, hi = lastStep_[i] + aStep;
-    if (d > hi) { d = hi; flags |= kClampAcceleration; }
-    if (d < lo) { d = lo; flags |= kClampAcceleration; }
+    if (d > hi) {
+      d = hi;
+      flags |= kClampAcceleration;
+    }
+    if (d < lo) {
+      d = lo;
+      flags |= kClampAcceleration;
+    }
     // Braking: after this step the arm must still stop before the soft limit with steps
     // shrinking by aStep each cycle (exact in discrete time, so braking never needs more).
     const double upMax = maxStepTowards(lim_.softMax[i] - last_[i], aStep);
     const double downMax = maxStepTowards(last_[i] - lim_.softMin[i], aStep);
-    if (d > upMax) { d = upMax; flags |= kBraking; }
-    if (d < -downMax) { d = -downMax; flags |= kBraking; }
+    if (d > upMax) {
+      d = upMax;
+      flags |= kBraking;
+    }
+    if (d < -downMax) {
+      d = -downMax;
+      flags |= kBraking;
+    }
     double q = last_[i] + d;
     // Last resort (braking keeps it from happening beyond rounding, which is not flagged).
     // An arm that starts outside the soft range may stay there but not go further out.
     const double top = std::max(lim_.softMax[i], last_[i]), bottom = std::min(lim_.softMin[i], last_[i]);
-    if (q > top) { if (q - top > 1e-12) flags |= kClampPosition; q = top; }
-    if (q < bottom) { if (bottom - q > 1e-12) flags |= kClampPosition; q = bottom; }
+    if (q > top) {
+      if (q - top > 1e-12) flags |= kClampPosition;
+      q = top;
+    }
+    if (q < bottom) {
+      if (bottom - q > 1e-12) flags |= kClampPosition;
+      q = bottom;
+    }
     lastStep_[i] = q - last_[i];
     last_[i] = q;
     command[i] = q;

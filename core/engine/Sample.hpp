@@ -12,12 +12,12 @@ namespace wb::engine {
 
 struct CycleSample {
   std::uint64_t cycle = 0;
-  double t = 0;                 ///< s since the run started (scheduled wake)
+  double t = 0;  ///< s since the run started (scheduled wake)
   int dof = 0;
-  model::Joints q{}, qd{};             ///< measured (rad, rad/s)
-  model::Joints qRef{};                ///< the controller's reference
-  model::Joints qCmd{};                ///< what was sent to the robot after safety
-  std::uint16_t flags = 0;      ///< SampleFlag bits
+  model::Joints q{}, qd{};  ///< measured (rad, rad/s)
+  model::Joints qRef{};     ///< the controller's reference
+  model::Joints qCmd{};     ///< what was sent to the robot after safety
+  std::uint16_t flags = 0;  ///< SampleFlag bits
   StopReason stop = StopReason::None;
   std::int64_t wakeLatencyNs = 0;  ///< actual - scheduled wake
   std::int64_t computeNs = 0;      ///< wake to the command sent

@@ -10,8 +10,8 @@
 
 namespace wb::engine {
 
-std::shared_ptr<MotionGenerator> trajectoryRun(const model::RobotModel& m, std::shared_ptr<const trajectory::JointTrajectory> traj,
-                                          double leadSpeed) {
+std::shared_ptr<MotionGenerator> trajectoryRun(const model::RobotModel& m,
+                                               std::shared_ptr<const trajectory::JointTrajectory> traj, double leadSpeed) {
   if (!traj) throw std::invalid_argument("no trajectory to run");
   if (traj->dof() != m.dof())
     throw std::invalid_argument("the trajectory has " + std::to_string(traj->dof()) + " joints, the " + m.name + " " +

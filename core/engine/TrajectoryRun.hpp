@@ -13,7 +13,7 @@ namespace wb::engine {
 /// The lead-in runs at `leadSpeed` (a share of the joint limits, as MoveTo). Throws
 /// std::invalid_argument when `traj` is missing or has another joint count than `m`.
 [[nodiscard]] std::shared_ptr<MotionGenerator> trajectoryRun(const model::RobotModel& m,
-                                                        std::shared_ptr<const trajectory::JointTrajectory> traj,
-                                                        double leadSpeed = 0.3);
+                                                             std::shared_ptr<const trajectory::JointTrajectory> traj,
+                                                             double leadSpeed = 0.3);
 
 }  // namespace wb::engine

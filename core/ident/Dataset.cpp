@@ -28,7 +28,8 @@ std::size_t findColumn(const std::vector<std::string>& header, const std::string
   if (it != header.end()) return static_cast<std::size_t>(it - header.begin());
   char* end = nullptr;
   const long idx = std::strtol(want.c_str(), &end, 10);
-  if (!want.empty() && *end == 0 && idx >= 0 && static_cast<std::size_t>(idx) < header.size()) return static_cast<std::size_t>(idx);
+  if (!want.empty() && *end == 0 && idx >= 0 && static_cast<std::size_t>(idx) < header.size())
+    return static_cast<std::size_t>(idx);
   std::string names;
   for (const auto& h : header) names += (names.empty() ? "" : ", ") + h;
   throw DataError(path + ": no column '" + want + "' (columns: " + names + ")");
@@ -41,7 +42,8 @@ LoadedData loadCsv(const std::string& path, const std::string& time, const std::
   std::string line;
   if (!std::getline(in, line)) throw DataError(path + ": empty file");
   const auto header = splitLine(line);
-  const std::size_t ct = findColumn(header, time, path), cu = findColumn(header, input, path), cy = findColumn(header, output, path);
+  const std::size_t ct = findColumn(header, time, path), cu = findColumn(header, input, path),
+                    cy = findColumn(header, output, path);
   std::vector<double> t, u, y;
   int lineNo = 1;
   while (std::getline(in, line)) {
@@ -54,13 +56,14 @@ LoadedData loadCsv(const std::string& path, const std::string& time, const std::
       char* end = nullptr;
       const double v = std::strtod(cells[c].c_str(), &end);
       if (*end != 0 || !std::isfinite(v))
-        throw DataError(path + ":" + std::to_string(lineNo) + ": column '" + header[c] + "': '" + cells[c] + "' is not a finite number");
+        throw DataError(path + ":" + std::to_string(lineNo) + ": column '" + header[c] + "': '" + cells[c] +
+                        "' is not a finite number");
       return v;
     };
     const double tv = value(ct);
     if (!t.empty() && !(tv > t.back()))
-      throw DataError(path + ":" + std::to_string(lineNo) + ": column '" + header[ct] + "': time " + cells[ct] + " is not after " +
-                      std::to_string(t.back()));
+      throw DataError(path + ":" + std::to_string(lineNo) + ": column '" + header[ct] + "': time " + cells[ct] +
+                      " is not after " + std::to_string(t.back()));
     t.push_back(tv);
     u.push_back(value(cu));
     y.push_back(value(cy));
@@ -77,8 +80,8 @@ LoadedData loadCsv(const std::string& path, const std::string& time, const std::
   out.data.dt = dt;
   if (*mx - *mn > 0.01 * dt) {
     char buf[200];
-    std::snprintf(buf, sizeof buf, "%s: the time steps range from %.6g to %.6g s; resampled to %.6g s by linear interpolation", path.c_str(),
-                  *mn, *mx, dt);
+    std::snprintf(buf, sizeof buf, "%s: the time steps range from %.6g to %.6g s; resampled to %.6g s by linear interpolation",
+                  path.c_str(), *mn, *mx, dt);
     out.warnings.push_back(buf);
     const auto n = static_cast<std::size_t>(std::floor((t.back() - t.front()) / dt)) + 1;
     std::vector<double> tr(n), ur(n), yr(n);

@@ -21,7 +21,7 @@ struct DataError : Error {
 
 struct LoadedData {
   IdData data;
-  std::vector<double> t;                ///< s, uniform (after resampling)
+  std::vector<double> t;  ///< s, uniform (after resampling)
   std::vector<std::string> warnings;
 };
 

@@ -16,12 +16,13 @@ void checkData(const IdData& d, int needed) {
   if (d.u.size() != d.y.size()) throw std::invalid_argument("identification: input and output differ in length");
   if (!(d.dt > 0)) throw std::invalid_argument("identification: the sample time must be > 0 s");
   if (d.y.size() < needed)
-    throw std::invalid_argument("identification: " + std::to_string(d.y.size()) + " samples are too few for these orders (want at least " +
-                                std::to_string(needed) + ")");
+    throw std::invalid_argument("identification: " + std::to_string(d.y.size()) +
+                                " samples are too few for these orders (want at least " + std::to_string(needed) + ")");
 }
 void checkOrder(int v, int lo, const char* name) {
-  if (v < lo || v > 50) throw std::invalid_argument(std::string("identification: ") + name + " = " + std::to_string(v) + " is not in " +
-                                                    std::to_string(lo) + "..50");
+  if (v < lo || v > 50)
+    throw std::invalid_argument(std::string("identification: ") + name + " = " + std::to_string(v) + " is not in " +
+                                std::to_string(lo) + "..50");
 }
 double meanSquare(const Eigen::VectorXd& e, Eigen::Index from = 0) {
   const Eigen::Index n = e.size() - from;

@@ -35,7 +35,7 @@ std::vector<OrderScanRow> arxOrderScan(const IdData& d, int naMin, int naMax, in
 
 struct PemOptions {
   int maxIterations = 100;
-  double tolerance = 1e-10;           ///< relative decrease of the loss that stops it
+  double tolerance = 1e-10;                                  ///< relative decrease of the loss that stops it
   std::function<void(int iteration, double loss)> progress;  ///< per iteration (may be empty)
   const std::atomic<bool>* cancel = nullptr;
 };

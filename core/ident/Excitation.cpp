@@ -61,13 +61,17 @@ Eigen::VectorXd excitationSignal(const ExcitationOptions& o, double dt, Eigen::I
 
 IdData ExcitationRun::data() const { return {target, q, dt}; }
 
-ExcitationRun runExcitation(const model::RobotModel& m, int axis, const ExcitationOptions& o, double period, const Eigen::VectorXd& start) {
+ExcitationRun runExcitation(const model::RobotModel& m, int axis, const ExcitationOptions& o, double period,
+                            const Eigen::VectorXd& start) {
   if (axis < 1 || axis > m.dof())
-    throw std::invalid_argument("excite: axis " + std::to_string(axis) + " is not one of the " + m.name + "'s 1.." + std::to_string(m.dof()));
+    throw std::invalid_argument("excite: axis " + std::to_string(axis) + " is not one of the " + m.name + "'s 1.." +
+                                std::to_string(m.dof()));
   if (!(o.duration > 0 && o.duration <= 600)) throw std::invalid_argument("excite: the duration must be in (0, 600] s");
   if (!(o.amplitude > 0)) throw std::invalid_argument("excite: the amplitude must be > 0");
-  if (o.signal == Signal::Square && !(o.period > 2 * period)) throw std::invalid_argument("excite: the square wave's period is too short");
-  if (o.signal == Signal::Prbs && !(o.bitTime >= period)) throw std::invalid_argument("excite: the PRBS bit time must be at least one period");
+  if (o.signal == Signal::Square && !(o.period > 2 * period))
+    throw std::invalid_argument("excite: the square wave's period is too short");
+  if (o.signal == Signal::Prbs && !(o.bitTime >= period))
+    throw std::invalid_argument("excite: the PRBS bit time must be at least one period");
   if (o.signal == Signal::Chirp && !(o.f0 > 0 && o.f1 > o.f0 && o.f1 < 0.5 / period))
     throw std::invalid_argument("excite: the chirp needs 0 < f0 < f1 < half the sample rate");
   Eigen::VectorXd q0 = start.size() == m.dof() ? start : m.readyPose();

@@ -20,13 +20,13 @@ const char* signalName(Signal s);
 
 struct ExcitationOptions {
   Signal signal = Signal::Square;
-  double amplitude = 0.2;    ///< rad (or m)
-  double period = 2.0;       ///< s, square wave
-  double bitTime = 0.1;      ///< s, PRBS
-  double f0 = 0.2, f1 = 5;   ///< Hz, chirp from f0 to f1 over the duration
-  double duration = 10;      ///< s
-  double stepAt = 0.5;       ///< s, the step's time
-  unsigned seed = 1;         ///< PRBS register's start state
+  double amplitude = 0.2;   ///< rad (or m)
+  double period = 2.0;      ///< s, square wave
+  double bitTime = 0.1;     ///< s, PRBS
+  double f0 = 0.2, f1 = 5;  ///< Hz, chirp from f0 to f1 over the duration
+  double duration = 10;     ///< s
+  double stepAt = 0.5;      ///< s, the step's time
+  unsigned seed = 1;        ///< PRBS register's start state
 };
 
 /// The signal (deviation from the start, rad) at n samples of dt.

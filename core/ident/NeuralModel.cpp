@@ -210,11 +210,19 @@ nlohmann::json toJson(const NeuralModel& m) {
     }
     layers.push_back({{"W", w}, {"b", std::vector<double>(m.b[l].data(), m.b[l].data() + m.b[l].size())}});
   }
-  return {{"type", "nn"}, {"inputs", "y(t-1..t-5), u(t-1), u(t)"}, {"output", "y(t) - y(t-1)"}, {"sizes", m.layers},
-          {"activation", "relu"}, {"layers", layers},
+  return {{"type", "nn"},
+          {"inputs", "y(t-1..t-5), u(t-1), u(t)"},
+          {"output", "y(t) - y(t-1)"},
+          {"sizes", m.layers},
+          {"activation", "relu"},
+          {"layers", layers},
           {"in_mean", std::vector<double>(m.inMean.data(), m.inMean.data() + m.inMean.size())},
-          {"in_std", std::vector<double>(m.inStd.data(), m.inStd.data() + m.inStd.size())}, {"out_mean", m.outMean},
-          {"out_std", m.outStd}, {"dt", m.dt}, {"best_epoch", m.bestEpoch}, {"train_loss", m.trainLoss},
+          {"in_std", std::vector<double>(m.inStd.data(), m.inStd.data() + m.inStd.size())},
+          {"out_mean", m.outMean},
+          {"out_std", m.outStd},
+          {"dt", m.dt},
+          {"best_epoch", m.bestEpoch},
+          {"train_loss", m.trainLoss},
           {"validation_loss", m.validationLoss}};
 }
 
@@ -243,7 +251,8 @@ NeuralModel neuralModelFromJson(const nlohmann::json& j) {
       m.b.push_back(Eigen::Map<const Eigen::VectorXd>(bias.data(), out));
     }
     const auto im = j.at("in_mean").get<std::vector<double>>(), is = j.at("in_std").get<std::vector<double>>();
-    if (im.size() != NeuralModel::kInputs || is.size() != NeuralModel::kInputs) throw std::runtime_error("'in_mean'/'in_std' want 7 values");
+    if (im.size() != NeuralModel::kInputs || is.size() != NeuralModel::kInputs)
+      throw std::runtime_error("'in_mean'/'in_std' want 7 values");
     m.inMean = Eigen::Map<const Eigen::VectorXd>(im.data(), NeuralModel::kInputs);
     m.inStd = Eigen::Map<const Eigen::VectorXd>(is.data(), NeuralModel::kInputs);
     m.outMean = j.at("out_mean").get<double>();

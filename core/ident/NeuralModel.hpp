@@ -22,8 +22,8 @@ struct NeuralOptions {
   int epochs = 300;
   int batch = 32;
   double learningRate = 2e-3;
-  int patience = 30;                ///< epochs without a better validation loss before stopping
-  double validationShare = 0.2;     ///< of the training data, when no validation data is given
+  int patience = 30;             ///< epochs without a better validation loss before stopping
+  double validationShare = 0.2;  ///< of the training data, when no validation data is given
   unsigned seed = 1;
   std::function<void(int epoch, double train, double validation)> progress;
   const std::atomic<bool>* cancel = nullptr;
@@ -40,7 +40,7 @@ class NeuralModel {
   Eigen::VectorXd simulate(const Eigen::VectorXd& u, const Eigen::VectorXd& y0) const;
   double evaluate(const double* x) const;  ///< the increment for one input vector (not normalised)
 
-  std::vector<int> layers;                ///< sizes, inputs first, output last
+  std::vector<int> layers;  ///< sizes, inputs first, output last
   std::vector<Eigen::MatrixXd> W;
   std::vector<Eigen::VectorXd> b;
   Eigen::VectorXd inMean, inStd;

@@ -71,17 +71,21 @@ std::string paramName(const model::RobotModel& m, int k, bool actuation) {
   static const char* link[] = {"m", "mcx", "mcy", "mcz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
   static const char* joint[] = {"armature", "Fv", "Fc"};
   const int nLink = control::Regressor::kPerLink * m.dof();
-  if (k < nLink) return std::string(link[k % control::Regressor::kPerLink]) + " of link " + std::to_string(k / control::Regressor::kPerLink + 1);
+  if (k < nLink)
+    return std::string(link[k % control::Regressor::kPerLink]) + " of link " +
+           std::to_string(k / control::Regressor::kPerLink + 1);
   if (actuation) {
     const int j = k - nLink;
-    return std::string(joint[j % control::Regressor::kPerJoint]) + " of joint " + std::to_string(j / control::Regressor::kPerJoint + 1);
+    return std::string(joint[j % control::Regressor::kPerJoint]) + " of joint " +
+           std::to_string(j / control::Regressor::kPerJoint + 1);
   }
   return "?";
 }
 }  // namespace
 
 PhysicalResult identifyPhysical(const model::RobotModel& m, const PhysicalOptions& o) {
-  if (!(o.duration > 0 && o.dt > 0 && o.duration / o.dt >= 50)) throw std::invalid_argument("physical identification: want 50 or more samples");
+  if (!(o.duration > 0 && o.dt > 0 && o.duration / o.dt >= 50))
+    throw std::invalid_argument("physical identification: want 50 or more samples");
   if (o.harmonics < 1 || o.harmonics > 20) throw std::invalid_argument("physical identification: harmonics must be 1..20");
   if (o.actuation)
     for (const auto& j : m.joints)
@@ -152,7 +156,8 @@ PhysicalResult identifyPhysical(const model::RobotModel& m, const PhysicalOption
   for (int c = 0; c < r; ++c) {
     res.estimated[c] = beta[c] / colNorm[perm[c]];
     res.fromFile[c] = betaTrue[c] / colNorm[perm[c]];
-    res.baseNames.push_back(paramName(m, perm[c], o.actuation) + (K.rows() > c && K.row(c).cwiseAbs().maxCoeff() > 1e-9 ? " (+ combination)" : ""));
+    res.baseNames.push_back(paramName(m, perm[c], o.actuation) +
+                            (K.rows() > c && K.row(c).cwiseAbs().maxCoeff() > 1e-9 ? " (+ combination)" : ""));
   }
   const Eigen::JacobiSVD<Eigen::MatrixXd> svd(W1);
   const auto& sv = svd.singularValues();
@@ -162,7 +167,8 @@ PhysicalResult identifyPhysical(const model::RobotModel& m, const PhysicalOption
   const double largest = res.fromFile.cwiseAbs().maxCoeff();
   for (int c = 0; c < r; ++c)
     if (std::abs(res.fromFile[c]) > 0.01 * largest)
-      res.largestRelativeError = std::max(res.largestRelativeError, std::abs(res.estimated[c] - res.fromFile[c]) / std::abs(res.fromFile[c]));
+      res.largestRelativeError = std::max(res.largestRelativeError,
+                                          std::abs(res.estimated[c] - res.fromFile[c]) / std::abs(res.fromFile[c]));
   return res;
 }
 

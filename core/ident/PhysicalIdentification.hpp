@@ -28,12 +28,12 @@ struct PhysicalOptions {
 
 struct PhysicalResult {
   int parameters = 0, baseParameters = 0, samples = 0;
-  std::vector<std::string> baseNames;  ///< the pivot parameter each base combination is named after
-  Eigen::VectorXd estimated, fromFile; ///< base parameters: identified and the robot file's
-  double conditionNumber = 0;          ///< of the base regressor (column-scaled)
-  double validationTorqueRms = 0;      ///< N m, of the true torques on another run
-  double validationErrorRms = 0;       ///< N m, predicted minus true there
-  double largestRelativeError = 0;     ///< over the base parameters larger than 1 % of the largest
+  std::vector<std::string> baseNames;   ///< the pivot parameter each base combination is named after
+  Eigen::VectorXd estimated, fromFile;  ///< base parameters: identified and the robot file's
+  double conditionNumber = 0;           ///< of the base regressor (column-scaled)
+  double validationTorqueRms = 0;       ///< N m, of the true torques on another run
+  double validationErrorRms = 0;        ///< N m, predicted minus true there
+  double largestRelativeError = 0;      ///< over the base parameters larger than 1 % of the largest
 };
 
 /// Throws std::invalid_argument (actuation without motor data, bad options).

@@ -77,7 +77,8 @@ double PolyModel::gain() const {
 link::AxisResponse toAxisResponse(const PolyModel& m, int axis, const std::string& source) {
   const Eigen::VectorXd den = polyMul(m.A, m.F);
   if (m.B.size() > link::AxisResponse::kMax || den.size() > link::AxisResponse::kMax)
-    throw std::invalid_argument("model: orders above " + std::to_string(link::AxisResponse::kMax - 1) + " do not fit a simulated axis");
+    throw std::invalid_argument("model: orders above " + std::to_string(link::AxisResponse::kMax - 1) +
+                                " do not fit a simulated axis");
   link::AxisResponse r;
   r.axis = axis;
   r.nNum = static_cast<int>(m.B.size());
@@ -99,10 +100,12 @@ Eigen::VectorXd readPoly(const nlohmann::json& j, const char* key, bool monic) {
     throw std::runtime_error(std::string("model: '") + key + "' is missing");
   }
   const auto& a = j.at(key);
-  if (!a.is_array() || a.empty()) throw std::runtime_error(std::string("model: '") + key + "' must be a non-empty array of numbers");
+  if (!a.is_array() || a.empty())
+    throw std::runtime_error(std::string("model: '") + key + "' must be a non-empty array of numbers");
   Eigen::VectorXd v(static_cast<Eigen::Index>(a.size()));
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (!a[i].is_number()) throw std::runtime_error(std::string("model: '") + key + "' element " + std::to_string(i) + " is not a number");
+    if (!a[i].is_number())
+      throw std::runtime_error(std::string("model: '") + key + "' element " + std::to_string(i) + " is not a number");
     v[static_cast<Eigen::Index>(i)] = a[i].get<double>();
   }
   if (monic && v[0] != 1.0) throw std::runtime_error(std::string("model: '") + key + "' must start with 1 (monic)");
@@ -112,10 +115,19 @@ Eigen::VectorXd readPoly(const nlohmann::json& j, const char* key, bool monic) {
 
 nlohmann::json toJson(const PolyModel& m) {
   const Orders o = m.orders();
-  return {{"type", structureName(m.structure)}, {"A", vec(m.A)}, {"B", vec(m.B)}, {"C", vec(m.C)}, {"D", vec(m.D)},
-          {"F", vec(m.F)}, {"nk", m.nk}, {"dt", m.dt},
+  return {{"type", structureName(m.structure)},
+          {"A", vec(m.A)},
+          {"B", vec(m.B)},
+          {"C", vec(m.C)},
+          {"D", vec(m.D)},
+          {"F", vec(m.F)},
+          {"nk", m.nk},
+          {"dt", m.dt},
           {"orders", {{"na", o.na}, {"nb", o.nb}, {"nc", o.nc}, {"nd", o.nd}, {"nf", o.nf}, {"nk", o.nk}}},
-          {"u0", m.u0}, {"y0", m.y0}, {"fit_percent", m.fitPercent}, {"loss", m.loss}};
+          {"u0", m.u0},
+          {"y0", m.y0},
+          {"fit_percent", m.fitPercent},
+          {"loss", m.loss}};
 }
 
 PolyModel polyModelFromJson(const nlohmann::json& j) {
@@ -128,10 +140,12 @@ PolyModel polyModelFromJson(const nlohmann::json& j) {
   m.C = readPoly(j, "C", true);
   m.D = readPoly(j, "D", true);
   m.F = readPoly(j, "F", true);
-  if (!j.contains("nk") || !j["nk"].is_number_integer() || j["nk"].get<int>() < 0) throw std::runtime_error("model: 'nk' must be an integer >= 0");
+  if (!j.contains("nk") || !j["nk"].is_number_integer() || j["nk"].get<int>() < 0)
+    throw std::runtime_error("model: 'nk' must be an integer >= 0");
   m.nk = j["nk"].get<int>();
   if (m.nk >= m.B.size()) throw std::runtime_error("model: 'B' must hold nk leading zeros and at least one coefficient");
-  if (!j.contains("dt") || !j["dt"].is_number() || !(j["dt"].get<double>() > 0)) throw std::runtime_error("model: 'dt' must be a sample time > 0 s");
+  if (!j.contains("dt") || !j["dt"].is_number() || !(j["dt"].get<double>() > 0))
+    throw std::runtime_error("model: 'dt' must be a sample time > 0 s");
   m.dt = j["dt"].get<double>();
   m.u0 = j.value("u0", 0.0);
   m.y0 = j.value("y0", 0.0);

@@ -27,10 +27,10 @@ struct PolyModel {
   Eigen::VectorXd A = Eigen::VectorXd::Ones(1), B = Eigen::VectorXd::Zero(1), C = Eigen::VectorXd::Ones(1),
                   D = Eigen::VectorXd::Ones(1), F = Eigen::VectorXd::Ones(1);
   int nk = 1;
-  double dt = 0;                        ///< s
-  double u0 = 0, y0 = 0;                ///< operating point the data was detrended by: y = y0 + model(u - u0)
-  double fitPercent = 0;                ///< on the data it was fitted to (simulation)
-  double loss = 0;                      ///< mean squared one-step residual there
+  double dt = 0;          ///< s
+  double u0 = 0, y0 = 0;  ///< operating point the data was detrended by: y = y0 + model(u - u0)
+  double fitPercent = 0;  ///< on the data it was fitted to (simulation)
+  double loss = 0;        ///< mean squared one-step residual there
 
   Orders orders() const;
   int parameterCount() const;

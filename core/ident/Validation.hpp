@@ -15,9 +15,9 @@ namespace wb::ident {
 double fitPercent(const Eigen::VectorXd& y, const Eigen::VectorXd& yHat);
 
 struct Correlations {
-  std::vector<double> auto_;   ///< r_ee(tau) / r_ee(0), tau = 0..maxLag
-  std::vector<double> cross;   ///< r_ue(tau), tau = -maxLag..maxLag (index tau + maxLag)
-  double bound = 0;            ///< 99 %
+  std::vector<double> auto_;  ///< r_ee(tau) / r_ee(0), tau = 0..maxLag
+  std::vector<double> cross;  ///< r_ue(tau), tau = -maxLag..maxLag (index tau + maxLag)
+  double bound = 0;           ///< 99 %
   int maxLag = 0;
   /// Share of lags (tau != 0 for the autocorrelation) outside the bound.
   double autoOutside() const;

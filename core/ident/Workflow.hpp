@@ -95,8 +95,8 @@ void saveModel(const FittedModel& m, const std::string& path);
 
 struct ScannedOrder {
   OrderScanRow row;
-  bool stable = false;                ///< A's roots inside the unit circle
-  double validationFitPercent = 0;    ///< 0 when unstable
+  bool stable = false;              ///< A's roots inside the unit circle
+  double validationFitPercent = 0;  ///< 0 when unstable
 };
 /// ARX over na in [naMin, naMax], nb in [nbMin, nbMax] (least AIC first), each validated.
 [[nodiscard]] std::vector<ScannedOrder> orderScan(const PreparedData& d, int naMin, int naMax, int nbMin, int nbMax, int nk);

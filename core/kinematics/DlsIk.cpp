@@ -23,8 +23,8 @@ struct Attempt {
   double pos = 0, rot = 0;
 };
 
-Attempt descend(const model::RobotModel& m, const math::Transform& target, Eigen::VectorXd q, bool flange,
-                const DlsOptions& opt, KinematicsWorkspace& ws, Eigen::MatrixXd& J) {
+Attempt descend(const model::RobotModel& m, const math::Transform& target, Eigen::VectorXd q, bool flange, const DlsOptions& opt,
+                KinematicsWorkspace& ws, Eigen::MatrixXd& J) {
   const int n = m.dof();
   q = m.clampToLimits(q);
   forwardKinematics(m, q, ws);
@@ -60,8 +60,8 @@ Attempt descend(const model::RobotModel& m, const math::Transform& target, Eigen
 
 }  // namespace
 
-IkResult solveDls(const model::RobotModel& m, const math::Transform& target, const Eigen::VectorXd& seed,
-                  bool flange, const DlsOptions& opt) {
+IkResult solveDls(const model::RobotModel& m, const math::Transform& target, const Eigen::VectorXd& seed, bool flange,
+                  const DlsOptions& opt) {
   KinematicsWorkspace ws(m);
   Eigen::MatrixXd J(6, m.dof());
   std::mt19937 rng(opt.randomSeed);

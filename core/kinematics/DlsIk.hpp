@@ -17,7 +17,7 @@ struct DlsOptions {
 /// Numeric inverse kinematics for any chain: damped least squares on the 6-D pose error with
 /// adaptive damping, each step projected onto the joint limits. For fewer than 6 joints the
 /// closest reachable pose is found and its residual reported.
-IkResult solveDls(const model::RobotModel& m, const math::Transform& target, const Eigen::VectorXd& seed,
-                  bool flange = false, const DlsOptions& opt = {});
+IkResult solveDls(const model::RobotModel& m, const math::Transform& target, const Eigen::VectorXd& seed, bool flange = false,
+                  const DlsOptions& opt = {});
 
 }  // namespace wb::kinematics

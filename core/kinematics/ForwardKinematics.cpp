@@ -5,8 +5,8 @@
 
 namespace wb::kinematics {
 
-void forwardKinematics(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& q,
-                       KinematicsWorkspace& ws, bool linkFrames) noexcept {
+void forwardKinematics(const model::RobotModel& m, const Eigen::Ref<const Eigen::VectorXd>& q, KinematicsWorkspace& ws,
+                       bool linkFrames) noexcept {
   const auto& chain = m.chain.joints;
   math::Transform T;  // the world; joint 0's fixed transform includes the base
   ws.frames[0] = m.base;

@@ -15,8 +15,7 @@ std::string missText(double positionError, double orientationError) {
   return b;
 }
 
-IkResult solveIk(const model::RobotModel& m, const math::Transform& target, const Eigen::VectorXd& seed,
-                 bool flange) {
+IkResult solveIk(const model::RobotModel& m, const math::Transform& target, const Eigen::VectorXd& seed, bool flange) {
   if (auto analytic = SphericalWristIk::create(m)) {
     IkResult r = analytic->solve(target, seed, flange);
     if (r.reachable) return r;

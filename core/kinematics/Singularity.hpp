@@ -10,9 +10,9 @@
 namespace wb::kinematics {
 
 struct SingularityReport {
-  int rank = 0;               ///< numerical rank of J
-  int fullRank = 0;           ///< min(rows analysed, dof): 6 rows, or the 3 translational ones for dof <= 3
-  double sigmaMin = 0;        ///< smallest of the fullRank singular values
+  int rank = 0;         ///< numerical rank of J
+  int fullRank = 0;     ///< min(rows analysed, dof): 6 rows, or the 3 translational ones for dof <= 3
+  double sigmaMin = 0;  ///< smallest of the fullRank singular values
   double sigmaMax = 0;
   double manipulability = 0;  ///< product of the fullRank singular values (= sqrt(det(J J^T)) for dof >= 6)
   bool singular = false;      ///< rank < fullRank

@@ -165,8 +165,7 @@ IkResult SphericalWristIk::solve(const math::Transform& target, const Eigen::Vec
         IkSolution s;
         s.q.resize(6);
         bool inside = true;
-        for (int i = 0; i < 6; ++i)
-          inside &= fitAngle(raw[i], m.joints[i].limits.min, m.joints[i].limits.max, seed[i], s.q[i]);
+        for (int i = 0; i < 6; ++i) inside &= fitAngle(raw[i], m.joints[i].limits.min, m.joints[i].limits.max, seed[i], s.q[i]);
         forwardKinematics(m, s.q, ws);
         const math::Transform& got = flange ? ws.flange() : ws.tool;
         s.positionError = (got.p - target.p).norm();
@@ -184,9 +183,8 @@ IkResult SphericalWristIk::solve(const math::Transform& target, const Eigen::Vec
         s.elbow = (E - S).dot(up) >= 0 ? "up" : "down";
         s.wrist = std::sin(s.q[4]) >= 0 ? "noflip" : "flip";  // the sign of q5 modulo 2 pi
         auto& list = inside ? res.solutions : res.outsideLimits;
-        const bool dup = std::any_of(list.begin(), list.end(), [&](const IkSolution& o) {
-          return (o.q - s.q).cwiseAbs().maxCoeff() < 1e-9;
-        });
+        const bool dup = std::any_of(list.begin(), list.end(),
+                                     [&](const IkSolution& o) { return (o.q - s.q).cwiseAbs().maxCoeff() < 1e-9; });
         if (!dup) list.push_back(s);
       }
     }

@@ -10,12 +10,12 @@ namespace wb::link {
 
 struct AxisResponse {
   static constexpr int kMax = 16;
-  int axis = 0;                     ///< 0-based joint index
+  int axis = 0;  ///< 0-based joint index
   std::array<double, kMax> num{}, den{};
-  int nNum = 0, nDen = 0;           ///< coefficients used (den[0] != 0)
-  double u0 = 0, y0 = 0;            ///< operating point
-  double dt = 0;                    ///< s, the sample time the model was identified at
-  std::string source;               ///< where it came from, for messages ("model.json")
+  int nNum = 0, nDen = 0;  ///< coefficients used (den[0] != 0)
+  double u0 = 0, y0 = 0;   ///< operating point
+  double dt = 0;           ///< s, the sample time the model was identified at
+  std::string source;      ///< where it came from, for messages ("model.json")
 };
 
 /// The response running in the emulator: the filter's past inputs and outputs.

@@ -36,7 +36,8 @@ sim::PlantOptions plantOptions() {
 ControllerEmulator::ControllerEmulator(const model::RobotModel& m, double period)
     : m_(m), dt_(period), plant_(m, plantOptions()), ws_(m) {
   if (!(period > 0)) throw std::invalid_argument("controller emulator: the period must be > 0 s");
-  if (m.dof() > model::kMaxJoints) throw std::invalid_argument("controller emulator: more than " + std::to_string(model::kMaxJoints) + " joints");
+  if (m.dof() > model::kMaxJoints)
+    throw std::invalid_argument("controller emulator: more than " + std::to_string(model::kMaxJoints) + " joints");
   substeps_ = std::max(1, static_cast<int>(std::ceil(period / 0.5e-3)));
   const int n = m.dof();
   wn_.resize(n);
@@ -84,8 +85,8 @@ bool ControllerEmulator::setAxisResponse(const AxisResponse& r, std::string& err
     return false;
   }
   if (!(r.dt > 0) || std::abs(r.dt - dt_) > 1e-6 * dt_) {
-    error = what + ": the model is sampled at " + std::to_string(r.dt * 1e3) + " ms, the link runs at " + std::to_string(dt_ * 1e3) +
-            " ms (identify it at the link's period)";
+    error = what + ": the model is sampled at " + std::to_string(r.dt * 1e3) + " ms, the link runs at " +
+            std::to_string(dt_ * 1e3) + " ms (identify it at the link's period)";
     return false;
   }
   if (r.nNum < 1 || r.nDen < 1 || r.nNum > AxisResponse::kMax || r.nDen > AxisResponse::kMax || r.den[0] == 0) {
@@ -169,17 +170,23 @@ void ControllerEmulator::monitorValues(std::uint16_t type, std::array<double, 8>
       for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = std::round(100.0 * tau[i] / tauRated_[i]);
       return;
     }
-    case kJoint: case kFJoint: case kFbJoint: {
+    case kJoint:
+    case kFJoint:
+    case kFbJoint: {
       const Eigen::VectorXd& q = joints(type);
       for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = q[i];
       return;
     }
-    case kPulse: case kFPulse: case kFbPulse: {
+    case kPulse:
+    case kFPulse:
+    case kFbPulse: {
       const Eigen::VectorXd& q = joints(type);
       for (int i = 0; i < n; ++i) out[static_cast<std::size_t>(i)] = std::round(q[i] * countsPerRad_[i]);
       return;
     }
-    case kPose: case kFPose: case kFbPose: {
+    case kPose:
+    case kFPose:
+    case kFbPose: {
       const Eigen::VectorXd& q = joints(type);
       kinematics::forwardKinematics(m_, q, ws_.kin, false);
       const math::Transform& T = ws_.kin.tool;

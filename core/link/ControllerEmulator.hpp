@@ -35,7 +35,6 @@ const char* targetStatusText(std::uint16_t code) noexcept;
 
 class ControllerEmulator {
  public:
-
   ControllerEmulator(const model::RobotModel& m, double period);
   void reset(const Eigen::VectorXd& q) noexcept;
   /// Check and take a target for the next period; returns a TargetStatus code.

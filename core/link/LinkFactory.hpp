@@ -14,10 +14,10 @@
 namespace wb::link {
 
 struct LinkOptions {
-  double period = 3.5e-3;  ///< s
-  int lostAfter = 100;     ///< consecutive missing replies (MELFA)
-  double openTimeout = 1.0;///< s (MELFA)
-  Eigen::VectorXd simStart;///< the simulated arm's start pose (empty: the robot's ready pose)
+  double period = 3.5e-3;             ///< s
+  int lostAfter = 100;                ///< consecutive missing replies (MELFA)
+  double openTimeout = 1.0;           ///< s (MELFA)
+  Eigen::VectorXd simStart;           ///< the simulated arm's start pose (empty: the robot's ready pose)
   std::vector<AxisResponse> simAxes;  ///< simulated axes that answer as identified models
 };
 

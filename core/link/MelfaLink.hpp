@@ -15,12 +15,12 @@ namespace wb::link {
 
 struct MelfaLinkConfig {
   UdpAddress controller{0x7F000001u, 10000};  ///< 127.0.0.1:10000 by default
-  UdpAddress local{0, 0};                      ///< any address, any free port
+  UdpAddress local{0, 0};                     ///< any address, any free port
   int dof = 6;
-  double period = 3.5e-3;           ///< s: CR800-R/D 3.5 ms, CR750 / CR800-Q 7.11 ms
-  double replyTimeoutPeriods = 2;   ///< wait for a reply at most this many periods
-  int lostAfter = 100;              ///< consecutive missing replies that declare the link lost
-  double openTimeout = 1.0;         ///< s to wait for the first (NULL) reply
+  double period = 3.5e-3;                       ///< s: CR800-R/D 3.5 ms, CR750 / CR800-Q 7.11 ms
+  double replyTimeoutPeriods = 2;               ///< wait for a reply at most this many periods
+  int lostAfter = 100;                          ///< consecutive missing replies that declare the link lost
+  double openTimeout = 1.0;                     ///< s to wait for the first (NULL) reply
   MonitorTypes monitor = kDefaultMonitorTypes;  ///< RecvType1..3 asked for in every packet
 };
 

@@ -10,37 +10,56 @@ namespace melfa {
 Layout layoutOf(std::uint16_t t) noexcept {
   switch (t) {
     case kNone: return Layout::None;
-    case kPose: case kFPose: case kFbPose: return Layout::Pose;
-    case kJoint: case kFJoint: case kFbJoint: return Layout::Joint;
-    case kPulse: case kFPulse: case kFbPulse: case kCmdCurrent: case kFbCurrent: return Layout::Pulse;
+    case kPose:
+    case kFPose:
+    case kFbPose: return Layout::Pose;
+    case kJoint:
+    case kFJoint:
+    case kFbJoint: return Layout::Joint;
+    case kPulse:
+    case kFPulse:
+    case kFbPulse:
+    case kCmdCurrent:
+    case kFbCurrent: return Layout::Pulse;
     default: return Layout::None;
   }
 }
 const char* dataTypeName(std::uint16_t t) noexcept {
-  static const char* names[] = {"NULL", "POSE", "JOINT", "PULSE", "FPOSE", "FJOINT", "FPULSE",
-                                "FB_POSE", "FB_JOINT", "FB_PULSE", "CMDCUR", "FBKCUR"};
+  static const char* names[] = {"NULL",   "POSE",    "JOINT",    "PULSE",    "FPOSE",  "FJOINT",
+                                "FPULSE", "FB_POSE", "FB_JOINT", "FB_PULSE", "CMDCUR", "FBKCUR"};
   return t < 12 ? names[t] : "invalid";
 }
 }  // namespace melfa
 
 namespace {
 // Little-endian primitives, independent of the host's byte order.
-void put16(std::uint8_t* p, std::uint16_t v) { p[0] = static_cast<std::uint8_t>(v); p[1] = static_cast<std::uint8_t>(v >> 8); }
+void put16(std::uint8_t* p, std::uint16_t v) {
+  p[0] = static_cast<std::uint8_t>(v);
+  p[1] = static_cast<std::uint8_t>(v >> 8);
+}
 void put32(std::uint8_t* p, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) p[i] = static_cast<std::uint8_t>(v >> (8 * i));
 }
 std::uint16_t get16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | (p[1] << 8)); }
 std::uint32_t get32(const std::uint8_t* p) {
-  return static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
-         (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
+  return static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) | (static_cast<std::uint32_t>(p[2]) << 16) |
+         (static_cast<std::uint32_t>(p[3]) << 24);
 }
-std::uint32_t floatBits(float f) { std::uint32_t u; std::memcpy(&u, &f, 4); return u; }
-float bitsFloat(std::uint32_t u) { float f; std::memcpy(&f, &u, 4); return f; }
+std::uint32_t floatBits(float f) {
+  std::uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return u;
+}
+float bitsFloat(std::uint32_t u) {
+  float f;
+  std::memcpy(&f, &u, 4);
+  return f;
+}
 
 struct Offsets {
-  static constexpr std::size_t command = 0, sendType = 2, recvType = 4, reserve = 6, dat = 8, sendIoType = 48,
-                               recvIoType = 50, bitTop = 52, bitMask = 54, ioData = 56, tCount = 58, cCount = 60,
-                               monitor = 64, monitorStride = 44;  // per slot: type, reserve, 40 bytes of data
+  static constexpr std::size_t command = 0, sendType = 2, recvType = 4, reserve = 6, dat = 8, sendIoType = 48, recvIoType = 50,
+                               bitTop = 52, bitMask = 54, ioData = 56, tCount = 58, cCount = 60, monitor = 64,
+                               monitorStride = 44;  // per slot: type, reserve, 40 bytes of data
 };
 static_assert(Offsets::monitor + 3 * Offsets::monitorStride == melfa::kPacketSize, "packet layout adds up to 196 bytes");
 

@@ -13,8 +13,18 @@ namespace melfa {
 constexpr std::size_t kPacketSize = 196;
 enum Command : std::uint16_t { kNull = 0, kMove = 1, kEnd = 255 };
 enum DataType : std::uint16_t {
-  kNone = 0, kPose = 1, kJoint = 2, kPulse = 3, kFPose = 4, kFJoint = 5, kFPulse = 6,
-  kFbPose = 7, kFbJoint = 8, kFbPulse = 9, kCmdCurrent = 10, kFbCurrent = 11,
+  kNone = 0,
+  kPose = 1,
+  kJoint = 2,
+  kPulse = 3,
+  kFPose = 4,
+  kFJoint = 5,
+  kFPulse = 6,
+  kFbPose = 7,
+  kFbJoint = 8,
+  kFbPulse = 9,
+  kCmdCurrent = 10,
+  kFbCurrent = 11,
 };
 enum IoType : std::uint16_t { kIoNone = 0, kIoOutput = 1, kIoInput = 2 };
 /// Layouts a data type's 40 bytes follow.
@@ -41,7 +51,7 @@ struct MelfaData {
 
 /// One of the three extra monitor slots (RecvType1..3 with their data blocks).
 struct MelfaMonitorSlot {
-  std::uint16_t type = 0;     ///< RecvTypeN: the data type asked for (request) or carried (reply)
+  std::uint16_t type = 0;  ///< RecvTypeN: the data type asked for (request) or carried (reply)
   std::uint16_t reserve = 0;
   MelfaData dat;
 };
@@ -50,7 +60,7 @@ struct MelfaPacket {
   std::uint16_t command = melfa::kNull;
   std::uint16_t sendType = melfa::kNone;
   std::uint16_t recvType = melfa::kNone;
-  std::uint16_t reserve = 0;   ///< 0 from a real controller; melfa-sim puts its target status here
+  std::uint16_t reserve = 0;  ///< 0 from a real controller; melfa-sim puts its target status here
   MelfaData dat;
   std::uint16_t sendIoType = melfa::kIoNone;
   std::uint16_t recvIoType = melfa::kIoNone;
@@ -64,10 +74,10 @@ struct MelfaPacket {
 
 enum class DecodeStatus : std::uint8_t {
   Ok,
-  WrongSize,      ///< not 196 bytes
-  BadCommand,     ///< Command not NULL, MOVE or END
-  BadType,        ///< a data or I/O type outside the protocol's table
-  NonFinite,      ///< a JOINT/POSE block carrying NaN or inf
+  WrongSize,   ///< not 196 bytes
+  BadCommand,  ///< Command not NULL, MOVE or END
+  BadType,     ///< a data or I/O type outside the protocol's table
+  NonFinite,   ///< a JOINT/POSE block carrying NaN or inf
 };
 const char* decodeStatusText(DecodeStatus s) noexcept;
 

@@ -94,7 +94,7 @@ void IoSchedule::fill(MelfaPacket& p) noexcept {
     waited_ = 0;
     return;
   }
-  if (haveInFlight_) {  // read the written window back until it shows the new bits
+  if (haveInFlight_) {                 // read the written window back until it shows the new bits
     if (++waited_ > kConfirmCycles) {  // counted per exchange: lost replies end the wait too
       state_.write = IoWriteState::NotConfirmed;
       haveInFlight_ = false;

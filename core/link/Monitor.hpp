@@ -45,10 +45,10 @@ const char* ioWriteStateText(IoWriteState s) noexcept;
 
 /// The I/O the controller last reported.
 struct IoState {
-  std::uint16_t window = 0;            ///< first bit of the 16 bits read each cycle
+  std::uint16_t window = 0;  ///< first bit of the 16 bits read each cycle
   std::uint16_t inputs = 0, outputs = 0;
   bool inputsValid = false, outputsValid = false;
-  std::uint32_t writeId = 0;           ///< the last write asked for
+  std::uint32_t writeId = 0;  ///< the last write asked for
   IoWriteState write = IoWriteState::None;
 };
 

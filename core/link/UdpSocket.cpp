@@ -13,8 +13,8 @@
 namespace wb::link {
 
 std::string UdpAddress::toString() const {
-  return std::to_string((ip >> 24) & 255) + "." + std::to_string((ip >> 16) & 255) + "." +
-         std::to_string((ip >> 8) & 255) + "." + std::to_string(ip & 255) + ":" + std::to_string(port);
+  return std::to_string((ip >> 24) & 255) + "." + std::to_string((ip >> 16) & 255) + "." + std::to_string((ip >> 8) & 255) + "." +
+         std::to_string(ip & 255) + ":" + std::to_string(port);
 }
 
 bool parseUdpAddress(const std::string& text, std::uint16_t defaultPort, UdpAddress& out, std::string& error) {

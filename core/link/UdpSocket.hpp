@@ -9,7 +9,7 @@
 namespace wb::link {
 
 struct UdpAddress {
-  std::uint32_t ip = 0;    ///< host byte order
+  std::uint32_t ip = 0;  ///< host byte order
   std::uint16_t port = 0;
   bool operator==(const UdpAddress& o) const { return ip == o.ip && port == o.port; }
   bool operator!=(const UdpAddress& o) const { return !(*this == o); }

@@ -37,9 +37,7 @@ Eigen::Matrix3d axisAngle(const Eigen::Vector3d& k, double angle) {
   return Eigen::Matrix3d::Identity() + s * K + (1.0 - c) * K * K;
 }
 
-Eigen::Matrix3d rpyToRotation(const Eigen::Vector3d& rpy) {
-  return rotZ(rpy.z()) * rotY(rpy.y()) * rotX(rpy.x());
-}
+Eigen::Matrix3d rpyToRotation(const Eigen::Vector3d& rpy) { return rotZ(rpy.z()) * rotY(rpy.y()) * rotX(rpy.x()); }
 
 Eigen::Vector3d rotationToRpy(const Eigen::Matrix3d& R) {
   const double sp = -R(2, 0);
@@ -62,9 +60,7 @@ Eigen::Matrix3d rpyRateToOmega(const Eigen::Vector3d& rpy) {
   const double cy = std::cos(rpy.z()), sy = std::sin(rpy.z());
   const double cp = std::cos(rpy.y()), sp = std::sin(rpy.y());
   Eigen::Matrix3d E;
-  E << cy * cp, -sy, 0,
-       sy * cp, cy, 0,
-       -sp, 0, 1;
+  E << cy * cp, -sy, 0, sy * cp, cy, 0, -sp, 0, 1;
   return E;
 }
 

@@ -21,12 +21,12 @@ struct CompiledJoint {
   double cosAlpha = 1, sinAlpha = 0;
   bool revolute = true;
   double offset = 0;
-  math::Transform post;   ///< motion frame -> the link frame of the file
+  math::Transform post;  ///< motion frame -> the link frame of the file
   bool postIsIdentity = true;
   double mass = 0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();          ///< in the motion frame
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();      ///< about the COM, motion-frame axes
-  Eigen::Vector3d firstMoment = Eigen::Vector3d::Zero();  ///< mass * com
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();            ///< in the motion frame
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();        ///< about the COM, motion-frame axes
+  Eigen::Vector3d firstMoment = Eigen::Vector3d::Zero();    ///< mass * com
   Eigen::Matrix3d inertiaOrigin = Eigen::Matrix3d::Zero();  ///< about the motion frame's origin
 };
 

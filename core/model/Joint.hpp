@@ -18,15 +18,15 @@ struct JointLimits {
 
 /// Optional actuator data of a joint (used by the dynamics).
 struct Motor {
-  double rotorInertia = 0;    ///< Am [kg m^2], on the motor side
-  double gearRatio = 1;       ///< Rm, q_motor = Rm * q
-  double viscousFriction = 0; ///< Fv [N m s/rad] (joint side)
-  double coulombFriction = 0; ///< Fd [N m] (joint side)
-  double damping = 0;         ///< Bm [N m s/rad] (motor side)
-  double torqueConstant = 0;  ///< Km [N m/A]
-  double backEmfConstant = 0; ///< Kb [V s/rad]
-  double resistance = 0;      ///< Ra [ohm]
-  double stiffness = 0;       ///< ks [N m/rad] of an elastic transmission (0: rigid)
+  double rotorInertia = 0;         ///< Am [kg m^2], on the motor side
+  double gearRatio = 1;            ///< Rm, q_motor = Rm * q
+  double viscousFriction = 0;      ///< Fv [N m s/rad] (joint side)
+  double coulombFriction = 0;      ///< Fd [N m] (joint side)
+  double damping = 0;              ///< Bm [N m s/rad] (motor side)
+  double torqueConstant = 0;       ///< Km [N m/A]
+  double backEmfConstant = 0;      ///< Kb [V s/rad]
+  double resistance = 0;           ///< Ra [ohm]
+  double stiffness = 0;            ///< ks [N m/rad] of an elastic transmission (0: rigid)
   double transmissionDamping = 0;  ///< bs [N m s/rad] across the elastic transmission
 };
 

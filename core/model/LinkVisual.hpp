@@ -12,11 +12,11 @@ namespace wb::model {
 struct LinkVisual {
   enum class Shape { Mesh, Box, Cylinder, Sphere };
   Shape shape = Shape::Mesh;
-  std::string mesh;          ///< resolved path of the mesh file (Shape::Mesh)
-  std::string meshUri;       ///< as the file wrote it (package://..., file://..., relative)
-  Eigen::Vector3d scale = Eigen::Vector3d::Ones();   ///< mesh scale
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();    ///< box edges [m]; cylinder (radius, length, 0); sphere (radius, 0, 0)
-  math::Transform origin;    ///< link frame -> visual frame
+  std::string mesh;                                 ///< resolved path of the mesh file (Shape::Mesh)
+  std::string meshUri;                              ///< as the file wrote it (package://..., file://..., relative)
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();  ///< mesh scale
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();   ///< box edges [m]; cylinder (radius, length, 0); sphere (radius, 0, 0)
+  math::Transform origin;                           ///< link frame -> visual frame
   Eigen::Vector4d rgba{0.7, 0.7, 0.72, 1.0};
 };
 

@@ -134,8 +134,7 @@ Eigen::Matrix3d readInertia(const Reader& r, double scale) {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
   if (es.eigenvalues().minCoeff() < -tol) {
     std::ostringstream os;
-    os << "inertia tensor is not positive (semi-)definite: smallest eigenvalue " << es.eigenvalues().minCoeff()
-       << " kg m^2";
+    os << "inertia tensor is not positive (semi-)definite: smallest eigenvalue " << es.eigenvalues().minCoeff() << " kg m^2";
     r.fail(os.str());
   }
   return I;
@@ -155,17 +154,25 @@ Motor readMotor(const Reader& r) {
   r.allowOnly({"rotor_inertia", "gear_ratio", "viscous_friction", "coulomb_friction", "damping", "torque_constant",
                "back_emf_constant", "resistance", "stiffness", "transmission_damping"});
   Motor m;
-  struct Field { const char* key; double* dst; bool positive; };
-  const Field fields[] = {{"rotor_inertia", &m.rotorInertia, false}, {"gear_ratio", &m.gearRatio, true},
-                          {"viscous_friction", &m.viscousFriction, false}, {"coulomb_friction", &m.coulombFriction, false},
-                          {"damping", &m.damping, false}, {"torque_constant", &m.torqueConstant, false},
-                          {"back_emf_constant", &m.backEmfConstant, false}, {"resistance", &m.resistance, false},
-                          {"stiffness", &m.stiffness, false}, {"transmission_damping", &m.transmissionDamping, false}};
+  struct Field {
+    const char* key;
+    double* dst;
+    bool positive;
+  };
+  const Field fields[] = {{"rotor_inertia", &m.rotorInertia, false},
+                          {"gear_ratio", &m.gearRatio, true},
+                          {"viscous_friction", &m.viscousFriction, false},
+                          {"coulomb_friction", &m.coulombFriction, false},
+                          {"damping", &m.damping, false},
+                          {"torque_constant", &m.torqueConstant, false},
+                          {"back_emf_constant", &m.backEmfConstant, false},
+                          {"resistance", &m.resistance, false},
+                          {"stiffness", &m.stiffness, false},
+                          {"transmission_damping", &m.transmissionDamping, false}};
   for (const auto& f : fields) {
     if (!r.has(f.key)) continue;
     *f.dst = r.at(f.key).number();
-    if (f.positive ? !(*f.dst != 0) : (*f.dst < 0))
-      r.at(f.key).fail(f.positive ? "must be non-zero" : "must be >= 0");
+    if (f.positive ? !(*f.dst != 0) : (*f.dst < 0)) r.at(f.key).fail(f.positive ? "must be non-zero" : "must be >= 0");
   }
   return m;
 }
@@ -184,7 +191,7 @@ Eigen::Vector3d readAxis(const Reader& r) {
   if (r.raw().is_string()) {
     const std::string s = r.string();
     static const std::pair<const char*, Eigen::Vector3d> names[] = {
-        {"x", Eigen::Vector3d::UnitX()}, {"y", Eigen::Vector3d::UnitY()}, {"z", Eigen::Vector3d::UnitZ()},
+        {"x", Eigen::Vector3d::UnitX()},   {"y", Eigen::Vector3d::UnitY()},   {"z", Eigen::Vector3d::UnitZ()},
         {"-x", -Eigen::Vector3d::UnitX()}, {"-y", -Eigen::Vector3d::UnitY()}, {"-z", -Eigen::Vector3d::UnitZ()}};
     for (const auto& [n, v] : names)
       if (s == n) return v;
@@ -215,13 +222,24 @@ Joint readJoint(const Reader& r, Convention conv, const Units& u, int index) {
       math::Transform TxRx = math::Transform::rotation(math::rotX(alpha));
       TxRx.p = {a, 0, 0};
       if (conv == Convention::StandardDH) {  // Rz(theta) Tz(d) Tx(a) Rx(alpha)
-        if (j.revolute()) { j.offset = theta; j.post = Tz * TxRx; }
-        else { j.pre = Rz; j.post = Tz * TxRx; }
+        if (j.revolute()) {
+          j.offset = theta;
+          j.post = Tz * TxRx;
+        } else {
+          j.pre = Rz;
+          j.post = Tz * TxRx;
+        }
       } else {  // Rx(alpha) Tx(a) Rz(theta) Tz(d)
         math::Transform RxTx = math::Transform::rotation(math::rotX(alpha));
         RxTx.p = RxTx.R * Eigen::Vector3d(a, 0, 0);
-        if (j.revolute()) { j.pre = RxTx; j.offset = theta; j.post = Tz; }
-        else { j.pre = RxTx * Rz; j.post = Tz; }
+        if (j.revolute()) {
+          j.pre = RxTx;
+          j.offset = theta;
+          j.post = Tz;
+        } else {
+          j.pre = RxTx * Rz;
+          j.post = Tz;
+        }
       }
       j.axis = Eigen::Vector3d::UnitZ();
       break;
@@ -270,8 +288,8 @@ RobotModel loadRobotFromString(const std::string& text, const std::string& origi
     throw ModelError(origin, "", std::string("not valid JSON: ") + e.what());
   }
   const Reader root(doc, "", origin);
-  root.allowOnly({"format", "name", "display_name", "source", "units", "convention", "gravity", "base", "base_link",
-                  "tool", "preset_rpy", "ready_pose", "joints"});
+  root.allowOnly({"format", "name", "display_name", "source", "units", "convention", "gravity", "base", "base_link", "tool",
+                  "preset_rpy", "ready_pose", "joints"});
   if (root.has("format") && root.at("format").string() != "wb-robot/1")
     root.at("format").fail("unsupported format '" + root.at("format").string() + "' (this build reads wb-robot/1)");
 
@@ -314,7 +332,8 @@ RobotModel loadRobotFromString(const std::string& text, const std::string& origi
     for (std::size_t i = 0; i < n; ++i)
       m.ready[static_cast<int>(i)] = rp.at(i).number() * (m.joints[i].revolute() ? u.angle : u.length);
     const int bad = m.firstJointOutsideLimits(m.ready);
-    if (bad >= 0) rp.at(static_cast<std::size_t>(bad)).fail("outside the limits of joint " + m.joints[static_cast<std::size_t>(bad)].name);
+    if (bad >= 0)
+      rp.at(static_cast<std::size_t>(bad)).fail("outside the limits of joint " + m.joints[static_cast<std::size_t>(bad)].name);
   }
   m.compile();
   return m;

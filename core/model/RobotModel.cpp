@@ -54,7 +54,6 @@ void RobotModel::compile() {
   }
   chain.tool = prevPost * tool;
   chain.toolIsTranslation = chain.tool.R.isIdentity(0);
-
 }
 
 const char* conventionName(Convention c) {

@@ -18,11 +18,11 @@ const char* conventionName(Convention c);
 struct RobotModel {
   std::string name;
   std::string displayName;
-  std::string source;      ///< where the numbers come from
-  std::string filePath;    ///< the file it was loaded from (empty if built in code)
+  std::string source;    ///< where the numbers come from
+  std::string filePath;  ///< the file it was loaded from (empty if built in code)
   Convention convention = Convention::StandardDH;
-  math::Transform base;    ///< world -> frame 0
-  math::Transform tool;    ///< last link frame -> tool (identity when the robot has none)
+  math::Transform base;  ///< world -> frame 0
+  math::Transform tool;  ///< last link frame -> tool (identity when the robot has none)
   bool hasTool = false;
   Eigen::Vector3d gravity{0, 0, -9.81};
   /// Tool orientation the trajectory presets hold (default: tool z pointing down).
@@ -36,7 +36,7 @@ struct RobotModel {
   std::vector<std::vector<LinkVisual>> visuals;
   /// What an import could not carry over or changed (lumped links, assumed ranges...).
   std::vector<std::string> importNotes;
-  CompiledChain chain;             ///< derived by compile(); what the hot loops read
+  CompiledChain chain;  ///< derived by compile(); what the hot loops read
 
   /// Rebuild `chain` (and each joint's preZ/postZ); call after editing base, joints, links or tool.
   void compile();

@@ -108,7 +108,8 @@ std::string resolveMesh(const std::string& uri, const fs::path& urdfDir, std::st
 }
 
 struct Importer {
-  Importer(const urdf::ModelInterface& model, std::string file) : u(model), origin(std::move(file)), dir(fs::path(origin).parent_path()) {}
+  Importer(const urdf::ModelInterface& model, std::string file)
+      : u(model), origin(std::move(file)), dir(fs::path(origin).parent_path()) {}
   const urdf::ModelInterface& u;
   std::string origin;
   fs::path dir;
@@ -217,8 +218,7 @@ struct Importer {
     }
     for (const auto& j : l.child_joints) {
       if (j.get() == chainJoint) continue;
-      visit(*u.getLink(j->child_link_name), T * toTransform(j->parent_to_joint_origin_transform), fixedDepth + 1,
-            afterLast);
+      visit(*u.getLink(j->child_link_name), T * toTransform(j->parent_to_joint_origin_transform), fixedDepth + 1, afterLast);
     }
     if (!chainJoint) return;
     const math::Transform next = T * toTransform(chainJoint->parent_to_joint_origin_transform);
@@ -272,7 +272,7 @@ struct Importer {
       const auto [it, fresh] = parentJoint.emplace(j->child_link_name, name);
       if (!fresh)
         fail("link '" + j->child_link_name + "'", "is the child of joints '" + it->second + "' and '" + name +
-                                                     "': a closed chain (not supported; URDF describes trees)");
+                                                      "': a closed chain (not supported; URDF describes trees)");
       if (j->child_link_name == u.getRoot()->name)
         fail("joint '" + name + "'", "ends at the root link '" + j->child_link_name + "': a closed chain (not supported)");
     }
@@ -331,8 +331,8 @@ void inertialXml(std::ostream& o, const LinkInertia& l, const math::Transform& T
   const Eigen::Vector3d c = T * l.com;
   const Eigen::Matrix3d I = T.R * l.inertia * T.R.transpose();
   o << "    <inertial>\n      <origin xyz=\"" << vec(c) << "\" rpy=\"0 0 0\"/>\n      <mass value=\"" << num(l.mass)
-    << "\"/>\n      <inertia ixx=\"" << num(I(0, 0)) << "\" ixy=\"" << num(I(0, 1)) << "\" ixz=\"" << num(I(0, 2))
-    << "\" iyy=\"" << num(I(1, 1)) << "\" iyz=\"" << num(I(1, 2)) << "\" izz=\"" << num(I(2, 2)) << "\"/>\n    </inertial>\n";
+    << "\"/>\n      <inertia ixx=\"" << num(I(0, 0)) << "\" ixy=\"" << num(I(0, 1)) << "\" ixz=\"" << num(I(0, 2)) << "\" iyy=\""
+    << num(I(1, 1)) << "\" iyz=\"" << num(I(1, 2)) << "\" izz=\"" << num(I(2, 2)) << "\"/>\n    </inertial>\n";
 }
 
 }  // namespace
@@ -342,7 +342,9 @@ RobotModel importUrdfString(const std::string& xml, const std::string& origin) {
   {
     CollectMessages log;
     u = urdf::parseURDF(xml);
-    if (!u) throw ModelError(origin, "", "not a valid URDF: " + (log.messages.empty() ? std::string("urdfdom refused it") : log.messages));
+    if (!u)
+      throw ModelError(origin, "",
+                       "not a valid URDF: " + (log.messages.empty() ? std::string("urdfdom refused it") : log.messages));
   }
   Importer imp(*u, origin);
   return imp.run();
@@ -357,7 +359,9 @@ RobotModel importUrdfFile(const std::string& path) {
 }
 
 std::string exportUrdf(const RobotModel& m, std::vector<std::string>* notes) {
-  auto note = [&](const std::string& s) { if (notes) notes->push_back(s); };
+  auto note = [&](const std::string& s) {
+    if (notes) notes->push_back(s);
+  };
   std::ostringstream o;
   const std::string name = m.name.empty() ? "robot" : m.name;
   o << "<?xml version=\"1.0\"?>\n<!-- " << xmlEscape(name) << ", exported by Tracking Workbench."
@@ -373,14 +377,16 @@ std::string exportUrdf(const RobotModel& m, std::vector<std::string>* notes) {
     const Joint& j = m.joints[static_cast<std::size_t>(i)];
     const std::string link = "link_" + std::to_string(i + 1);
     const math::Transform orig = prevPost * j.pre * motion(j, j.offset);
-    o << "  <joint name=\"" << xmlEscape(j.name) << "\" type=\"" << (j.revolute() ? "revolute" : "prismatic") << "\">\n    <parent link=\""
-      << parent << "\"/>\n    <child link=\"" << link << "\"/>\n    " << originXml(orig) << "\n    <axis xyz=\"" << vec(j.axis)
-      << "\"/>\n    <limit lower=\"" << num(j.limits.min) << "\" upper=\"" << num(j.limits.max) << "\" effort=\"0\" velocity=\""
-      << num(j.limits.velocity) << "\"/>\n";
+    o << "  <joint name=\"" << xmlEscape(j.name) << "\" type=\"" << (j.revolute() ? "revolute" : "prismatic")
+      << "\">\n    <parent link=\"" << parent << "\"/>\n    <child link=\"" << link << "\"/>\n    " << originXml(orig)
+      << "\n    <axis xyz=\"" << vec(j.axis) << "\"/>\n    <limit lower=\"" << num(j.limits.min) << "\" upper=\""
+      << num(j.limits.max) << "\" effort=\"0\" velocity=\"" << num(j.limits.velocity) << "\"/>\n";
     if (j.motor && (j.motor->viscousFriction > 0 || j.motor->coulombFriction > 0))
-      o << "    <dynamics damping=\"" << num(j.motor->viscousFriction) << "\" friction=\"" << num(j.motor->coulombFriction) << "\"/>\n";
+      o << "    <dynamics damping=\"" << num(j.motor->viscousFriction) << "\" friction=\"" << num(j.motor->coulombFriction)
+        << "\"/>\n";
     o << "  </joint>\n  <link name=\"" << link << "\">\n";
-    const LinkInertia& L = m.links.size() > static_cast<std::size_t>(i + 1) ? m.links[static_cast<std::size_t>(i + 1)] : LinkInertia{};
+    const LinkInertia& L = m.links.size() > static_cast<std::size_t>(i + 1) ? m.links[static_cast<std::size_t>(i + 1)]
+                                                                            : LinkInertia{};
     inertialXml(o, L, j.post);
     o << "  </link>\n";
     accel = accel || j.limits.acceleration > 0;
@@ -396,7 +402,8 @@ std::string exportUrdf(const RobotModel& m, std::vector<std::string>* notes) {
   }
   o << "</robot>\n";
   if (accel) note("acceleration limits are not part of URDF: not exported");
-  if (motor) note("motor data other than friction (rotor inertia, gear ratio, electrical, elasticity) is not part of URDF: not exported");
+  if (motor)
+    note("motor data other than friction (rotor inertia, gear ratio, electrical, elasticity) is not part of URDF: not exported");
   if (!m.gravity.isApprox(Eigen::Vector3d(0, 0, -9.81), 1e-9))
     note("gravity (" + vec(m.gravity) + ") m/s^2 is not part of URDF; other tools assume -z 9.81");
   note("effort limits are not known to the workbench: written as 0");

@@ -14,7 +14,6 @@
 
 namespace wb::nmpc {
 
-
 std::vector<HorizonRun> runHorizonExperiment(const HorizonExperimentOptions& opt, const std::vector<std::string>& robots) {
   std::vector<HorizonRun> out;
   for (const auto& name : robots) {

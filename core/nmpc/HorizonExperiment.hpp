@@ -18,10 +18,10 @@ struct HorizonRun {
   std::string robot, preset;  ///< "20ms" or "90ms"
   Horizon horizon;
   control::TrackingResult result;
-  double maxToolError = 0;     ///< max |p_ref - p| of the tool point [m]
-  double rmsToolError = 0;     ///< RMS over samples [m]
+  double maxToolError = 0;                                  ///< max |p_ref - p| of the tool point [m]
+  double rmsToolError = 0;                                  ///< RMS over samples [m]
   Eigen::Vector3d meanToolError = Eigen::Vector3d::Zero();  ///< mean p_ref - p per axis [m]
-  double earlyMaxError = 0;    ///< max joint error over the first fifth of the move [rad]
+  double earlyMaxError = 0;                                 ///< max joint error over the first fifth of the move [rad]
   int evaluationsMax = 0;
   util::Percentiles stepTimes;  ///< s
 };

@@ -20,7 +20,7 @@ struct LiveNmpcRequest {
   std::string horizon = "20ms";   ///< a Horizon preset
   std::vector<Sphere> spheres;
   std::shared_ptr<world::ObstacleFeed> feed;  ///< may be null
-  double speed = 0.5;                  ///< share of the joint limits the sweep uses
+  double speed = 0.5;                         ///< share of the joint limits the sweep uses
 };
 
 struct LiveNmpc {

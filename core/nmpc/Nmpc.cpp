@@ -31,10 +31,9 @@ const model::RobotModel& checked(const std::shared_ptr<const model::RobotModel>&
 Nmpc::Nmpc(std::shared_ptr<const model::RobotModel> m, std::shared_ptr<const trajectory::JointTrajectory> ref,
            std::vector<JointBox> boxes, std::vector<Sphere> spheres, NmpcOptions opt)
     : m_(std::move(m)), ref_(std::move(ref)), opt_(opt),
-      cost_(checked(m_, ref_, opt), opt.plant, opt.horizon, std::move(boxes), std::move(spheres), opt.weights,
-            opt.linkRadius, opt.pdBandwidth, opt.sphereCapacity),
-      powell_(m_->dof(), opt.powell), lm_(m_->dof(), cost_.residualCount(), opt.lm),
-      previous_(Eigen::VectorXd::Zero(m_->dof())) {
+      cost_(checked(m_, ref_, opt), opt.plant, opt.horizon, std::move(boxes), std::move(spheres), opt.weights, opt.linkRadius,
+            opt.pdBandwidth, opt.sphereCapacity),
+      powell_(m_->dof(), opt.powell), lm_(m_->dof(), cost_.residualCount(), opt.lm), previous_(Eigen::VectorXd::Zero(m_->dof())) {
   expired_ = [this] { return opt_.budget > 0 && std::chrono::steady_clock::now() > deadline_; };
 }
 

@@ -27,11 +27,11 @@ struct NmpcOptions {
   CostWeights weights;
   PowellSettings powell;
   LmSettings lm;
-  double lookahead = 0.0;  ///< s ahead on the reference for appendix D's end point
-  double budget = 0.0;     ///< s of wall time per step; 0: none (deterministic)
-  double linkRadius = 0.03;  ///< m, the links' thickness for the spheres
-  double pdBandwidth = 10.0; ///< rad/s, the inner PD+ loop of a torque-driven arm
-  int sphereCapacity = 0;    ///< room for spheres set on line (cameras), beyond those given
+  double lookahead = 0.0;     ///< s ahead on the reference for appendix D's end point
+  double budget = 0.0;        ///< s of wall time per step; 0: none (deterministic)
+  double linkRadius = 0.03;   ///< m, the links' thickness for the spheres
+  double pdBandwidth = 10.0;  ///< rad/s, the inner PD+ loop of a torque-driven arm
+  int sphereCapacity = 0;     ///< room for spheres set on line (cameras), beyond those given
 };
 
 struct NmpcStep {

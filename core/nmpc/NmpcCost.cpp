@@ -12,8 +12,7 @@ double ResidualObjective::operator()(const Eigen::VectorXd& x) noexcept {
 }
 
 NmpcCost::NmpcCost(const model::RobotModel& m, PlantModel plant, const Horizon& h, std::vector<JointBox> boxes,
-                   std::vector<Sphere> spheres, CostWeights w, double linkRadius, double pdBandwidth,
-                   int sphereCapacity)
+                   std::vector<Sphere> spheres, CostWeights w, double linkRadius, double pdBandwidth, int sphereCapacity)
     : n_(m.dof()), pred_(m, plant, h, pdBandwidth), arm_(m, linkRadius), boxes_(std::move(boxes)), spheres_(std::move(spheres)),
       w_(w) {
   for (const auto& b : boxes_)

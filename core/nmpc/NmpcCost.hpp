@@ -43,8 +43,8 @@ class ResidualObjective : public Objective {
 };
 
 struct CostWeights {
-  PenaltyWeights penalty;      ///< appendix D's constants
-  double tracking = 100.0;     ///< w_t on the mean squared error [1/rad^2]
+  PenaltyWeights penalty;   ///< appendix D's constants
+  double tracking = 100.0;  ///< w_t on the mean squared error [1/rad^2]
   /// tau [s]: the terminal term w_t (tau (q'_N - r'(t + H)))^2 on the velocity the arm carries
   /// past the horizon; without it a horizon shorter than the servo's settling overshoots.
   double terminalVelocity = 0.05;

@@ -13,16 +13,13 @@ NmpcOptions withRoom(const NmpcMotionOptions& o) {
 }
 }  // namespace
 
-NmpcMotion::NmpcMotion(std::shared_ptr<const model::RobotModel> m,
-                               std::shared_ptr<const trajectory::JointTrajectory> ref, std::vector<JointBox> boxes,
-                               std::vector<Sphere> spheres, const NmpcMotionOptions& opt)
+NmpcMotion::NmpcMotion(std::shared_ptr<const model::RobotModel> m, std::shared_ptr<const trajectory::JointTrajectory> ref,
+                       std::vector<JointBox> boxes, std::vector<Sphere> spheres, const NmpcMotionOptions& opt)
     : opt_(opt), nmpc_(std::move(m), std::move(ref), std::move(boxes), std::move(spheres), withRoom(opt)) {
   qd_ = qdd_ = Eigen::VectorXd::Zero(nmpc_.reference().dof());
 }
 
-const char* NmpcMotion::name() const noexcept {
-  return nmpc_.options().solver == Solver::Powell ? "nmpc-powell" : "nmpc-lm";
-}
+const char* NmpcMotion::name() const noexcept { return nmpc_.options().solver == Solver::Powell ? "nmpc-powell" : "nmpc-lm"; }
 
 void NmpcMotion::start(const engine::MotionInput& in) noexcept {
   t0_ = in.t;
@@ -30,8 +27,7 @@ void NmpcMotion::start(const engine::MotionInput& in) noexcept {
   if (opt_.nmpc.budget == 0 && opt_.budgetShare > 0) nmpc_.setBudget(opt_.budgetShare * in.dt);
 }
 
-engine::MotionStatus NmpcMotion::step(const engine::MotionInput& in, Eigen::VectorXd& qRef,
-                                           Eigen::VectorXd& qCmd) noexcept {
+engine::MotionStatus NmpcMotion::step(const engine::MotionInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept {
   const auto& ref = nmpc_.reference();
   const double t = ref.startTime() + (in.t - t0_);
   ref.evaluate(t, qRef, qd_, qdd_);

@@ -15,12 +15,12 @@ namespace wb::nmpc {
 
 struct NmpcMotionOptions {
   NmpcOptions nmpc;
-  double settle = 0.3;        ///< s after the reference ends before the motion may finish
+  double settle = 0.3;  ///< s after the reference ends before the motion may finish
   /// > 0: after `settle`, go on until every joint is this close to the reference's end [rad or
   /// m], at most until maxSettle after the end (an anytime solver may lag when the machine is
   /// busy). 0: finish at `settle`.
   double arrival = 0;
-  double maxSettle = 2.0;     ///< s
+  double maxSettle = 2.0;  ///< s
   /// Budget = this share of the period when nmpc.budget is 0; 0 keeps the step unbounded
   /// (virtual-time experiments, deterministic).
   double budgetShare = 0.15;
@@ -31,7 +31,7 @@ struct NmpcMotionOptions {
 class NmpcMotion final : public engine::MotionGenerator {
  public:
   NmpcMotion(std::shared_ptr<const model::RobotModel> m, std::shared_ptr<const trajectory::JointTrajectory> ref,
-                 std::vector<JointBox> boxes, std::vector<Sphere> spheres, const NmpcMotionOptions& opt);
+             std::vector<JointBox> boxes, std::vector<Sphere> spheres, const NmpcMotionOptions& opt);
   const char* name() const noexcept override;
   void start(const engine::MotionInput& in) noexcept override;
   engine::MotionStatus step(const engine::MotionInput& in, Eigen::VectorXd& qRef, Eigen::VectorXd& qCmd) noexcept override;

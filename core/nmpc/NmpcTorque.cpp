@@ -10,9 +10,7 @@ NmpcTorque::NmpcTorque(std::shared_ptr<const model::RobotModel> m, std::shared_p
   reset();
 }
 
-const char* NmpcTorque::name() const noexcept {
-  return nmpc_.options().solver == Solver::Powell ? "nmpc-powell" : "nmpc-lm";
-}
+const char* NmpcTorque::name() const noexcept { return nmpc_.options().solver == Solver::Powell ? "nmpc-powell" : "nmpc-lm"; }
 
 void NmpcTorque::reset() noexcept {
   t_ = nmpc_.reference().startTime();

@@ -16,31 +16,30 @@ enum class ObstacleKind { JointBoxes, Spheres };
 
 struct ObstacleExperimentOptions {
   Solver solver = Solver::Powell;
-  Horizon horizon = Horizon::none();   ///< appendix D's form: the penalty on the target alone
+  Horizon horizon = Horizon::none();  ///< appendix D's form: the penalty on the target alone
   ObstacleKind obstacles = ObstacleKind::JointBoxes;
-  double period = 3.5e-3;              ///< s, the engine cycle
+  double period = 3.5e-3;  ///< s, the engine cycle
 };
-
 
 struct ObstacleExperimentResult {
   ObstacleExperimentOptions options;
   std::vector<JointBox> boxes;
   std::vector<Sphere> spheres;
   std::vector<engine::CycleSample> samples;
-  std::vector<double> stepSeconds;    ///< per cycle, the NMPC's solve time
-  std::vector<double> cost;           ///< per cycle, the cost of the applied decision
+  std::vector<double> stepSeconds;  ///< per cycle, the NMPC's solve time
+  std::vector<double> cost;         ///< per cycle, the cost of the applied decision
   /// Per obstacle, the smallest distance over the run: rad outside a box (largest joint
   /// excess), m between the arm's links and a sphere; > 0: never entered.
   std::vector<double> minDistance;
   std::vector<double> minDistanceAt;  ///< s into the run where each minimum occurred
-  double maxTrackingError = 0;       ///< max |q_ref - q| [rad]
-  double rmsTrackingError = 0;       ///< RMS over cycles and joints [rad]
-  double finalError = 0;             ///< at the end, to the goal [rad]
-  double maxDeviation = 0;           ///< largest |q2 - q2_ref| (how far it went round) [rad]
-  int evaluationsMax = 0;            ///< cost evaluations in the worst step
-  int deadlineStops = 0;             ///< steps the budget cut short
-  bool stopped = false;              ///< the engine stopped (it should not)
-  util::Percentiles stepTimes;  ///< s, wall time: informative, never asserted
+  double maxTrackingError = 0;        ///< max |q_ref - q| [rad]
+  double rmsTrackingError = 0;        ///< RMS over cycles and joints [rad]
+  double finalError = 0;              ///< at the end, to the goal [rad]
+  double maxDeviation = 0;            ///< largest |q2 - q2_ref| (how far it went round) [rad]
+  int evaluationsMax = 0;             ///< cost evaluations in the worst step
+  int deadlineStops = 0;              ///< steps the budget cut short
+  bool stopped = false;               ///< the engine stopped (it should not)
+  util::Percentiles stepTimes;        ///< s, wall time: informative, never asserted
 };
 
 /// The boxes the workbench places (stated in the README): half-size 0.12 rad in joints 1 and

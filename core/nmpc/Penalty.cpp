@@ -7,9 +7,7 @@ namespace wb::nmpc {
 
 bool JointBox::contains(const Eigen::VectorXd& p) const { return distance(p) <= 0; }
 
-double JointBox::distance(const Eigen::VectorXd& p) const {
-  return ((p - centre).cwiseAbs() - halfSize).maxCoeff();
-}
+double JointBox::distance(const Eigen::VectorXd& p) const { return ((p - centre).cwiseAbs() - halfSize).maxCoeff(); }
 
 double penalty(const Eigen::VectorXd& p, const Eigen::VectorXd& start, const Eigen::VectorXd& end,
                const std::vector<JointBox>& obstacles, const PenaltyWeights& w) noexcept {

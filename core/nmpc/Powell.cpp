@@ -3,8 +3,7 @@
 
 namespace wb::nmpc {
 
-Powell::Powell(int n, PowellSettings s)
-    : s_(s), dir_(Eigen::MatrixXd::Identity(n, n)), start_(n), trial_(n), step_(n) {}
+Powell::Powell(int n, PowellSettings s) : s_(s), dir_(Eigen::MatrixXd::Identity(n, n)), start_(n), trial_(n), step_(n) {}
 
 PowellResult Powell::minimize(Objective& f, Eigen::VectorXd& x, const std::function<bool()>& expired) noexcept {
   PowellResult r;
@@ -20,10 +19,13 @@ PowellResult Powell::minimize(Objective& f, Eigen::VectorXd& x, const std::funct
         return r;
       }
       const auto d = dir_.col(i);
-      const double alpha = goldenSection(s_.lineLo, s_.lineHi, s_.lineTolerance, [&](double a) {
-        trial_ = x + a * d;
-        return f(trial_);
-      }, &r.evaluations);
+      const double alpha = goldenSection(
+          s_.lineLo, s_.lineHi, s_.lineTolerance,
+          [&](double a) {
+            trial_ = x + a * d;
+            return f(trial_);
+          },
+          &r.evaluations);
       x += alpha * d;
     }
     step_ = x - start_;

@@ -9,8 +9,8 @@
 namespace wb::nmpc {
 
 ArmSegments::ArmSegments(const model::RobotModel& m, double linkRadius)
-    : m_(m), ws_(m), linkRadius_(linkRadius),
-      a_(static_cast<std::size_t>(m.dof() + 1)), b_(static_cast<std::size_t>(m.dof() + 1)) {
+    : m_(m), ws_(m), linkRadius_(linkRadius), a_(static_cast<std::size_t>(m.dof() + 1)),
+      b_(static_cast<std::size_t>(m.dof() + 1)) {
   update(m.readyPose());
 }
 

@@ -103,28 +103,31 @@ bool CsvRecorder::writeSidecar(const std::string* endReason) const {
   nlohmann::json stops = nlohmann::json::object();
   for (int r = 0; r <= static_cast<int>(engine::kLastStopReason); ++r)
     stops[std::to_string(r)] = engine::stopReasonName(static_cast<engine::StopReason>(r));
-  nlohmann::json side = {
-      {"format", "wb-recording/2"},
-      {"csv", path_},
-      {"robot", info_.robot},
-      {"link", info_.link},
-      {"controller", info_.controller},
-      {"period_s", info_.period},
-      {"dof", info_.dof},
-      {"start_time_utc", startStamp_},
-      {"version", "Tracking Workbench " WB_VERSION},
-      {"columns", header(dof_, model_ != nullptr)},
-      {"units", {{"t", "s since the recording started"}, {"engine_t", "s on the engine's clock (since its run started)"},
-                 {"q, q_ref, q_cmd", "rad (m for prismatic joints)"}, {"qd", "rad/s"},
-                 {"x, y, z", "m, the tool in the base frame"},
-                 {"roll, pitch, yaw", "rad, R = Rz(yaw) Ry(pitch) Rx(roll); _cmd from q_cmd, the others from q"},
-                 {"wake_latency, compute", "us"}}},
-      {"tool_pose", model_ != nullptr},
-      {"stop_codes", stops},
-      {"flags", "bits: 1 feedback ok, 2 position clamped, 4 velocity clamped, 8 acceleration clamped, 16 braking, "
-                "32 non-finite controller output held, 64 stopped, 128 overrun, 256 task finished, "
-                "512 target rejected by the robot controller"},
-      {"finished", endReason != nullptr}};
+  nlohmann::json side = {{"format", "wb-recording/2"},
+                         {"csv", path_},
+                         {"robot", info_.robot},
+                         {"link", info_.link},
+                         {"controller", info_.controller},
+                         {"period_s", info_.period},
+                         {"dof", info_.dof},
+                         {"start_time_utc", startStamp_},
+                         {"version", "Tracking Workbench " WB_VERSION},
+                         {"columns", header(dof_, model_ != nullptr)},
+                         {"units",
+                          {{"t", "s since the recording started"},
+                           {"engine_t", "s on the engine's clock (since its run started)"},
+                           {"q, q_ref, q_cmd", "rad (m for prismatic joints)"},
+                           {"qd", "rad/s"},
+                           {"x, y, z", "m, the tool in the base frame"},
+                           {"roll, pitch, yaw", "rad, R = Rz(yaw) Ry(pitch) Rx(roll); _cmd from q_cmd, the others from q"},
+                           {"wake_latency, compute", "us"}}},
+                         {"tool_pose", model_ != nullptr},
+                         {"stop_codes", stops},
+                         {"flags",
+                          "bits: 1 feedback ok, 2 position clamped, 4 velocity clamped, 8 acceleration clamped, 16 braking, "
+                          "32 non-finite controller output held, 64 stopped, 128 overrun, 256 task finished, "
+                          "512 target rejected by the robot controller"},
+                         {"finished", endReason != nullptr}};
   if (!poseNote_.empty()) side["tool_pose_note"] = poseNote_;
   if (endReason) {
     // Cycle numbers are consecutive on the engine: a gap is a sample its ring could not take.

@@ -20,8 +20,8 @@ int orderOf(Method m);
 class Integrator {
  public:
   Integrator(Method method, int stateSize)
-      : method_(method), k1_(stateSize), k2_(stateSize), k3_(stateSize), k4_(stateSize), k5_(stateSize),
-        k6_(stateSize), xs_(stateSize) {}
+      : method_(method), k1_(stateSize), k2_(stateSize), k3_(stateSize), k4_(stateSize), k5_(stateSize), k6_(stateSize),
+        xs_(stateSize) {}
   Method method() const { return method_; }
 
   /// Advance x by one step h from time t.
@@ -63,8 +63,7 @@ class Integrator {
         xs_ = x + h * ((9017.0 / 3168) * k1_ - (355.0 / 33) * k2_ + (46732.0 / 5247) * k3_ + (49.0 / 176) * k4_ -
                        (5103.0 / 18656) * k5_);
         f(t + h, xs_, k6_);
-        x += h * ((35.0 / 384) * k1_ + (500.0 / 1113) * k3_ + (125.0 / 192) * k4_ - (2187.0 / 6784) * k5_ +
-                  (11.0 / 84) * k6_);
+        x += h * ((35.0 / 384) * k1_ + (500.0 / 1113) * k3_ + (125.0 / 192) * k4_ - (2187.0 / 6784) * k5_ + (11.0 / 84) * k6_);
         break;
     }
   }

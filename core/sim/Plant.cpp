@@ -59,12 +59,8 @@ void Plant::derivative(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::
   dx.head(n_) = qd;
   switch (opt_.kind) {
     case PlantKind::Rigid:
-    case PlantKind::Motors:
-      tau_ = u;
-      break;
-    case PlantKind::Voltage:
-      dynamics::motorTorqueFromVoltage(m_, qd, u, tau_);
-      break;
+    case PlantKind::Motors: tau_ = u; break;
+    case PlantKind::Voltage: dynamics::motorTorqueFromVoltage(m_, qd, u, tau_); break;
     case PlantKind::Elastic: {
       const auto th = x.segment(2 * n_, n_), thd = x.segment(3 * n_, n_);
       coupling_ = ks_.cwiseProduct(th - q) + bs_.cwiseProduct(thd - qd);

@@ -21,7 +21,7 @@ enum class PlantKind {
 struct PlantOptions {
   PlantKind kind = PlantKind::Rigid;
   Method method = Method::Ode4;
-  int substeps = 1;     ///< integrator steps per step() call
+  int substeps = 1;  ///< integrator steps per step() call
   bool friction = false;
   double smoothVelocity = 1e-3;  ///< Coulomb friction as tanh(qd / this), rad/s
 };

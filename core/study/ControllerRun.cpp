@@ -11,8 +11,17 @@
 namespace wb::study {
 
 std::vector<std::string> controllerNames() {
-  return {"pd",  "pid", "pd+gravity", "feedforward", "computed-torque-pd", "computed-torque-pid", "lqr",
-          "adaptive-slotine-li", "pd+neural", "nmpc-powell", "nmpc-lm"};
+  return {"pd",
+          "pid",
+          "pd+gravity",
+          "feedforward",
+          "computed-torque-pd",
+          "computed-torque-pid",
+          "lqr",
+          "adaptive-slotine-li",
+          "pd+neural",
+          "nmpc-powell",
+          "nmpc-lm"};
 }
 
 ControllerRun runController(const ControllerRunRequest& req) {

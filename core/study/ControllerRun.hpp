@@ -14,14 +14,14 @@
 namespace wb::study {
 
 struct ControllerRunRequest {
-  std::string robot = "puma560";    ///< a built-in name or a robot file
-  std::string controller = "pd";    ///< one of controllerNames()
-  double bandwidth = 25;            ///< rad/s, the closed loops of the tracking controllers
+  std::string robot = "puma560";  ///< a built-in name or a robot file
+  std::string controller = "pd";  ///< one of controllerNames()
+  double bandwidth = 25;          ///< rad/s, the closed loops of the tracking controllers
   nmpc::Horizon horizon = nmpc::Horizon::short20ms();
-  std::vector<nmpc::Sphere> spheres;      ///< for the NMPC
-  double speed = 0.5;               ///< share of the joint limits the sweep uses
-  double dt = 1e-3;                 ///< control period [s]
-  double settle = 0.5;              ///< s after the sweep
+  std::vector<nmpc::Sphere> spheres;  ///< for the NMPC
+  double speed = 0.5;                 ///< share of the joint limits the sweep uses
+  double dt = 1e-3;                   ///< control period [s]
+  double settle = 0.5;                ///< s after the sweep
   const std::atomic<bool>* cancel = nullptr;
   std::atomic<double>* progress = nullptr;
 };

@@ -8,15 +8,17 @@
 
 namespace wb::trajectory {
 
-Sampled sampleAndCompare(const model::RobotModel& m, const CartesianPath& path, const JointTrajectory& traj,
-                         int samples) {
+Sampled sampleAndCompare(const model::RobotModel& m, const CartesianPath& path, const JointTrajectory& traj, int samples) {
   if (samples < 2) throw std::invalid_argument("need at least 2 samples (got " + std::to_string(samples) + ")");
   Sampled s;
   const int n = m.dof();
   kinematics::KinematicsWorkspace ws(m);
   Eigen::VectorXd q(n), qd(n), qdd(n);
   double sum = 0;
-  struct Worst { bool hit = false; double time = 0, value = 0; };
+  struct Worst {
+    bool hit = false;
+    double time = 0, value = 0;
+  };
   std::vector<Worst> vel(n), acc(n);
   for (int k = 0; k < samples; ++k) {
     const double t = traj.startTime() + (traj.endTime() - traj.startTime()) * k / (samples - 1);
@@ -43,8 +45,7 @@ Sampled sampleAndCompare(const model::RobotModel& m, const CartesianPath& path, 
   for (int j = 0; j < n; ++j) {
     const auto& l = m.joints[j].limits;
     if (vel[j].hit) s.violations.push_back({j, m.joints[j].name, "velocity", vel[j].time, vel[j].value, l.velocity});
-    if (acc[j].hit)
-      s.violations.push_back({j, m.joints[j].name, "acceleration", acc[j].time, acc[j].value, l.acceleration});
+    if (acc[j].hit) s.violations.push_back({j, m.joints[j].name, "acceleration", acc[j].time, acc[j].value, l.acceleration});
   }
   return s;
 }

@@ -9,11 +9,11 @@
 namespace wb::trajectory {
 
 struct LimitViolation {
-  int joint = 0;          ///< index
+  int joint = 0;  ///< index
   std::string jointName;
-  std::string kind;       ///< "velocity" or "acceleration"
-  double time = 0;        ///< first sample where it happens [s]
-  double value = 0;       ///< largest |value| over the run
+  std::string kind;  ///< "velocity" or "acceleration"
+  double time = 0;   ///< first sample where it happens [s]
+  double value = 0;  ///< largest |value| over the run
   double limit = 0;
 };
 
@@ -27,7 +27,6 @@ struct Sampled {
 };
 
 /// `samples` >= 2 evenly spaced times over the trajectory, first and last included.
-Sampled sampleAndCompare(const model::RobotModel& m, const CartesianPath& path, const JointTrajectory& traj,
-                         int samples);
+Sampled sampleAndCompare(const model::RobotModel& m, const CartesianPath& path, const JointTrajectory& traj, int samples);
 
 }  // namespace wb::trajectory

@@ -10,8 +10,8 @@
 
 namespace wb::trajectory {
 
-double moveDuration(const model::RobotModel& m, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                    double speedScale, double minDuration) {
+double moveDuration(const model::RobotModel& m, const Eigen::VectorXd& a, const Eigen::VectorXd& b, double speedScale,
+                    double minDuration) {
   double T = minDuration;
   for (int i = 0; i < m.dof(); ++i) {
     const auto& l = m.joints[static_cast<std::size_t>(i)].limits;
@@ -30,8 +30,8 @@ std::string fmt(double v) {
 }
 }  // namespace
 
-std::unique_ptr<JointTrajectory> jointMove(const model::RobotModel& m, const Eigen::VectorXd& a,
-                                           const Eigen::VectorXd& b, double speedScale) {
+std::unique_ptr<JointTrajectory> jointMove(const model::RobotModel& m, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                           double speedScale) {
   if (a.size() != m.dof() || b.size() != m.dof())
     throw TrajectoryError("move: expected " + std::to_string(m.dof()) + " joint values");
   const int bad = m.firstJointOutsideLimits(b);
@@ -47,8 +47,7 @@ std::unique_ptr<JointTrajectory> jointMove(const model::RobotModel& m, const Eig
   return approximate(Method::Ptp5, k);
 }
 
-std::unique_ptr<JointTrajectory> parseJointPath(const std::string& text, const std::string& origin,
-                                               const model::RobotModel& m) {
+std::unique_ptr<JointTrajectory> parseJointPath(const std::string& text, const std::string& origin, const model::RobotModel& m) {
   auto fail = [&](const std::string& field, const std::string& why) -> TrajectoryError {
     return TrajectoryError(origin + ": " + field + ": " + why);
   };
@@ -78,8 +77,8 @@ std::unique_ptr<JointTrajectory> parseJointPath(const std::string& text, const s
     if (!pt.is_object() || !pt.contains("t") || !pt["t"].is_number() || !pt.contains("q") || !pt["q"].is_array())
       throw fail(where, "expected {\"t\": seconds, \"q\": [...]}");
     if (static_cast<int>(pt["q"].size()) != n)
-      throw fail(where + ".q", std::to_string(pt["q"].size()) + " values, the robot " + m.name + " has " +
-                                   std::to_string(n) + " joints");
+      throw fail(where + ".q",
+                 std::to_string(pt["q"].size()) + " values, the robot " + m.name + " has " + std::to_string(n) + " joints");
     Eigen::VectorXd q(n);
     for (int i = 0; i < n; ++i) {
       if (!pt["q"][static_cast<std::size_t>(i)].is_number()) throw fail(where + ".q[" + std::to_string(i) + "]", "not a number");
@@ -87,7 +86,9 @@ std::unique_ptr<JointTrajectory> parseJointPath(const std::string& text, const s
       q[i] = (unit == "deg" && m.joints[static_cast<std::size_t>(i)].revolute()) ? v * M_PI / 180 : v;
     }
     const int bad = m.firstJointOutsideLimits(q);
-    if (bad >= 0) throw fail(where + ".q[" + std::to_string(bad) + "]", "outside the limits of joint " + m.joints[static_cast<std::size_t>(bad)].name);
+    if (bad >= 0)
+      throw fail(where + ".q[" + std::to_string(bad) + "]",
+                 "outside the limits of joint " + m.joints[static_cast<std::size_t>(bad)].name);
     const double t = pt["t"].get<double>();
     if (!std::isfinite(t) || (!k.t.empty() && !(t > k.t.back()))) throw fail(where + ".t", "times must increase");
     k.t.push_back(t);

@@ -13,11 +13,11 @@ namespace wb::trajectory {
 /// Shortest duration of a ptp5 move a -> b that keeps every joint within speedScale of its
 /// velocity and acceleration limits (peak velocity 1.875 d/T, peak acceleration 5.7735 d/T^2),
 /// at least minDuration.
-double moveDuration(const model::RobotModel& m, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                    double speedScale = 0.5, double minDuration = 0.2);
+double moveDuration(const model::RobotModel& m, const Eigen::VectorXd& a, const Eigen::VectorXd& b, double speedScale = 0.5,
+                    double minDuration = 0.2);
 /// A ptp5 move a -> b starting at time 0. Throws TrajectoryError if b is outside the limits.
-std::unique_ptr<JointTrajectory> jointMove(const model::RobotModel& m, const Eigen::VectorXd& a,
-                                           const Eigen::VectorXd& b, double speedScale = 0.5);
+std::unique_ptr<JointTrajectory> jointMove(const model::RobotModel& m, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                                           double speedScale = 0.5);
 
 /// A joint waypoint file:
 ///   {"format": "wb-joint-path/1", "angle_unit": "rad" | "deg", "method": "ptp5" | "spline3" | ...,
@@ -26,6 +26,6 @@ std::unique_ptr<JointTrajectory> jointMove(const model::RobotModel& m, const Eig
 /// increasing, a point outside the limits, unknown method).
 std::unique_ptr<JointTrajectory> loadJointPath(const std::string& path, const model::RobotModel& m);
 [[nodiscard]] std::unique_ptr<JointTrajectory> parseJointPath(const std::string& text, const std::string& origin,
-                                               const model::RobotModel& m);
+                                                              const model::RobotModel& m);
 
 }  // namespace wb::trajectory

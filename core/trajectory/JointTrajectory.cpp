@@ -86,8 +86,7 @@ Eigen::MatrixXd hermiteMatrix(int degree, double T) {
 
 // Every segment's coefficients from boundary values, as one block-diagonal system: block s is
 // hermiteMatrix(degree, h_s). With equal segment times all blocks are the same matrix, factored once.
-std::unique_ptr<PiecewisePolynomial> hermite(Method m, const Knots& k, int degree,
-                                             const std::vector<Eigen::VectorXd>& v,
+std::unique_ptr<PiecewisePolynomial> hermite(Method m, const Knots& k, int degree, const std::vector<Eigen::VectorXd>& v,
                                              const std::vector<Eigen::VectorXd>& a) {
   const int n = static_cast<int>(k.q.front().size()), S = static_cast<int>(k.t.size()) - 1;
   auto traj = std::make_unique<PiecewisePolynomial>(m, k.t, n, degree);

@@ -11,12 +11,12 @@
 namespace wb::trajectory {
 
 enum class Method {
-  Ptp3,     ///< cubic per segment, at rest at every knot (point to point)
-  Ptp5,     ///< quintic per segment, at rest (zero velocity and acceleration) at every knot
-  Spline3,  ///< C2 cubic spline through the knots, clamped: zero velocity at the first and last knot
-  Spline5,  ///< quintic Hermite through the knots' q, qd = J^+ xdot, qdd = J^+ (xddot - Jdot qd): C2
-  Bspline2, ///< quadratic Bezier per segment, middle control point where the knot tangents meet (nearest point
-            ///< of the carried-in tangent line when they do not): G1
+  Ptp3,      ///< cubic per segment, at rest at every knot (point to point)
+  Ptp5,      ///< quintic per segment, at rest (zero velocity and acceleration) at every knot
+  Spline3,   ///< C2 cubic spline through the knots, clamped: zero velocity at the first and last knot
+  Spline5,   ///< quintic Hermite through the knots' q, qd = J^+ xdot, qdd = J^+ (xddot - Jdot qd): C2
+  Bspline2,  ///< quadratic Bezier per segment, middle control point where the knot tangents meet (nearest point
+             ///< of the carried-in tangent line when they do not): G1
 };
 const char* methodName(Method m);
 [[nodiscard]] bool parseMethod(const std::string& s, Method& out);

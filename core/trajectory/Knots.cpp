@@ -21,8 +21,7 @@ bool parsePlacement(const std::string& s, KnotPlacement& out) {
   return true;
 }
 
-std::vector<double> knotTimes(const CartesianPath& path, int count, KnotPlacement placement,
-                              std::vector<std::string>* warnings) {
+std::vector<double> knotTimes(const CartesianPath& path, int count, KnotPlacement placement, std::vector<std::string>* warnings) {
   if (count < 2) throw std::invalid_argument("need at least 2 knots (got " + std::to_string(count) + ")");
   const double T = path.duration();
   std::vector<double> t(count);
@@ -66,8 +65,8 @@ Knots solveKnots(const model::RobotModel& m, const CartesianPath& path, const Ei
     std::ostringstream os;
     os.precision(4);
     const Eigen::Vector3d p = targetAt(k).p;
-    os << "knot " << k + 1 << " of " << count << " (t = " << out.t[k] << " s, x = [" << p.x() << ", " << p.y() << ", "
-       << p.z() << "] m) is out of reach of " << m.name << ": " << why;
+    os << "knot " << k + 1 << " of " << count << " (t = " << out.t[k] << " s, x = [" << p.x() << ", " << p.y() << ", " << p.z()
+       << "] m) is out of reach of " << m.name << ": " << why;
     return TrajectoryError(os.str());
   };
   // Follow the path from each solution at the first knot, always taking the solution nearest the

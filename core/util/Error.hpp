@@ -14,9 +14,7 @@ class Error : public std::runtime_error {
  public:
   explicit Error(std::string reason) : Error({}, {}, std::move(reason)) {}
   Error(std::string file, std::string field, std::string reason)
-      : std::runtime_error(compose(file, field, reason)),
-        file_(std::move(file)),
-        field_(std::move(field)),
+      : std::runtime_error(compose(file, field, reason)), file_(std::move(file)), field_(std::move(field)),
         reason_(std::move(reason)) {}
   /// The file (or input) refused; empty when there is none.
   const std::string& file() const { return file_; }

@@ -24,11 +24,11 @@ const char* backgroundMethodName(BackgroundMethod m);
 
 struct BackgroundOptions {
   BackgroundMethod method = BackgroundMethod::ScharrDiff;
-  double edgeThreshold = 12;   ///< scharr-diff: grey levels of edge difference
-  double greyThreshold = 25;   ///< diff, running-average: levels of difference (largest over B, G, R)
-  double averageRate = 0.05;   ///< running-average: a per frame
-  double mog2Rate = 0.002;     ///< mog2: learning rate per frame while running
-  double mog2VarMin = 9;       ///< mog2: floor of each Gaussian's variance (grey levels^2)
+  double edgeThreshold = 12;  ///< scharr-diff: grey levels of edge difference
+  double greyThreshold = 25;  ///< diff, running-average: levels of difference (largest over B, G, R)
+  double averageRate = 0.05;  ///< running-average: a per frame
+  double mog2Rate = 0.002;    ///< mog2: learning rate per frame while running
+  double mog2VarMin = 9;      ///< mog2: floor of each Gaussian's variance (grey levels^2)
 };
 
 class BackgroundModel {

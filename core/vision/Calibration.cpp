@@ -76,8 +76,8 @@ std::vector<Camera> boardViewCameras(const Camera& c, const Chessboard& board, i
   std::vector<Camera> views;
   for (int k = 0; k < n; ++k) {
     const double az = 2 * M_PI * k / n, tilt = 0.25 + 0.35 * ((k % 3) / 2.0);
-    const Eigen::Vector3d eye =
-        centre + distance * Eigen::Vector3d(std::sin(tilt) * std::cos(az), std::sin(tilt) * std::sin(az), std::cos(tilt));
+    const Eigen::Vector3d eye = centre + distance * Eigen::Vector3d(std::sin(tilt) * std::cos(az), std::sin(tilt) * std::sin(az),
+                                                                    std::cos(tilt));
     const Eigen::Vector3d up = Eigen::AngleAxisd(0.3 * k, Eigen::Vector3d::UnitZ()) * Eigen::Vector3d::UnitY();
     Camera v = Camera::lookAt(c.name, eye, centre, up, 60, c.width, c.height);
     v.K = c.K;
@@ -121,7 +121,8 @@ Camera locateCamera(const Camera& c, const std::vector<Eigen::Vector3d>& world, 
   if (world.size() != pixels.size())
     throw CameraFileError("reference points: " + std::to_string(world.size()) + " world points but " +
                           std::to_string(pixels.size()) + " image points");
-  if (world.size() < 4) throw CameraFileError("reference points: a camera's pose needs at least 4, got " + std::to_string(world.size()));
+  if (world.size() < 4)
+    throw CameraFileError("reference points: a camera's pose needs at least 4, got " + std::to_string(world.size()));
   std::vector<cv::Point3d> W;
   std::vector<cv::Point2d> P;
   for (std::size_t i = 0; i < world.size(); ++i) {

@@ -15,8 +15,8 @@
 namespace wb::vision {
 
 struct Chessboard {
-  int cols = 9, rows = 6;   ///< inner corners
-  double square = 0.025;    ///< m
+  int cols = 9, rows = 6;  ///< inner corners
+  double square = 0.025;   ///< m
   /// "9x6" -> board; false if malformed (each at least 2).
   static bool parse(const std::string& text, Chessboard& out);
   /// The inner corners in the board's frame (z = 0), row by row.
@@ -24,8 +24,8 @@ struct Chessboard {
 };
 
 struct CalibrationResult {
-  Camera camera;                 ///< K and distortion; R = I, t = 0
-  double rms = 0;                ///< px, OpenCV's reprojection RMS over every used corner
+  Camera camera;                            ///< K and distortion; R = I, t = 0
+  double rms = 0;                           ///< px, OpenCV's reprojection RMS over every used corner
   std::vector<std::string> used, rejected;  ///< images with and without a board found
 };
 

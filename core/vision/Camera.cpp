@@ -50,9 +50,9 @@ Camera Camera::lookAt(const std::string& name, const Eigen::Vector3d& eye, const
   c.name = name;
   c.width = width;
   c.height = height;
-  const Eigen::Vector3d z = (target - eye).normalized();      // optical axis
-  const Eigen::Vector3d x = z.cross(up).normalized();         // image right
-  const Eigen::Vector3d y = z.cross(x);                       // image down
+  const Eigen::Vector3d z = (target - eye).normalized();  // optical axis
+  const Eigen::Vector3d x = z.cross(up).normalized();     // image right
+  const Eigen::Vector3d y = z.cross(x);                   // image down
   c.R.row(0) = x.transpose();
   c.R.row(1) = y.transpose();
   c.R.row(2) = z.transpose();

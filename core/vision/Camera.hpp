@@ -17,11 +17,11 @@ struct Ray {
 
 struct Camera {
   std::string name;
-  Eigen::Matrix3d K = Eigen::Matrix3d::Identity();           ///< px
+  Eigen::Matrix3d K = Eigen::Matrix3d::Identity();                         ///< px
   Eigen::Matrix<double, 5, 1> dist = Eigen::Matrix<double, 5, 1>::Zero();  ///< k1 k2 p1 p2 k3
-  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();           ///< world -> camera
-  Eigen::Vector3d t = Eigen::Vector3d::Zero();               ///< m
-  int width = 320, height = 240;                             ///< px
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();                         ///< world -> camera
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();                             ///< m
+  int width = 320, height = 240;                                           ///< px
 
   Eigen::Vector3d centre() const { return -R.transpose() * t; }
   /// Pixel of a world point; false if it is not in front of the camera.

@@ -36,8 +36,9 @@ cv::Mat matrix(const cv::FileStorage& fs, const std::string& path, const char* f
 
 void expectSize(const cv::Mat& m, int rows, int cols, const std::string& path, const char* field) {
   if (m.rows != rows || m.cols != cols)
-    fail(path, field, "must be " + std::to_string(rows) + "x" + std::to_string(cols) + " (is " +
-                          std::to_string(m.rows) + "x" + std::to_string(m.cols) + ")");
+    fail(path, field,
+         "must be " + std::to_string(rows) + "x" + std::to_string(cols) + " (is " + std::to_string(m.rows) + "x" +
+             std::to_string(m.cols) + ")");
 }
 
 int integer(const cv::FileStorage& fs, const std::string& path, const char* field) {
@@ -71,7 +72,9 @@ Camera loadCamera(const std::string& path) {
   if (d.total() < 4) fail(path, "distortion_coefficients", "needs at least 4 values (k1 k2 p1 p2 [k3])");
   for (int i = 0; i < 5 && i < static_cast<int>(d.total()); ++i) c.dist[i] = d.at<double>(i);
   for (int i = 5; i < static_cast<int>(d.total()); ++i)
-    if (d.at<double>(i) != 0) fail(path, "distortion_coefficients", "uses the rational or thin-prism model (values past k3), which the workbench does not");
+    if (d.at<double>(i) != 0)
+      fail(path, "distortion_coefficients",
+           "uses the rational or thin-prism model (values past k3), which the workbench does not");
   const cv::Mat R = matrix(fs, path, "rotation_matrix");
   expectSize(R, 3, 3, path, "rotation_matrix");
   for (int r = 0; r < 3; ++r)

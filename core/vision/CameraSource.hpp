@@ -62,11 +62,11 @@ class SharedScene {
 };
 
 struct SourceSpec {
-  std::string kind;       ///< "synthetic", "v4l2", "file"
-  std::string location;   ///< v4l2: /dev/videoN or an index; file: a video file or an image directory
+  std::string kind;      ///< "synthetic", "v4l2", "file"
+  std::string location;  ///< v4l2: /dev/videoN or an index; file: a video file or an image directory
   SourceMode mode;
-  bool loop = true;       ///< file: start again at the end
-  double exposure = -1;   ///< v4l2: OpenCV's CAP_PROP_EXPOSURE where supported; < 0: automatic
+  bool loop = true;      ///< file: start again at the end
+  double exposure = -1;  ///< v4l2: OpenCV's CAP_PROP_EXPOSURE where supported; < 0: automatic
   // Synthetic: what to render and through which calibrated camera.
   const model::RobotModel* robot = nullptr;
   std::shared_ptr<const SharedScene> scene;

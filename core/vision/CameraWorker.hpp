@@ -16,22 +16,22 @@ namespace wb::vision {
 
 struct CameraResult {
   Frame frame;
-  Camera camera;               ///< the calibration this frame was processed with (scaled for a binned mode)
+  Camera camera;  ///< the calibration this frame was processed with (scaled for a binned mode)
   std::vector<Blob> blobs;
-  cv::Mat armMask;             ///< 255 where the arm is (masked out)
-  cv::Mat edges;               ///< Scharr edge magnitude (8 bit), when overlays ask for it
-  cv::Mat change;              ///< the objects before blobs (255)
+  cv::Mat armMask;                   ///< 255 where the arm is (masked out)
+  cv::Mat edges;                     ///< Scharr edge magnitude (8 bit), when overlays ask for it
+  cv::Mat change;                    ///< the objects before blobs (255)
   std::vector<cv::Point2f> corners;  ///< FAST corners, when overlays ask for them
   StageTimes times;
-  double processSeconds = 0;   ///< mask + pipeline + overlays
+  double processSeconds = 0;  ///< mask + pipeline + overlays
 };
 
 struct CameraStats {
   std::uint64_t frames = 0, dropped = 0;
-  double fps = 0;              ///< measured over the last half second
-  double processMs = 0;        ///< the last frame's processing time
+  double fps = 0;        ///< measured over the last half second
+  double processMs = 0;  ///< the last frame's processing time
   bool running = false;
-  std::string error;           ///< why it stopped (or the last frame it refused), empty if fine
+  std::string error;  ///< why it stopped (or the last frame it refused), empty if fine
 };
 
 class CameraWorker {

@@ -12,9 +12,9 @@
 namespace wb::vision {
 
 struct Frame {
-  cv::Mat image;           ///< BGR, 8 bit
-  std::uint64_t seq = 0;   ///< per camera, from 1
-  double stamp = 0;        ///< s, the source's clock at capture
+  cv::Mat image;          ///< BGR, 8 bit
+  std::uint64_t seq = 0;  ///< per camera, from 1
+  double stamp = 0;       ///< s, the source's clock at capture
 };
 
 template <class T>

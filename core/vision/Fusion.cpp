@@ -121,7 +121,8 @@ world::ObstacleSet toObstacleSet(const std::vector<FusedObject>& objects, double
   std::vector<const FusedObject*> order;
   order.reserve(objects.size());
   for (const auto& o : objects) order.push_back(&o);
-  std::stable_sort(order.begin(), order.end(), [](const FusedObject* a, const FusedObject* b) { return a->confidence > b->confidence; });
+  std::stable_sort(order.begin(), order.end(),
+                   [](const FusedObject* a, const FusedObject* b) { return a->confidence > b->confidence; });
   world::ObstacleSet set;
   set.stamp = stamp;
   for (const FusedObject* o : order) {

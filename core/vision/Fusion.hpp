@@ -24,23 +24,23 @@ struct CameraBlobs {
 struct FusedObject {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< m (pairwise-midpoint estimate)
   Eigen::Vector3d dlt = Eigen::Vector3d::Zero();     ///< m (least-squares estimate)
-  double radius = 0;          ///< m, from the blobs' extents and depths
-  double stamp = 0;           ///< s, when it was last seen by two or more cameras
-  int cameras = 0;            ///< how many saw it then
-  double confidence = 0;      ///< cameras / cameras in the rig, 0 when stale
-  double gap = 0;             ///< largest ray gap of its group [m]
-  double reprojection = 0;    ///< RMS reprojection error of `centre` [px]
-  double dltReprojection = 0; ///< the same for `dlt` [px]
-  std::vector<int> views;     ///< the cameras that saw it (CameraBlobs::index), ascending
+  double radius = 0;                                 ///< m, from the blobs' extents and depths
+  double stamp = 0;                                  ///< s, when it was last seen by two or more cameras
+  int cameras = 0;                                   ///< how many saw it then
+  double confidence = 0;                             ///< cameras / cameras in the rig, 0 when stale
+  double gap = 0;                                    ///< largest ray gap of its group [m]
+  double reprojection = 0;                           ///< RMS reprojection error of `centre` [px]
+  double dltReprojection = 0;                        ///< the same for `dlt` [px]
+  std::vector<int> views;                            ///< the cameras that saw it (CameraBlobs::index), ascending
   bool stale = false;
 };
 
 struct FusionOptions {
-  double maxGap = 0.02;           ///< m, rays of one object pass closer than this
-  double maxReprojection = 3.0;   ///< px, a group stays within this
-  double colourTolerance = 60;    ///< BGR distance between a group's blobs; < 0: colour not used
-  double holdTime = 0.5;          ///< s an unseen object is kept (stale)
-  double matchDistance = 0.08;    ///< m, the same object from one update to the next
+  double maxGap = 0.02;          ///< m, rays of one object pass closer than this
+  double maxReprojection = 3.0;  ///< px, a group stays within this
+  double colourTolerance = 60;   ///< BGR distance between a group's blobs; < 0: colour not used
+  double holdTime = 0.5;         ///< s an unseen object is kept (stale)
+  double matchDistance = 0.08;   ///< m, the same object from one update to the next
 };
 
 class Fusion {

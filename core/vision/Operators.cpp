@@ -40,7 +40,8 @@ std::vector<cv::Point2f> susanCorners(const cv::Mat& grey, const SusanOptions& o
   const auto& mask = susanMask();
   // Similarity by grey-level difference, as a table: c(d) = exp(-(d / t)^6).
   std::array<double, 511> sim{};
-  for (int d = -255; d <= 255; ++d) sim[static_cast<std::size_t>(d + 255)] = std::exp(-std::pow(d / static_cast<double>(opt.brightness), 6));
+  for (int d = -255; d <= 255; ++d)
+    sim[static_cast<std::size_t>(d + 255)] = std::exp(-std::pow(d / static_cast<double>(opt.brightness), 6));
   const double g = opt.geometric * static_cast<double>(mask.size());
   cv::Mat response = cv::Mat::zeros(grey.size(), CV_32F);
   for (int y = 3; y < grey.rows - 3; ++y)
@@ -127,8 +128,8 @@ std::vector<cv::KeyPoint> logBlobs(const cv::Mat& grey, double sigma, double thr
       const float v = L.at<float>(y, x);
       if (std::abs(v) < threshold) continue;
       if ((v > 0 && v == mx.at<float>(y, x)) || (v < 0 && v == mn.at<float>(y, x)))
-        out.emplace_back(cv::Point2f(static_cast<float>(x), static_cast<float>(y)), static_cast<float>(2 * sigma * std::sqrt(2.0)), -1.f,
-                         std::abs(v));
+        out.emplace_back(cv::Point2f(static_cast<float>(x), static_cast<float>(y)),
+                         static_cast<float>(2 * sigma * std::sqrt(2.0)), -1.f, std::abs(v));
     }
   return out;
 }
@@ -150,10 +151,8 @@ std::vector<cv::KeyPoint> siftFeatures(const cv::Mat& grey, cv::Mat* descriptors
 std::vector<float> hogDescriptor(const cv::Mat& grey) {
   const cv::HOGDescriptor hog(cv::Size(64, 128), cv::Size(16, 16), cv::Size(8, 8), cv::Size(8, 8), 9);
   cv::Mat window;
-  if (grey.cols >= 64 && grey.rows >= 128)
-    window = grey(cv::Rect((grey.cols - 64) / 2, (grey.rows - 128) / 2, 64, 128));
-  else
-    cv::resize(grey, window, cv::Size(64, 128));
+  if (grey.cols >= 64 && grey.rows >= 128) window = grey(cv::Rect((grey.cols - 64) / 2, (grey.rows - 128) / 2, 64, 128));
+  else cv::resize(grey, window, cv::Size(64, 128));
   std::vector<float> d;
   hog.compute(window, d);
   return d;

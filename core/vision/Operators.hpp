@@ -15,9 +15,9 @@ std::vector<cv::Point2f> harrisCorners(const cv::Mat& grey, int maxCorners = 200
 std::vector<cv::KeyPoint> fastCorners(const cv::Mat& grey, int threshold = 20);
 
 struct SusanOptions {
-  int brightness = 27;      ///< t: grey levels within which a pixel counts as like the nucleus
-  double geometric = 0.5;   ///< g as a share of the mask's 37 pixels (0.5 for corners)
-  double minCentroid = 1.0; ///< px: the USAN's centroid must lie this far from the nucleus
+  int brightness = 27;       ///< t: grey levels within which a pixel counts as like the nucleus
+  double geometric = 0.5;    ///< g as a share of the mask's 37 pixels (0.5 for corners)
+  double minCentroid = 1.0;  ///< px: the USAN's centroid must lie this far from the nucleus
 };
 /// SUSAN corners (Smith and Brady 1997): the 37-pixel circular mask, the smooth similarity
 /// exp(-((I - I0) / t)^6), response g - n where the USAN area n < g, the centroid test

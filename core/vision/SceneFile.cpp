@@ -79,7 +79,8 @@ SceneFile parseSceneFile(const std::string& text, const std::string& name) {
   for (std::size_t i = 0; i < spheres.size(); ++i) {
     const std::string w = "/spheres/" + std::to_string(i);
     const json& e = spheres[i];
-    if (!e.is_object() || !e.contains("centre") || !e.contains("radius")) r.fail(w, "want {\"centre\": [x, y, z], \"radius\": r}");
+    if (!e.is_object() || !e.contains("centre") || !e.contains("radius"))
+      r.fail(w, "want {\"centre\": [x, y, z], \"radius\": r}");
     SceneSphere sp;
     sp.centre = r.vec3(e["centre"], w + "/centre");
     if (!e["radius"].is_number() || !(e["radius"].get<double>() > 0)) r.fail(w + "/radius", "want a radius > 0 m");

@@ -30,8 +30,8 @@ struct PipelineOptions {
   cv::Scalar tableLow = cv::Scalar(35, 60, 40), tableHigh = cv::Scalar(90, 255, 255);
   double cannyLow = 50, cannyHigh = 150;
   BackgroundOptions background;  ///< the moving-object stage's method and thresholds
-  int closeSize = 7;          ///< px, closing that turns an object's outline into its area
-  double minArea = 25;        ///< px^2, smaller blobs are noise
+  int closeSize = 7;             ///< px, closing that turns an object's outline into its area
+  double minArea = 25;           ///< px^2, smaller blobs are noise
 };
 
 struct StageTimes {
@@ -53,9 +53,9 @@ class ScenePipeline {
   std::vector<Blob> process(const cv::Mat& bgr, const cv::Mat& armMask = {});
 
   const StageTimes& times() const { return times_; }
-  const cv::Mat& tableRegion() const { return tableRegion_; }            ///< 255 inside the table's hull
+  const cv::Mat& tableRegion() const { return tableRegion_; }               ///< 255 inside the table's hull
   const std::vector<cv::Vec4i>& tableLines() const { return tableLines_; }  ///< hull edges (x1 y1 x2 y2)
-  const cv::Mat& changeMask() const { return change_; }                  ///< the objects, before blobs
+  const cv::Mat& changeMask() const { return change_; }                     ///< the objects, before blobs
 
   /// Scharr edge magnitude 0.5 |dI/dx| + 0.5 |dI/dy| of a BGR image (8 bit, the largest channel).
   static cv::Mat scharrEdges(const cv::Mat& bgr) { return BackgroundModel::scharrEdges(bgr); }

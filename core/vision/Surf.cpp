@@ -74,7 +74,8 @@ SurfResult Surf::detectAndCompute(const cv::Mat& grey) const {
     for (int i = 0; i < 4; ++i) {
       maps[static_cast<std::size_t>(i)] = cv::Mat::zeros(rows, cols, CV_64F);
       for (int r = 0; r < rows; ++r)
-        for (int c = 0; c < cols; ++c) maps[static_cast<std::size_t>(i)].at<double>(r, c) = hessianDet(ii, c * step, r * step, L[i]);
+        for (int c = 0; c < cols; ++c)
+          maps[static_cast<std::size_t>(i)].at<double>(r, c) = hessianDet(ii, c * step, r * step, L[i]);
     }
     for (int i = 1; i <= 2; ++i) {
       const int margin = (L[i + 1] / 2) / step + 1;  // the largest filter compared fits inside
@@ -174,8 +175,9 @@ cv::Mat texturedImage(cv::Size size, unsigned seed) {
     cv::circle(m, {rng.uniform(0, size.width), rng.uniform(0, size.height)}, rng.uniform(3, 15), cv::Scalar(rng.uniform(0, 256)),
                cv::FILLED, cv::LINE_AA);
   for (int i = 0; i < 25 * area / 76800; ++i)
-    cv::rectangle(m, cv::Rect(rng.uniform(0, size.width), rng.uniform(0, size.height), 2 * rng.uniform(3, 15), 2 * rng.uniform(3, 15)),
-                  cv::Scalar(rng.uniform(0, 256)), cv::FILLED);
+    cv::rectangle(
+        m, cv::Rect(rng.uniform(0, size.width), rng.uniform(0, size.height), 2 * rng.uniform(3, 15), 2 * rng.uniform(3, 15)),
+        cv::Scalar(rng.uniform(0, 256)), cv::FILLED);
   cv::GaussianBlur(m, m, cv::Size(0, 0), 1.0);
   return m;
 }

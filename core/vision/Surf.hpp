@@ -14,7 +14,7 @@ namespace wb::vision {
 struct SurfOptions {
   double threshold = 0.0004;  ///< det of the Hessian on [0, 1] grey levels, normalised by filter area
   int octaves = 3;
-  bool upright = false;       ///< U-SURF: skip the orientation
+  bool upright = false;  ///< U-SURF: skip the orientation
 };
 
 struct SurfResult {

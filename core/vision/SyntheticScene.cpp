@@ -50,10 +50,11 @@ void SyntheticScene::drawArm(const Camera& c, cv::Mat& img, const cv::Scalar& co
 cv::Mat SyntheticScene::render(const Camera& c) {
   cv::Mat img(c.height, c.width, CV_8UC3, opt_.floorColour);
   const Eigen::Vector3d& tc = opt_.tableCentre;
-  fillProjected(c, img,
-                {tc + Eigen::Vector3d(-opt_.tableHalfX, -opt_.tableHalfY, 0), tc + Eigen::Vector3d(opt_.tableHalfX, -opt_.tableHalfY, 0),
-                 tc + Eigen::Vector3d(opt_.tableHalfX, opt_.tableHalfY, 0), tc + Eigen::Vector3d(-opt_.tableHalfX, opt_.tableHalfY, 0)},
-                opt_.tableColour);
+  fillProjected(
+      c, img,
+      {tc + Eigen::Vector3d(-opt_.tableHalfX, -opt_.tableHalfY, 0), tc + Eigen::Vector3d(opt_.tableHalfX, -opt_.tableHalfY, 0),
+       tc + Eigen::Vector3d(opt_.tableHalfX, opt_.tableHalfY, 0), tc + Eigen::Vector3d(-opt_.tableHalfX, opt_.tableHalfY, 0)},
+      opt_.tableColour);
   // Painter's order: farthest first, the arm drawn where its depth falls among the objects
   // (as one item at its mean depth: the cell's objects are small beside it).
   struct Item {
@@ -78,14 +79,15 @@ cv::Mat SyntheticScene::render(const Camera& c) {
       Eigen::Vector2d px;
       if (!c.project(s.centre, px)) continue;
       const double r = pixelRadius(c, s.radius, it.depth);
-      cv::circle(img, cv::Point(cvRound(px.x() * 16), cvRound(px.y() * 16)), cvRound(r * 16), s.colour, cv::FILLED,
-                 cv::LINE_AA, 4);
+      cv::circle(img, cv::Point(cvRound(px.x() * 16), cvRound(px.y() * 16)), cvRound(r * 16), s.colour, cv::FILLED, cv::LINE_AA,
+                 4);
     } else {
       const auto& b = boxes_[static_cast<std::size_t>(it.index)];
       std::vector<Eigen::Vector3d> corners;
       corners.reserve(8);
       for (int k = 0; k < 8; ++k)
-        corners.push_back(b.centre + Eigen::Vector3d((k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1).cwiseProduct(b.halfSize));
+        corners.push_back(b.centre +
+                          Eigen::Vector3d((k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1).cwiseProduct(b.halfSize));
       fillProjected(c, img, corners, b.colour);
     }
   }

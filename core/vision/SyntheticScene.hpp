@@ -30,12 +30,12 @@ struct SceneOptions {
   /// The table top: centre and half sizes in x and y, height of its surface [m].
   Eigen::Vector3d tableCentre = Eigen::Vector3d(0.3, 0.0, 0.0);
   double tableHalfX = 0.45, tableHalfY = 0.45;
-  cv::Scalar tableColour = cv::Scalar(70, 150, 60);    ///< BGR: green
+  cv::Scalar tableColour = cv::Scalar(70, 150, 60);  ///< BGR: green
   cv::Scalar floorColour = cv::Scalar(110, 110, 110);
-  cv::Scalar armColour = cv::Scalar(30, 140, 235);     ///< orange
-  double linkRadius = 0.03;  ///< m, drawn thickness of the links
-  double noise = 0.0;        ///< std dev of Gaussian pixel noise [grey levels]
-  double gain = 1.0;         ///< lighting: every pixel times this
+  cv::Scalar armColour = cv::Scalar(30, 140, 235);  ///< orange
+  double linkRadius = 0.03;                         ///< m, drawn thickness of the links
+  double noise = 0.0;                               ///< std dev of Gaussian pixel noise [grey levels]
+  double gain = 1.0;                                ///< lighting: every pixel times this
 };
 
 class SyntheticScene {

@@ -27,11 +27,11 @@ struct Observation {
 
 struct Triangulation {
   Eigen::Vector3d midpoint = Eigen::Vector3d::Zero();  ///< centroid of the pairwise midpoints [m]
-  double largestGap = 0;          ///< the largest pair's shortest-segment length [m]
-  int pairs = 0;                  ///< pairs that were not parallel
+  double largestGap = 0;                               ///< the largest pair's shortest-segment length [m]
+  int pairs = 0;                                       ///< pairs that were not parallel
   Eigen::Vector3d dlt = Eigen::Vector3d::Zero();       ///< least-squares estimate [m]
-  double midpointReprojection = 0;  ///< RMS pixel error of `midpoint` over the cameras [px]
-  double dltReprojection = 0;       ///< the same for `dlt` [px]
+  double midpointReprojection = 0;                     ///< RMS pixel error of `midpoint` over the cameras [px]
+  double dltReprojection = 0;                          ///< the same for `dlt` [px]
 };
 
 /// nullopt with fewer than two observations or when every pair is parallel.

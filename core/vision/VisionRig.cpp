@@ -29,8 +29,8 @@ bool VisionRig::start(std::string& error) {
     else error += (error.empty() ? "" : "\n") + e;
   }
   if (started < 2) {
-    error += std::string(error.empty() ? "" : "\n") + "vision: fusion needs two running cameras, " +
-             std::to_string(started) + " started";
+    error += std::string(error.empty() ? "" : "\n") + "vision: fusion needs two running cameras, " + std::to_string(started) +
+             " started";
     for (auto& w : workers_) w->stop();
     return false;
   }

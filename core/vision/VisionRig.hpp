@@ -17,18 +17,18 @@
 namespace wb::vision {
 
 struct RigOptions {
-  double timeout = 0.1;        ///< s a fusion round waits for a slow camera
-  double margin = 0.01;        ///< m added to every radius handed to the NMPC
+  double timeout = 0.1;  ///< s a fusion round waits for a slow camera
+  double margin = 0.01;  ///< m added to every radius handed to the NMPC
   FusionOptions fusion;
 };
 
 struct RigSnapshot {
   std::vector<FusedObject> objects;
   std::uint64_t rounds = 0;
-  std::uint64_t timeouts = 0;      ///< rounds that ran without every camera
-  double fusionMs = 0;             ///< the last round's fusion time
-  double periodMs = 0;             ///< the last interval between rounds
-  double jitterMs = 0;             ///< std dev of that interval over the recent rounds
+  std::uint64_t timeouts = 0;  ///< rounds that ran without every camera
+  double fusionMs = 0;         ///< the last round's fusion time
+  double periodMs = 0;         ///< the last interval between rounds
+  double jitterMs = 0;         ///< std dev of that interval over the recent rounds
 };
 
 class VisionRig {

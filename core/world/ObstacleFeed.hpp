@@ -12,7 +12,7 @@ namespace wb::world {
 struct ObstacleSet {
   static constexpr int kMax = 8;
   int count = 0;
-  double stamp = 0;  ///< s, when the cameras saw them
+  double stamp = 0;                                   ///< s, when the cameras saw them
   std::array<std::array<double, 4>, kMax> spheres{};  ///< x, y, z, radius [m], base frame
 };
 

@@ -18,7 +18,8 @@ bool SyntheticSource::open(std::string& error) {
     return false;
   }
   if (!(spec_.mode.fps > 0 && spec_.mode.fps <= 1000)) {
-    error = "synthetic camera " + spec_.camera.name + ": " + std::to_string(spec_.mode.fps) + " fps is not a rate between 0 and 1000";
+    error = "synthetic camera " + spec_.camera.name + ": " + std::to_string(spec_.mode.fps) +
+            " fps is not a rate between 0 and 1000";
     return false;
   }
   if (!vision::scaleCamera(spec_.camera, spec_.mode.width, spec_.mode.height, camera_)) {

@@ -34,7 +34,8 @@ std::vector<std::string> V4l2Source::devices() {
 int V4l2Source::deviceIndex(const std::string& location) {
   std::string digits = location;
   if (location.rfind("/dev/video", 0) == 0) digits = location.substr(10);
-  if (digits.empty() || digits.size() > 3 || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+  if (digits.empty() || digits.size() > 3 ||
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
     return -1;
   return std::stoi(digits);
 }
@@ -51,10 +52,11 @@ bool V4l2Source::open(std::string& error) {
   const int fd = ::open(path.c_str(), O_RDWR | O_NONBLOCK);
   if (fd < 0) {
     const int e = errno;
-    error = "v4l2 camera: " + path + (e == ENOENT ? " does not exist (no camera attached?)"
-                                      : e == EBUSY ? " is busy (another program uses it)"
-                                      : e == EACCES ? " cannot be opened: permission denied (add the user to group 'video')"
-                                                    : std::string(" cannot be opened: ") + std::strerror(e));
+    error = "v4l2 camera: " + path +
+            (e == ENOENT   ? " does not exist (no camera attached?)"
+             : e == EBUSY  ? " is busy (another program uses it)"
+             : e == EACCES ? " cannot be opened: permission denied (add the user to group 'video')"
+                           : std::string(" cannot be opened: ") + std::strerror(e));
     return false;
   }
   ::close(fd);

@@ -28,7 +28,10 @@ class FlakyLink final : public link::RobotLink {
     ++counters_.received;
     return inner_.receive(fb, t);
   }
-  link::LinkResult send(const link::LinkCommand& c) noexcept override { ++counters_.sent; return inner_.send(c); }
+  link::LinkResult send(const link::LinkCommand& c) noexcept override {
+    ++counters_.sent;
+    return inner_.send(c);
+  }
   void close() noexcept override {}
   int dof() const noexcept override { return inner_.dof(); }
   double period() const noexcept override { return inner_.period(); }

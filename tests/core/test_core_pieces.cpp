@@ -38,7 +38,7 @@ TEST(Statistics, NearestRankPercentilesAgainstHandCountedRanks) {
   EXPECT_DOUBLE_EQ(p.min, 1);
   EXPECT_DOUBLE_EQ(p.max, 1000);
   EXPECT_DOUBLE_EQ(p.mean, 500.5);
-  EXPECT_DOUBLE_EQ(p.p50, 500);   // rank ceil(0.5 * 1000) = 500
+  EXPECT_DOUBLE_EQ(p.p50, 500);  // rank ceil(0.5 * 1000) = 500
   EXPECT_DOUBLE_EQ(p.p99, 990);
   EXPECT_DOUBLE_EQ(p.p999, 999);
   EXPECT_DOUBLE_EQ(util::nearestRank({4.0}, 0.99), 4.0);
@@ -69,8 +69,8 @@ TEST(TrajectoryRun, MovesToTheStartThenFollowsToTheEnd) {
   EXPECT_LT(worst, m->joints[0].limits.velocity * 3.5e-3 * 1.01);
 
   const model::RobotModel twolink = model::loadRobot("twolink");
-  const std::shared_ptr<const trajectory::JointTrajectory> planar =
-      trajectory::jointMove(twolink, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Constant(2, 0.1), 0.5);
+  const std::shared_ptr<const trajectory::JointTrajectory> planar = trajectory::jointMove(twolink, Eigen::VectorXd::Zero(2),
+                                                                                          Eigen::VectorXd::Constant(2, 0.1), 0.5);
   try {
     (void)engine::trajectoryRun(*m, planar);
     FAIL() << "a two-joint trajectory was taken for the RV-2F";

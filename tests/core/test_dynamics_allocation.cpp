@@ -4,7 +4,6 @@
 
 #include "CountingAllocator.hpp"
 
-
 #include "dynamics/EulerLagrange.hpp"
 #include "dynamics/FeedbackLinearization.hpp"
 #include "dynamics/ForwardDynamics.hpp"
@@ -12,7 +11,6 @@
 #include "dynamics/NewtonEuler.hpp"
 #include "model/RobotLoader.hpp"
 #include "sim/Plant.hpp"
-
 
 using namespace wb;
 using Eigen::VectorXd;

@@ -196,12 +196,12 @@ TEST(Capture, GeneratedTrafficReplaysToTheTrueCountsWithEveryFaultCounted) {
 }
 
 TEST(Capture, MalformedLinesAreNamed) {
-  for (const auto& [text, expect] : std::vector<std::pair<std::string, std::string>>{
-           {"0.1 1 > 1A\n0.2 1 < 1A 0G\n", "capture:2: '0G' is not a hex byte"},
-           {"0.1 1 ? 1A\n", "capture:1: want"},
-           {"0.2 1 > 1A\n0.1 1 > 1A\n", "capture:2: time goes backwards"},
-           {"0.1 0 > 1A\n", "capture:1: axis 0 is not 1..16"},
-           {"# comment\n0.1 1 >\n", "capture:2: no bytes"}}) {
+  for (const auto& [text, expect] :
+       std::vector<std::pair<std::string, std::string>>{{"0.1 1 > 1A\n0.2 1 < 1A 0G\n", "capture:2: '0G' is not a hex byte"},
+                                                        {"0.1 1 ? 1A\n", "capture:1: want"},
+                                                        {"0.2 1 > 1A\n0.1 1 > 1A\n", "capture:2: time goes backwards"},
+                                                        {"0.1 0 > 1A\n", "capture:1: axis 0 is not 1..16"},
+                                                        {"# comment\n0.1 1 >\n", "capture:2: no bytes"}}) {
     std::stringstream s(text);
     try {
       readCapture(s, "capture");

@@ -20,9 +20,7 @@ std::shared_ptr<engine::MotionGenerator> moveTo(const Eigen::VectorXd& a, const 
   return std::make_shared<engine::FollowTrajectory>(
       std::shared_ptr<const trajectory::JointTrajectory>(trajectory::jointMove(*test::rv2f(), a, b, speed)));
 }
-Eigen::VectorXd joints(const model::Joints& j, int n) {
-  return Eigen::Map<const Eigen::VectorXd>(j.data(), n);
-}
+Eigen::VectorXd joints(const model::Joints& j, int n) { return Eigen::Map<const Eigen::VectorXd>(j.data(), n); }
 }  // namespace
 
 TEST(Engine, FollowsAJointMoveAndHoldsAtTheEnd) {
@@ -89,7 +87,10 @@ TEST(Engine, EStopFreezesTheCommandWithinOneCycleAndResetRearms) {
   auto s = test::drain(*e);
   std::size_t stopAt = 0;
   for (std::size_t i = 0; i < s.size(); ++i)
-    if (s[i].stop == engine::StopReason::EStop) { stopAt = i; break; }
+    if (s[i].stop == engine::StopReason::EStop) {
+      stopAt = i;
+      break;
+    }
   ASSERT_GT(stopAt, 0u);
   EXPECT_GT(std::abs(s[stopAt - 1].qCmd[0] - s[stopAt - 2].qCmd[0]), 1e-4) << "it was moving";
   for (std::size_t i = stopAt; i < s.size(); ++i) {
@@ -113,12 +114,14 @@ TEST(Engine, JointJogMovesOneAxisAndTheDeadmanStopsIt) {
   auto e = test::virtualEngine();
   const Eigen::VectorXd q0 = test::rv2fStart();
   ASSERT_TRUE(e->post(EngineCommand::jogJoint(1, 0.5)));  // J2 at 0.5 rad/s, never refreshed
-  e->runCycles(400);  // 1.4 s; the deadman (0.3 s) stops it
+  e->runCycles(400);                                      // 1.4 s; the deadman (0.3 s) stops it
   const auto s = test::drain(*e);
   const Eigen::VectorXd qEnd = joints(s.back().qCmd, 6);
   EXPECT_NEAR(qEnd[1] - q0[1], 0.5 * 0.3, 0.02);
   for (int i = 0; i < 6; ++i) {
-    if (i != 1) { EXPECT_NEAR(qEnd[i], q0[i], 1e-9); }
+    if (i != 1) {
+      EXPECT_NEAR(qEnd[i], q0[i], 1e-9);
+    }
   }
   EXPECT_EQ(s[s.size() - 1].qCmd, s[s.size() - 2].qCmd) << "standing still after the deadman";
 }

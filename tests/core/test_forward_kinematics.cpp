@@ -17,10 +17,7 @@ namespace {
 Eigen::Matrix4d dhMatrix(double theta, double d, double a, double alpha) {
   const double ct = std::cos(theta), st = std::sin(theta), ca = std::cos(alpha), sa = std::sin(alpha);
   Eigen::Matrix4d A;
-  A << ct, -st * ca, st * sa, a * ct,
-       st, ct * ca, -ct * sa, a * st,
-       0, sa, ca, d,
-       0, 0, 0, 1;
+  A << ct, -st * ca, st * sa, a * ct, st, ct * ca, -ct * sa, a * st, 0, sa, ca, d, 0, 0, 0, 1;
   return A;
 }
 
@@ -35,7 +32,8 @@ json chainAs(const std::vector<DhRow>& rows, const std::string& conv) {
   const std::size_t n = rows.size();
   for (std::size_t i = 0; i < n; ++i) {
     const DhRow& r = rows[i];
-    json j{{"name", "J" + std::to_string(i + 1)}, {"type", r.prismatic ? "prismatic" : "revolute"},
+    json j{{"name", "J" + std::to_string(i + 1)},
+           {"type", r.prismatic ? "prismatic" : "revolute"},
            {"limits", {{"position", {-3, 3}}}}};
     if (conv == "dh") {
       j.update({{"theta", r.theta}, {"d", r.d}, {"a", r.a}, {"alpha", r.alpha}});
@@ -69,7 +67,7 @@ TEST(ForwardKinematics, Rv2fZeroPoseMatchesTheDataSheet) {
   const model::RobotModel m = model::loadRobot("rv2f");
   kinematics::KinematicsWorkspace ws(m);
   kinematics::forwardKinematics(m, Eigen::VectorXd::Zero(6), ws);
-  EXPECT_NEAR(ws.axisPoint[1].z(), 0.295, 1e-12);               // J2 axis 295 mm above the base
+  EXPECT_NEAR(ws.axisPoint[1].z(), 0.295, 1e-12);                         // J2 axis 295 mm above the base
   EXPECT_NEAR((ws.axisPoint[2] - ws.axisPoint[1]).norm(), 0.230, 1e-12);  // upper arm
   // Elbow offset 50 mm and forearm 270 mm from J3 to the wrist centre (J5 axis).
   const Eigen::Vector3d elbowToWrist = ws.axisPoint[4] - ws.axisPoint[2];
@@ -129,8 +127,7 @@ TEST(ForwardKinematics, ThreeConventionsDescribeTheSameChain) {
     for (int trial = 0; trial < 20; ++trial) {
       Eigen::VectorXd q(6);
       for (int i = 0; i < 6; ++i) q[i] = u(rng);
-      EXPECT_LT((kinematics::toolPose(ao, q).matrix() - kinematics::toolPose(dh, q).matrix()).cwiseAbs().maxCoeff(),
-                1e-12);
+      EXPECT_LT((kinematics::toolPose(ao, q).matrix() - kinematics::toolPose(dh, q).matrix()).cwiseAbs().maxCoeff(), 1e-12);
     }
   }
 }

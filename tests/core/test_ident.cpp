@@ -215,7 +215,8 @@ TEST(Neural, BeatsArxOnANonlinearSystemAndRoundTripsThroughJson) {
   const double nnFit = fitPercent(check.y, nn.simulate(check.u, check.y));
   const PolyModel arx = fitArx(train, 2, 2, 1);
   const double arxFit = fitPercent(check.y, arx.simulate(check.u, check.y));
-  std::printf("nonlinear axis, validation: neural fit %.1f %%, ARX(2,2) fit %.1f %% (best epoch %d)\n", nnFit, arxFit, nn.bestEpoch);
+  std::printf("nonlinear axis, validation: neural fit %.1f %%, ARX(2,2) fit %.1f %% (best epoch %d)\n", nnFit, arxFit,
+              nn.bestEpoch);
   EXPECT_GT(nnFit, arxFit + 5);
   const NeuralModel back = neuralModelFromJson(toJson(nn));
   EXPECT_NEAR((back.predict(check.u, check.y) - nn.predict(check.u, check.y)).cwiseAbs().maxCoeff(), 0.0, 1e-12);
@@ -254,7 +255,8 @@ TEST(Dataset, CsvProblemsAreNamedByFileLineAndColumn) {
     return p;
   };
   std::string good = "t_s,u,y\n";
-  for (int k = 0; k < 20; ++k) good += std::to_string(0.01 * k) + "," + std::to_string(k % 2) + "," + std::to_string(0.1 * k) + "\n";
+  for (int k = 0; k < 20; ++k)
+    good += std::to_string(0.01 * k) + "," + std::to_string(k % 2) + "," + std::to_string(0.1 * k) + "\n";
   const auto ok = loadCsv(write("good.csv", good), "t_s", "u", "y");
   EXPECT_EQ(ok.data.y.size(), 20);
   EXPECT_NEAR(ok.data.dt, 0.01, 1e-12);
@@ -289,11 +291,14 @@ TEST(Dataset, CsvProblemsAreNamedByFileLineAndColumn) {
   }
   // Jittered time stamps: resampled with a warning.
   std::string jitter = "t_s,u,y\n";
-  for (int k = 0; k < 40; ++k) jitter += std::to_string(0.01 * k + (k % 3 == 1 ? 0.002 : 0.0)) + "," + std::to_string(k) + "," + std::to_string(2 * k) + "\n";
+  for (int k = 0; k < 40; ++k)
+    jitter += std::to_string(0.01 * k + (k % 3 == 1 ? 0.002 : 0.0)) + "," + std::to_string(k) + "," + std::to_string(2 * k) +
+              "\n";
   const auto rs = loadCsv(write("jitter.csv", jitter), "t_s", "u", "y");
   ASSERT_EQ(rs.warnings.size(), 1u);
   EXPECT_NE(rs.warnings[0].find("resampled"), std::string::npos);
-  for (Eigen::Index i = 0; i < rs.data.y.size(); ++i) EXPECT_NEAR(rs.data.y[i], 2 * rs.data.u[i], 1e-9) << "linear data stays linear";
+  for (Eigen::Index i = 0; i < rs.data.y.size(); ++i)
+    EXPECT_NEAR(rs.data.y[i], 2 * rs.data.u[i], 1e-9) << "linear data stays linear";
   std::filesystem::remove_all(dir);
 }
 
@@ -333,7 +338,8 @@ TEST(Excitation, EveryStructureIdentifiesASimulatedRv2fAxis) {
   for (Structure s : {Structure::Arx, Structure::Armax, Structure::Oe, Structure::Bj}) {
     const PolyModel pm = fitModel(d, s, ord);
     const double fit = fitPercent(v.y, pm.simulate(v.u, v.y));
-    std::printf("RV-2F axis 2, %s: train fit %.2f %%, validation fit %.2f %%, gain %.3f\n", structureName(s), pm.fitPercent, fit, pm.gain());
+    std::printf("RV-2F axis 2, %s: train fit %.2f %%, validation fit %.2f %%, gain %.3f\n", structureName(s), pm.fitPercent, fit,
+                pm.gain());
     EXPECT_GT(fit, 90.0) << structureName(s);
     EXPECT_NEAR(pm.gain(), 1.0, 0.05) << "a position servo follows its target";
   }
@@ -405,10 +411,11 @@ TEST(Physical, BaseParametersOfTheRobotFileAreRecovered) {
     EXPECT_LT(exact.validationErrorRms, 1e-8 * std::max(1.0, exact.validationTorqueRms)) << robot;
     o.torqueNoise = 0.05;  // N m
     const PhysicalResult noisy = identifyPhysical(m, o);
-    std::printf("%s: %d of %d parameters identifiable, condition %.0f; with 0.05 N m noise: validation torque error %.4f of RMS %.3f N m, "
-                "largest base-parameter error %.1f %%\n",
-                robot, noisy.baseParameters, noisy.parameters, noisy.conditionNumber, noisy.validationErrorRms, noisy.validationTorqueRms,
-                100 * noisy.largestRelativeError);
+    std::printf(
+        "%s: %d of %d parameters identifiable, condition %.0f; with 0.05 N m noise: validation torque error %.4f of RMS %.3f N m, "
+        "largest base-parameter error %.1f %%\n",
+        robot, noisy.baseParameters, noisy.parameters, noisy.conditionNumber, noisy.validationErrorRms, noisy.validationTorqueRms,
+        100 * noisy.largestRelativeError);
     EXPECT_LT(noisy.validationErrorRms, 0.05) << robot << ": torques predicted within the noise";
   }
   const auto puma = wb::model::loadRobot("puma560");

@@ -61,7 +61,8 @@ TEST(IdentWorkflow, SplitKeepsTimesAndShiftsValidationByTheTrainingOperatingPoin
 }
 
 TEST(IdentWorkflow, ASeparateValidationFileMustShareTheSampleTime) {
-  const LoadedData d = firstOrder(600, 0.01, 0, 0, 2), same = firstOrder(300, 0.01, 0, 0, 3), other = firstOrder(300, 0.02, 0, 0, 3);
+  const LoadedData d = firstOrder(600, 0.01, 0, 0, 2), same = firstOrder(300, 0.01, 0, 0, 3),
+                   other = firstOrder(300, 0.02, 0, 0, 3);
   const PreparedData p = prepareData(d, &same, 0.7);
   EXPECT_EQ(p.train.y.size(), 600);
   EXPECT_EQ(p.check.y.size(), 300);

@@ -12,8 +12,8 @@ using namespace wb;
 
 namespace {
 
-void expectReproduces(const model::RobotModel& m, const kinematics::IkSolution& s, const math::Transform& target,
-                      double tol, const std::string& what) {
+void expectReproduces(const model::RobotModel& m, const kinematics::IkSolution& s, const math::Transform& target, double tol,
+                      const std::string& what) {
   const math::Transform got = kinematics::toolPose(m, s.q);
   EXPECT_LT((got.p - target.p).norm(), tol) << what;
   EXPECT_LT(math::rotationLog(target.R * got.R.transpose()).norm(), tol) << what;

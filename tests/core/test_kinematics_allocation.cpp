@@ -5,11 +5,9 @@
 
 #include "CountingAllocator.hpp"
 
-
 #include "kinematics/ForwardKinematics.hpp"
 #include "kinematics/Jacobian.hpp"
 #include "model/RobotLoader.hpp"
-
 
 using namespace wb;
 

@@ -6,8 +6,8 @@
 #include "engine/ArmState.hpp"
 #include "concurrency/LatestValue.hpp"
 
-using wb::engine::ArmState;
 using wb::concurrency::LatestValue;
+using wb::engine::ArmState;
 
 TEST(LatestValue, ReaderSeesOnlyFreshValues) {
   LatestValue<int> b;

@@ -32,7 +32,9 @@ TEST(MonitorCodec, EverySlotTypeSurvivesThePacket) {
   for (std::uint16_t t = melfa::kNone; t <= melfa::kFbCurrent; ++t) {
     MelfaPacket p;
     std::array<double, 8> v{};
-    for (int i = 0; i < 8; ++i) v[static_cast<std::size_t>(i)] = (i % 2 ? -1 : 1) * (0.25 * i + (melfa::layoutOf(t) == melfa::Layout::Pulse ? 1234567 : 0.5));
+    for (int i = 0; i < 8; ++i)
+      v[static_cast<std::size_t>(i)] = (i % 2 ? -1 : 1) *
+                                       (0.25 * i + (melfa::layoutOf(t) == melfa::Layout::Pulse ? 1234567 : 0.5));
     const int slot = t % 3;
     p.monitor[static_cast<std::size_t>(slot)].type = t;
     writeSlot(t, v, p.monitor[static_cast<std::size_t>(slot)].dat);
@@ -44,9 +46,9 @@ TEST(MonitorCodec, EverySlotTypeSurvivesThePacket) {
     std::array<double, 8> back;
     readSlot(t, q.monitor[static_cast<std::size_t>(slot)].dat, back);
     for (int i = 0; i < 8; ++i) {
-      const double want = melfa::layoutOf(t) == melfa::Layout::None   ? 0
+      const double want = melfa::layoutOf(t) == melfa::Layout::None    ? 0
                           : melfa::layoutOf(t) == melfa::Layout::Pulse ? std::round(v[static_cast<std::size_t>(i)])
-                                                                        : static_cast<float>(v[static_cast<std::size_t>(i)]);
+                                                                       : static_cast<float>(v[static_cast<std::size_t>(i)]);
       EXPECT_EQ(back[static_cast<std::size_t>(i)], want) << melfa::dataTypeName(t) << " value " << i;
     }
   }
@@ -248,7 +250,8 @@ TEST(EngineMonitor, SamplesCarryTheSlotsAndAConfirmedWrite) {
   EXPECT_EQ(last.monitor[2].type, melfa::kFbCurrent);
   for (int i = 0; i < 6; ++i) {
     EXPECT_NEAR(last.monitor[0].v[static_cast<std::size_t>(i)], last.q[static_cast<std::size_t>(i)], 1e-6);  // floats on the wire
-    EXPECT_NEAR(last.monitor[1].v[static_cast<std::size_t>(i)], last.q[static_cast<std::size_t>(i)] * 67108864.0 / (2 * M_PI), 0.5);
+    EXPECT_NEAR(last.monitor[1].v[static_cast<std::size_t>(i)], last.q[static_cast<std::size_t>(i)] * 67108864.0 / (2 * M_PI),
+                0.5);
   }
   EXPECT_EQ(last.io.writeId, 42u);
   EXPECT_EQ(last.io.write, IoWriteState::Confirmed);

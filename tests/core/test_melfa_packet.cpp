@@ -13,11 +13,18 @@ using namespace wb::link;
 
 namespace {
 // Independent little-endian writers for the expected bytes.
-void le16(std::vector<std::uint8_t>& b, std::size_t off, std::uint16_t v) { b[off] = v & 0xFF; b[off + 1] = v >> 8; }
+void le16(std::vector<std::uint8_t>& b, std::size_t off, std::uint16_t v) {
+  b[off] = v & 0xFF;
+  b[off + 1] = v >> 8;
+}
 void le32(std::vector<std::uint8_t>& b, std::size_t off, std::uint32_t v) {
   for (int i = 0; i < 4; ++i) b[off + i] = (v >> (8 * i)) & 0xFF;
 }
-std::uint32_t bits(float f) { std::uint32_t u; std::memcpy(&u, &f, 4); return u; }
+std::uint32_t bits(float f) {
+  std::uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return u;
+}
 
 MelfaPacket samplePacket() {
   MelfaPacket p;
@@ -49,16 +56,28 @@ MelfaPacket samplePacket() {
 
 std::vector<std::uint8_t> sampleBytes() {
   std::vector<std::uint8_t> b(196, 0);
-  le16(b, 0, 1); le16(b, 2, 2); le16(b, 4, 8); le16(b, 6, 0x0102);
+  le16(b, 0, 1);
+  le16(b, 2, 2);
+  le16(b, 4, 8);
+  le16(b, 6, 0x0102);
   for (int i = 0; i < 8; ++i) le32(b, 8 + 4 * i, bits(0.125f * static_cast<float>(i + 1)));
-  le16(b, 48, 1); le16(b, 50, 2); le16(b, 52, 0x1234); le16(b, 54, 0xFF00); le16(b, 56, 0xA55A); le16(b, 58, 0xBEEF);
+  le16(b, 48, 1);
+  le16(b, 50, 2);
+  le16(b, 52, 0x1234);
+  le16(b, 54, 0xFF00);
+  le16(b, 56, 0xA55A);
+  le16(b, 58, 0xBEEF);
   le32(b, 60, 0x01020304u);
-  le16(b, 64, 10); le16(b, 66, 7);
+  le16(b, 64, 10);
+  le16(b, 66, 7);
   for (int i = 0; i < 8; ++i) le32(b, 68 + 4 * i, static_cast<std::uint32_t>(-1000 * (i + 1)));
-  le16(b, 108, 1); le16(b, 110, 9);
+  le16(b, 108, 1);
+  le16(b, 110, 9);
   for (int i = 0; i < 8; ++i) le32(b, 112 + 4 * i, bits(10.5f + static_cast<float>(i)));
-  le32(b, 112 + 32, 0xDEADBEEFu); le32(b, 112 + 36, 7);
-  le16(b, 152, 11); le16(b, 154, 11);
+  le32(b, 112 + 32, 0xDEADBEEFu);
+  le32(b, 112 + 36, 7);
+  le16(b, 152, 11);
+  le16(b, 154, 11);
   for (int i = 0; i < 8; ++i) le32(b, 156 + 4 * i, static_cast<std::uint32_t>(0x7FFFFFF0 + i));
   return b;
 }
@@ -76,16 +95,28 @@ TEST(MelfaPacket, DecodesEveryField) {
   const auto b = sampleBytes();
   MelfaPacket p;
   ASSERT_EQ(decode(b.data(), b.size(), p), DecodeStatus::Ok);
-  EXPECT_EQ(p.command, 1); EXPECT_EQ(p.sendType, 2); EXPECT_EQ(p.recvType, 8); EXPECT_EQ(p.reserve, 0x0102);
+  EXPECT_EQ(p.command, 1);
+  EXPECT_EQ(p.sendType, 2);
+  EXPECT_EQ(p.recvType, 8);
+  EXPECT_EQ(p.reserve, 0x0102);
   for (int i = 0; i < 8; ++i) EXPECT_EQ(p.dat.joint(i), 0.125f * static_cast<float>(i + 1));
-  EXPECT_EQ(p.sendIoType, 1); EXPECT_EQ(p.recvIoType, 2); EXPECT_EQ(p.bitTop, 0x1234); EXPECT_EQ(p.bitMask, 0xFF00);
-  EXPECT_EQ(p.ioData, 0xA55A); EXPECT_EQ(p.tCount, 0xBEEF); EXPECT_EQ(p.cCount, 0x01020304u);
-  EXPECT_EQ(p.monitor[0].type, 10); EXPECT_EQ(p.monitor[0].reserve, 7);
+  EXPECT_EQ(p.sendIoType, 1);
+  EXPECT_EQ(p.recvIoType, 2);
+  EXPECT_EQ(p.bitTop, 0x1234);
+  EXPECT_EQ(p.bitMask, 0xFF00);
+  EXPECT_EQ(p.ioData, 0xA55A);
+  EXPECT_EQ(p.tCount, 0xBEEF);
+  EXPECT_EQ(p.cCount, 0x01020304u);
+  EXPECT_EQ(p.monitor[0].type, 10);
+  EXPECT_EQ(p.monitor[0].reserve, 7);
   for (int i = 0; i < 8; ++i) EXPECT_EQ(p.monitor[0].dat.pulse(i), -1000 * (i + 1));
-  EXPECT_EQ(p.monitor[1].type, 1); EXPECT_EQ(p.monitor[1].reserve, 9);
+  EXPECT_EQ(p.monitor[1].type, 1);
+  EXPECT_EQ(p.monitor[1].reserve, 9);
   for (int i = 0; i < 8; ++i) EXPECT_EQ(p.monitor[1].dat.poseValue(i), 10.5f + static_cast<float>(i));
-  EXPECT_EQ(p.monitor[1].dat.sflg(0), 0xDEADBEEFu); EXPECT_EQ(p.monitor[1].dat.sflg(1), 7u);
-  EXPECT_EQ(p.monitor[2].type, 11); EXPECT_EQ(p.monitor[2].reserve, 11);
+  EXPECT_EQ(p.monitor[1].dat.sflg(0), 0xDEADBEEFu);
+  EXPECT_EQ(p.monitor[1].dat.sflg(1), 7u);
+  EXPECT_EQ(p.monitor[2].type, 11);
+  EXPECT_EQ(p.monitor[2].reserve, 11);
   for (int i = 0; i < 8; ++i) EXPECT_EQ(p.monitor[2].dat.pulse(i), 0x7FFFFFF0 + i);
 }
 
@@ -98,19 +129,25 @@ TEST(MelfaPacket, RejectsMalformedAndLeavesTheOutputAlone) {
   big.push_back(0);
   EXPECT_EQ(decode(big.data(), big.size(), keep), DecodeStatus::WrongSize);
   EXPECT_EQ(decode(nullptr, 196, keep), DecodeStatus::WrongSize);
-  auto bad = b; le16(bad, 0, 2);
+  auto bad = b;
+  le16(bad, 0, 2);
   EXPECT_EQ(decode(bad.data(), 196, keep), DecodeStatus::BadCommand);
-  bad = b; le16(bad, 4, 12);
+  bad = b;
+  le16(bad, 4, 12);
   EXPECT_EQ(decode(bad.data(), 196, keep), DecodeStatus::BadType);
-  bad = b; le16(bad, 50, 3);
+  bad = b;
+  le16(bad, 50, 3);
   EXPECT_EQ(decode(bad.data(), 196, keep), DecodeStatus::BadType);
-  bad = b; le32(bad, 8 + 12, bits(std::numeric_limits<float>::quiet_NaN()));
+  bad = b;
+  le32(bad, 8 + 12, bits(std::numeric_limits<float>::quiet_NaN()));
   EXPECT_EQ(decode(bad.data(), 196, keep), DecodeStatus::NonFinite);
-  bad = b; le32(bad, 112 + 4, bits(std::numeric_limits<float>::infinity()));  // POSE monitor slot
+  bad = b;
+  le32(bad, 112 + 4, bits(std::numeric_limits<float>::infinity()));  // POSE monitor slot
   EXPECT_EQ(decode(bad.data(), 196, keep), DecodeStatus::NonFinite);
   EXPECT_EQ(keep.cCount, 42u);
   // NaN bits in a PULSE block are just integers: fine.
-  bad = b; le32(bad, 68, 0x7FC00000u);
+  bad = b;
+  le32(bad, 68, 0x7FC00000u);
   EXPECT_EQ(decode(bad.data(), 196, keep), DecodeStatus::Ok);
 }
 
@@ -158,7 +195,8 @@ TEST(MelfaPacket, FuzzHundredThousandPackets) {
         static const std::size_t fields[] = {0, 2, 4, 48, 50, 64, 108, 152};
         const std::size_t off = fields[rng() % 8];
         const auto v = static_cast<std::uint16_t>(rng());
-        buf[off] = v & 0xFF; buf[off + 1] = v >> 8;
+        buf[off] = v & 0xFF;
+        buf[off + 1] = v >> 8;
         break;
       }
       default:  // random byte flips

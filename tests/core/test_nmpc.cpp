@@ -21,7 +21,8 @@ using namespace wb;
 
 TEST(GoldenSection, FindsTheMinimumToTheWidth) {
   int evals = 0;
-  const double x = nmpc::goldenSection(-0.05, 0.05, 0.01, [](double a) { return (a - 0.0213) * (a - 0.0213); }, &evals);
+  const double x = nmpc::goldenSection(
+      -0.05, 0.05, 0.01, [](double a) { return (a - 0.0213) * (a - 0.0213); }, &evals);
   EXPECT_NEAR(x, 0.0213, 0.005);
   EXPECT_EQ(evals, 2 + 5) << "0.1 shrinks below 0.01 in 5 golden steps";
   EXPECT_NEAR(nmpc::goldenSection(-0.05, 0.05, 0.01, [](double a) { return -a; }), 0.05, 0.01) << "edge minimum";

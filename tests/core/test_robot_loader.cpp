@@ -49,8 +49,7 @@ TEST(RobotLoader, EveryShippedRobotLoads) {
     for (const auto& j : m.joints) EXPECT_LT(j.limits.min, j.limits.max) << name << " " << j.name;
   }
   const auto listed = model::listRobots();
-  for (const auto& name : test::shippedRobots())
-    EXPECT_NE(std::find(listed.begin(), listed.end(), name), listed.end()) << name;
+  for (const auto& name : test::shippedRobots()) EXPECT_NE(std::find(listed.begin(), listed.end(), name), listed.end()) << name;
 }
 
 TEST(RobotLoader, ConvertsUnitsToSi) {
@@ -66,8 +65,8 @@ TEST(RobotLoader, ConvertsUnitsToSi) {
   EXPECT_NEAR(m.tool.p.z(), 0.1, 1e-12);
 
   const model::RobotModel mini = model::loadRobotFromString(minimalRobot().dump(), "mini.json");
-  EXPECT_NEAR(mini.joints[0].limits.max, M_PI / 2, 1e-12);        // deg -> rad
-  EXPECT_NEAR(mini.joints[1].limits.max, 0.3, 1e-12);             // prismatic limit in mm -> m
+  EXPECT_NEAR(mini.joints[0].limits.max, M_PI / 2, 1e-12);  // deg -> rad
+  EXPECT_NEAR(mini.joints[1].limits.max, 0.3, 1e-12);       // prismatic limit in mm -> m
   EXPECT_EQ(mini.joints[1].type, model::JointType::Prismatic);
   EXPECT_TRUE(mini.joints[1].axis.isApprox(Eigen::Vector3d::UnitX()));
 }

@@ -48,7 +48,8 @@ TEST(Safety, NoCommandOutsideTheLimitsEverLeaves) {
         if (!(flags & engine::kClampPosition)) {
           ++accelChecked;
           ASSERT_LE(std::abs(step - prevStep[i]), L.acceleration[i] * dt * dt * (1 + 1e-9) + 1e-15)
-              << name << " joint " << i << " cycle " << k << " flags " << flags << " cmd " << cmd[i] << " prev " << prev[i] << " prevStep " << prevStep[i];
+              << name << " joint " << i << " cycle " << k << " flags " << flags << " cmd " << cmd[i] << " prev " << prev[i]
+              << " prevStep " << prevStep[i];
         }
         prevStep[i] = step;
       }

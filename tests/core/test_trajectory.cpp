@@ -29,8 +29,10 @@ std::vector<Case> cases() {
   return {
       {"irp6", std::make_shared<LinePath>(Eigen::Vector3d(0.1, 0.3, 0.3), Eigen::Vector3d(0.6, 0.6, 0.6), 1.0), 11},
       {"irp6", std::make_shared<HelixPath>(Eigen::Vector3d(0.5, 0, 0.5), 0.1, 0.1, 0.05, 1.0), 6},
-      {"irp6", std::make_shared<EllipsePath>(Eigen::Vector3d(0.6, 0, 0.6), Eigen::Vector3d(0.58, 0.58, 0.58),
-                                             Eigen::Vector3d(1.5, 0.5, 1), 0.3, 0.1, 1.0), 11},
+      {"irp6",
+       std::make_shared<EllipsePath>(Eigen::Vector3d(0.6, 0, 0.6), Eigen::Vector3d(0.58, 0.58, 0.58),
+                                     Eigen::Vector3d(1.5, 0.5, 1), 0.3, 0.1, 1.0),
+       11},
       {"rv2f", std::make_shared<HelixPath>(Eigen::Vector3d(0.35, 0, 0.3), 0.08, 0.08, 0.05, 1.0), 6},
   };
 }
@@ -101,8 +103,8 @@ TEST(Knots, CurvaturePlacementCrowdsTheBends) {
   EXPECT_DOUBLE_EQ(tc.front(), 0.0);
   EXPECT_DOUBLE_EQ(tc.back(), 1.0);
   for (std::size_t k = 1; k < tc.size(); ++k) EXPECT_GT(tc[k], tc[k - 1]);
-  EXPECT_LT(tc[1] - tc[0], tt[1] - tt[0]);          // dense near the bend at t = 0
-  EXPECT_GT(tc[3] - tc[2], tt[3] - tt[2]);          // sparse on the flat side around t = T/4
+  EXPECT_LT(tc[1] - tc[0], tt[1] - tt[0]);  // dense near the bend at t = 0
+  EXPECT_GT(tc[3] - tc[2], tt[3] - tt[2]);  // sparse on the flat side around t = T/4
   std::vector<std::string> w;
   LinePath l({0, 0, 0}, {1, 0, 0}, 1.0);
   EXPECT_EQ(knotTimes(l, 5, KnotPlacement::Curvature, &w), knotTimes(l, 5, KnotPlacement::Time));

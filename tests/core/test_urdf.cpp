@@ -158,7 +158,8 @@ TEST(UrdfImport, ChainLimitsInertialsToolAndMeshes) {
   I1 << 0.01, 0.001, 0, 0.001, 0.02, 0, 0, 0, 0.03;
   const Eigen::Matrix3d Iu = Ry * I1 * Ry.transpose();
   const double izzOrigin = Iu(2, 2) + 2 * 0.01 + 0.001 + 0.3 * 0.05 * 0.05;
-  const double izzModel = m.links[1].inertia(2, 2) + 2.3 * (m.links[1].com.x() * m.links[1].com.x() + m.links[1].com.y() * m.links[1].com.y());
+  const double izzModel = m.links[1].inertia(2, 2) +
+                          2.3 * (m.links[1].com.x() * m.links[1].com.x() + m.links[1].com.y() * m.links[1].com.y());
   EXPECT_NEAR(izzModel, izzOrigin, 1e-12);
   // The base is at 0.1 m turned by 90 degrees; the tool is the deepest fixed leaf.
   ASSERT_TRUE(m.hasTool);
@@ -179,7 +180,8 @@ TEST(UrdfImport, ChainLimitsInertialsToolAndMeshes) {
   EXPECT_EQ(m.visuals[1][0].shape, model::LinkVisual::Shape::Box);
   EXPECT_EQ(m.visuals[2][0].shape, model::LinkVisual::Shape::Cylinder);
   bool dae = false;
-  for (const auto& n : m.importNotes) dae = dae || (n.find("camera.dae") != std::string::npos && n.find("link 'camera'") != std::string::npos);
+  for (const auto& n : m.importNotes)
+    dae = dae || (n.find("camera.dae") != std::string::npos && n.find("link 'camera'") != std::string::npos);
   EXPECT_TRUE(dae);
   EXPECT_NE(m.source.find("camera"), std::string::npos) << "lumped links are listed";
 }
@@ -204,23 +206,30 @@ void expectRefused(const std::string& xml, const std::vector<std::string>& says)
 
 TEST(UrdfImport, MalformedAndUnsupportedFilesNameTheElement) {
   // A moving link without <inertial>.
-  expectRefused(withReplaced(R"(<inertial><origin xyz="0.1 0 0"/><mass value="1"/><inertia ixx="0.005" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)", ""),
-                {"link 'fore'", "no <inertial>"});
+  expectRefused(
+      withReplaced(
+          R"(<inertial><origin xyz="0.1 0 0"/><mass value="1"/><inertia ixx="0.005" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>)",
+          ""),
+      {"link 'fore'", "no <inertial>"});
   // A bad axis: not numbers, and zero length.
   expectRefused(withReplaced(R"(<axis xyz="0 1 0"/>)", R"(<axis xyz="0 one 0"/>)"), {"not a valid URDF", "elbow"});
   expectRefused(withReplaced(R"(<axis xyz="0 1 0"/>)", R"(<axis xyz="0 0 0"/>)"), {"joint 'elbow'", "zero length"});
   // An unknown joint type.
   expectRefused(withReplaced(R"(name="elbow" type="continuous")", R"(name="elbow" type="hinge")"), {"not a valid URDF", "elbow"});
   // Unsupported: floating, planar, mimic, a branch with moving joints on two sides.
-  expectRefused(withReplaced(R"(name="slide" type="prismatic")", R"(name="slide" type="floating")"), {"joint 'slide'", "floating"});
+  expectRefused(withReplaced(R"(name="slide" type="prismatic")", R"(name="slide" type="floating")"),
+                {"joint 'slide'", "floating"});
   expectRefused(withReplaced(R"(name="slide" type="prismatic")", R"(name="slide" type="planar")"), {"joint 'slide'", "planar"});
   expectRefused(withReplaced(R"(<limit lower="0" upper="0.1" effort="50" velocity="0.2"/>)",
                              R"(<limit lower="0" upper="0.1" effort="50" velocity="0.2"/><mimic joint="elbow"/>)"),
                 {"joint 'slide'", "<mimic>"});
-  expectRefused(withReplaced(R"(<joint name="camera_mount" type="fixed">)", R"(<joint name="camera_mount" type="revolute"><limit lower="-1" upper="1" effort="1" velocity="1"/>)"),
-                {"link 'upper'", "branches", "serial chains"});
+  expectRefused(
+      withReplaced(R"(<joint name="camera_mount" type="fixed">)",
+                   R"(<joint name="camera_mount" type="revolute"><limit lower="-1" upper="1" effort="1" velocity="1"/>)"),
+      {"link 'upper'", "branches", "serial chains"});
   // A closed chain: a link with two parents.
-  expectRefused(withReplaced("</robot>", R"(<joint name="loop" type="fixed"><parent link="ram"/><child link="upper"/></joint></robot>)"),
+  expectRefused(withReplaced("</robot>",
+                             R"(<joint name="loop" type="fixed"><parent link="ram"/><child link="upper"/></joint></robot>)"),
                 {"link 'upper'", "closed chain"});
   // Not XML at all, and a missing file.
   expectRefused("<robot name=\"x\"><link name=", {"not a valid URDF"});

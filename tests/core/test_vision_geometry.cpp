@@ -132,7 +132,8 @@ TEST(Triangulation, RigRecoversPointsAndAgreesWithOpenCv) {
     const Eigen::Vector2d a = rig[0].normalised(clean[0].pixel), b = rig[1].normalised(clean[1].pixel);
     cv::Mat h;
     cv::triangulatePoints(P0, P1, cv::Mat(cv::Point2d(a.x(), a.y())), cv::Mat(cv::Point2d(b.x(), b.y())), h);
-    const Eigen::Vector3d cvX(h.at<double>(0) / h.at<double>(3), h.at<double>(1) / h.at<double>(3), h.at<double>(2) / h.at<double>(3));
+    const Eigen::Vector3d cvX(h.at<double>(0) / h.at<double>(3), h.at<double>(1) / h.at<double>(3),
+                              h.at<double>(2) / h.at<double>(3));
     const auto two = vision::triangulate({clean[0], clean[1]});
     ASSERT_TRUE(two);
     EXPECT_LT((two->midpoint - cvX).norm(), 1e-8);
@@ -183,17 +184,23 @@ TEST(CameraFile, BadFilesNameTheFieldAndTheReason) {
   };
   expectError("/nonexistent/cam.yaml", "does not exist");
   const std::string head = "%YAML:1.0\n---\n";
-  const std::string K = "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 300., 0., 160., 0., 300., 120., 0., 0., 1. ]\n";
-  const std::string d = "distortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 5\n   dt: d\n   data: [ 0., 0., 0., 0., 0. ]\n";
-  const std::string R = "rotation_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]\n";
+  const std::string K =
+      "camera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 300., 0., 160., 0., 300., 120., 0., 0., 1. ]\n";
+  const std::string d =
+      "distortion_coefficients: !!opencv-matrix\n   rows: 1\n   cols: 5\n   dt: d\n   data: [ 0., 0., 0., 0., 0. ]\n";
+  const std::string R =
+      "rotation_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 1., 0., 0., 0., 1., 0., 0., 0., 1. ]\n";
   const std::string t = "translation_vector: !!opencv-matrix\n   rows: 3\n   cols: 1\n   dt: d\n   data: [ 0., 0., 1. ]\n";
   const std::string size = "image_width: 320\nimage_height: 240\n";
   EXPECT_NO_THROW(vision::loadCamera(tempFile("ok.yaml", head + K + d + R + t + size)));
   expectError(tempFile("noK.yaml", head + d + R + t + size), "field 'camera_matrix' is missing");
-  const std::string R23 = "rotation_matrix: !!opencv-matrix\n   rows: 2\n   cols: 3\n   dt: d\n   data: [ 1., 0., 0., 0., 1., 0. ]\n";
+  const std::string R23 =
+      "rotation_matrix: !!opencv-matrix\n   rows: 2\n   cols: 3\n   dt: d\n   data: [ 1., 0., 0., 0., 1., 0. ]\n";
   expectError(tempFile("R23.yaml", head + K + d + R23 + t + size), "field 'rotation_matrix' must be 3x3 (is 2x3)");
-  const std::string Rbad = "rotation_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 2., 0., 0., 0., 1., 0., 0., 0., 1. ]\n";
+  const std::string Rbad =
+      "rotation_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   data: [ 2., 0., 0., 0., 1., 0., 0., 0., 1. ]\n";
   expectError(tempFile("Rbad.yaml", head + K + d + Rbad + t + size), "is not a rotation");
-  expectError(tempFile("w.yaml", head + K + d + R + t + "image_width: -4\nimage_height: 240\n"), "field 'image_width' must be between");
+  expectError(tempFile("w.yaml", head + K + d + R + t + "image_width: -4\nimage_height: 240\n"),
+              "field 'image_width' must be between");
   expectError(tempFile("junk.yaml", "%YAML:1.0\n---\ncamera_matrix: [ unclosed\n"), "not valid YAML");
 }

@@ -110,7 +110,8 @@ TEST(Operators, LaplacianOfGaussianPeaksOnADotAndMserFindsTheSquare) {
   cv::circle(dot, {20, 20}, 2, cv::Scalar(230), cv::FILLED);
   const auto blobs = logBlobs(dot, 1.4, 8.0);
   ASSERT_FALSE(blobs.empty());
-  const auto strongest = *std::max_element(blobs.begin(), blobs.end(), [](const auto& a, const auto& b) { return a.response < b.response; });
+  const auto strongest = *std::max_element(blobs.begin(), blobs.end(),
+                                           [](const auto& a, const auto& b) { return a.response < b.response; });
   EXPECT_NEAR(strongest.pt.x, 20, 0.5);
   EXPECT_NEAR(strongest.pt.y, 20, 0.5);
   const cv::Mat L = laplacianOfGaussian(dot, 1.4);
@@ -144,10 +145,12 @@ TEST(Surf, FindsAGaussianBlobAtItsCentreAndScale) {
     cv::Mat blob(128, 128, CV_8UC1);
     for (int v = 0; v < 128; ++v)
       for (int u = 0; u < 128; ++u)
-        blob.at<uchar>(v, u) = static_cast<uchar>(40 + 180 * std::exp(-((u - 64.3) * (u - 64.3) + (v - 63.6) * (v - 63.6)) / (2 * sigma * sigma)));
+        blob.at<uchar>(v, u) = static_cast<uchar>(
+            40 + 180 * std::exp(-((u - 64.3) * (u - 64.3) + (v - 63.6) * (v - 63.6)) / (2 * sigma * sigma)));
     const auto r = Surf().detectAndCompute(blob);
     ASSERT_FALSE(r.keypoints.empty()) << sigma;
-    const auto k = *std::max_element(r.keypoints.begin(), r.keypoints.end(), [](const auto& a, const auto& b) { return a.response < b.response; });
+    const auto k = *std::max_element(r.keypoints.begin(), r.keypoints.end(),
+                                     [](const auto& a, const auto& b) { return a.response < b.response; });
     EXPECT_NEAR(k.pt.x, 64.3, 1.0) << sigma;
     EXPECT_NEAR(k.pt.y, 63.6, 1.0) << sigma;
     // The box Hessian's scale s = 1.2 L / 9 peaks near the blob's sigma (scale-normalised det).
@@ -177,9 +180,10 @@ TEST(Surf, RepeatableUnderRotationAndScaleBesideSift) {
     const Repeatability rsift = repeatability(siftA, siftB, A, img.size(), warped.size());
     int n = 0;
     const double share = correctMatchShare(a.keypoints, a.descriptors, b.keypoints, b.descriptors, A, &n);
-    std::printf("rotation %4.0f deg, scale %.1f: SURF repeatability %.2f (%d of %d), correct matches %.2f of %d; SIFT %.2f (%d of %d)\n",
-                c.deg, c.scale, rs.ratio, rs.matches, std::min(rs.candidatesA, rs.candidatesB), share, n, rsift.ratio, rsift.matches,
-                std::min(rsift.candidatesA, rsift.candidatesB));
+    std::printf(
+        "rotation %4.0f deg, scale %.1f: SURF repeatability %.2f (%d of %d), correct matches %.2f of %d; SIFT %.2f (%d of %d)\n",
+        c.deg, c.scale, rs.ratio, rs.matches, std::min(rs.candidatesA, rs.candidatesB), share, n, rsift.ratio, rsift.matches,
+        std::min(rsift.candidatesA, rsift.candidatesB));
     EXPECT_GT(rs.ratio, 0.4) << c.deg << " deg, x" << c.scale;
     EXPECT_GT(share, 0.6) << "descriptors match the same points";
     EXPECT_GT(n, 10);

@@ -142,7 +142,8 @@ TEST(FrameMailbox, KeepsTheFreshestFrameAndCountsTheDropped) {
   vision::FrameMailbox box;
   constexpr int kFrames = 2000;
   std::thread writer([&] {
-    for (int i = 1; i <= kFrames; ++i) box.publish({cv::Mat(2, 2, CV_8UC3, cv::Scalar(i % 256)), static_cast<std::uint64_t>(i), i * 1e-3});
+    for (int i = 1; i <= kFrames; ++i)
+      box.publish({cv::Mat(2, 2, CV_8UC3, cv::Scalar(i % 256)), static_cast<std::uint64_t>(i), i * 1e-3});
   });
   std::uint64_t last = 0, taken = 0;
   vision::Frame f;

@@ -32,8 +32,8 @@ struct CliRun {
 CliRun cli(const std::string& args) {
   // One file per call: ctest runs these tests in parallel processes.
   static int calls = 0;
-  const std::string errFile = testing::TempDir() + "wb_cli_stderr_" + std::to_string(getpid()) + "_" +
-                              std::to_string(++calls) + ".txt";
+  const std::string errFile = testing::TempDir() + "wb_cli_stderr_" + std::to_string(getpid()) + "_" + std::to_string(++calls) +
+                              ".txt";
   const std::string cmd = std::string(WB_CLI) + " " + args + " 2>" + errFile;
   CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
@@ -383,14 +383,18 @@ TEST(CliRun, VirtualTimePresetRunRecordsCsvAndSidecar) {
   std::getline(f, header);
   EXPECT_EQ(header.rfind("t_s,engine_t_s,q1_rad,", 0), 0u) << header;
   EXPECT_NE(header.find("wake_latency_us,compute_us"), std::string::npos);
-  EXPECT_NE(header.find(",x_cmd_m,y_cmd_m,z_cmd_m,roll_cmd_rad,pitch_cmd_rad,yaw_cmd_rad,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,"),
-            std::string::npos) << header;
+  EXPECT_NE(header.find(
+                ",x_cmd_m,y_cmd_m,z_cmd_m,roll_cmd_rad,pitch_cmd_rad,yaw_cmd_rad,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,"),
+            std::string::npos)
+      << header;
   std::vector<std::string> names;
   {
     std::stringstream hs(header);
     for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
   }
-  auto col = [&](const std::string& n) { return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin()); };
+  auto col = [&](const std::string& n) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+  };
   const auto m = wb::model::loadRobot("rv2f");
   int rows = 0, columns = 0;
   double maxPoseGap = 0;
@@ -698,7 +702,8 @@ TEST(CliVision, BadInputIsNamed) {
       {"vision detect --background " + bgs + " --frames " + d + "/img/rv2f-above-frame.png", "3 cameras but 1 frames"},
       {"vision detect --background " + bgs + " --frames " + d + "/img/missing.png," + frames.substr(frames.find(',') + 1),
        "missing.png: no such file"},
-      {"vision detect --background " + bgs + " --frames " + frames + " --method optical-flow", "'optical-flow' is not scharr-diff"},
+      {"vision detect --background " + bgs + " --frames " + frames + " --method optical-flow",
+       "'optical-flow' is not scharr-diff"},
       {"vision detect --calibration /nonexistent/a.yaml,/nonexistent/b.yaml --background a,b --frames a,b",
        "/nonexistent/a.yaml: does not exist"},
       {"vision detect --background " + bgs + " --frames " + frames + " --q 0,0", "--q"},
@@ -776,11 +781,14 @@ TEST(CliVision, BenchReportsStagesPerModeAndTwoCamerasJitter) {
 
 TEST(CliIdentify, ExciteIdentifyEveryStructureAndDriveTheSimulatedAxis) {
   const std::string d = visionDir("ident");
-  ASSERT_EQ(cli("excite --axis 2 --signal prbs --amplitude 0.1 --bit-time 0.05 --duration 8 --out " + d + "/train.csv --json").code, 0);
-  const CliRun ex = cli("excite --axis 2 --signal square --amplitude 0.15 --period 1 --duration 4 --out " + d + "/check.csv --json");
+  ASSERT_EQ(
+      cli("excite --axis 2 --signal prbs --amplitude 0.1 --bit-time 0.05 --duration 8 --out " + d + "/train.csv --json").code, 0);
+  const CliRun ex = cli("excite --axis 2 --signal square --amplitude 0.15 --period 1 --duration 4 --out " + d +
+                        "/check.csv --json");
   ASSERT_EQ(ex.code, 0) << ex.err;
   EXPECT_EQ(parse(ex)["columns"], json::array({"t_s", "q_cmd2_rad", "q2_rad", "qd2_rad_per_s"}));
-  const std::string common = "identify --data " + d + "/train.csv --input q_cmd2_rad --output q2_rad --validation " + d + "/check.csv";
+  const std::string common = "identify --data " + d + "/train.csv --input q_cmd2_rad --output q2_rad --validation " + d +
+                             "/check.csv";
   for (const char* model : {"arx", "armax", "oe", "bj", "nn"}) {
     const CliRun r = cli(common + " --model " + model + " --epochs 60 --save " + d + "/" + model + ".json --json");
     ASSERT_EQ(r.code, 0) << model << ": " << r.err;
@@ -795,14 +803,16 @@ TEST(CliIdentify, ExciteIdentifyEveryStructureAndDriveTheSimulatedAxis) {
       EXPECT_NEAR(j["model"]["dt"].get<double>(), 3.5e-3, 1e-12);
     }
   }
-  const CliRun scan = cli("identify --data " + d + "/train.csv --input q_cmd2_rad --output q2_rad --order-scan na=1..3,nb=1..3 --json");
+  const CliRun scan = cli("identify --data " + d +
+                          "/train.csv --input q_cmd2_rad --output q2_rad --order-scan na=1..3,nb=1..3 --json");
   ASSERT_EQ(scan.code, 0) << scan.err;
   const json rows = parse(scan)["order_scan"];
   ASSERT_EQ(rows.size(), 9u);
   for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_GE(rows[i]["aic"].get<double>(), rows[0]["aic"].get<double>());
 
   // The saved OE model drives axis 2 of the simulated robot; the run is recorded.
-  const CliRun run = cli("run --preset rv2f-line --virtual-time --axis-model 2=" + d + "/oe.json --record " + d + "/run.csv --json");
+  const CliRun run = cli("run --preset rv2f-line --virtual-time --axis-model 2=" + d + "/oe.json --record " + d +
+                         "/run.csv --json");
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(parse(run)["completed"], true);
   const CliRun back = cli("identify --data " + d + "/run.csv --input q_cmd2_rad --output q2_rad --model oe --split 0.6 --json");
@@ -814,12 +824,15 @@ TEST(CliIdentify, ExciteIdentifyEveryStructureAndDriveTheSimulatedAxis) {
   const std::vector<Case> bad{
       {"identify --data " + d + "/none.csv --input a --output b", "none.csv: cannot be read"},
       {"identify --data " + d + "/train.csv --input torque --output q2_rad", "no column 'torque'"},
-      {"identify --data " + d + "/train.csv --input q_cmd2_rad --output q2_rad --model narx", "'narx' is not arx, armax, oe, bj or nn"},
-      {"identify --data " + d + "/train.csv --input q_cmd2_rad --output q2_rad --order-scan na=3..1,nb=1..2", "wants 0 <= LO <= HI"},
+      {"identify --data " + d + "/train.csv --input q_cmd2_rad --output q2_rad --model narx",
+       "'narx' is not arx, armax, oe, bj or nn"},
+      {"identify --data " + d + "/train.csv --input q_cmd2_rad --output q2_rad --order-scan na=3..1,nb=1..2",
+       "wants 0 <= LO <= HI"},
       {"identify --data " + d + "/train.csv --input q_cmd2_rad --output q2_rad --na -1", "na = -1 is not in 0..50"},
       {"excite --axis 9 --out " + d + "/x.csv", "axis 9 is not one of the rv2f's 1..6"},
       {"excite --signal sine --out " + d + "/x.csv", "'sine' is not step, square, prbs or chirp"},
-      {"run --preset rv2f-line --virtual-time --axis-model 2=" + d + "/nn.json", "a neural model does not drive the simulated link"},
+      {"run --preset rv2f-line --virtual-time --axis-model 2=" + d + "/nn.json",
+       "a neural model does not drive the simulated link"},
       {"run --preset rv2f-line --virtual-time --period-ms 7.11 --axis-model 2=" + d + "/oe.json", "the link runs at 7.110000 ms"},
       {"run --preset rv2f-line --virtual-time --axis-model two=" + d + "/oe.json", "is not N=MODEL.json"},
   };
@@ -846,7 +859,8 @@ TEST(CliIdentify, DynamicsBaseParametersMatchTheRobotFile) {
 
 TEST(CliEncoder, GenerateThenReplayCountsFaults) {
   const std::string d = visionDir("encoder");
-  const CliRun g = cli("encoder generate --out " + d + "/cap.txt --duration 0.2 --drop 0.05 --corrupt 0.05 --silence 0.02 --json");
+  const CliRun g = cli("encoder generate --out " + d +
+                       "/cap.txt --duration 0.2 --drop 0.05 --corrupt 0.05 --silence 0.02 --json");
   ASSERT_EQ(g.code, 0) << g.err;
   EXPECT_EQ(parse(g)["requests"], 6 * 800);
   const CliRun r = cli("encoder replay " + d + "/cap.txt --json");

@@ -10,19 +10,19 @@
 #include <cstdio>
 #include <cstdlib>
 
-#define WB_WIDGET_TEST_MAIN(TestClass)                                                         \
-  int main(int argc, char** argv) {                                                            \
-    const QByteArray platform = qgetenv("WB_TEST_PLATFORM");                                   \
-    if (platform == "xcb" && qgetenv("DISPLAY").isEmpty()) {                                   \
-      std::fprintf(stderr, "SKIP: needs an X server (run under xvfb-run)\n");                  \
-      return 77;                                                                               \
-    }                                                                                          \
-    QTemporaryDir config;                                                                      \
-    qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());                                   \
-    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());                 \
-    QApplication app(argc, argv);                                                              \
-    QApplication::setOrganizationName(QStringLiteral("TrackingWorkbenchTests"));               \
-    QApplication::setApplicationName(QStringLiteral(#TestClass));                              \
-    TestClass t;                                                                               \
-    return QTest::qExec(&t, argc, argv);                                                       \
+#define WB_WIDGET_TEST_MAIN(TestClass)                                           \
+  int main(int argc, char** argv) {                                              \
+    const QByteArray platform = qgetenv("WB_TEST_PLATFORM");                     \
+    if (platform == "xcb" && qgetenv("DISPLAY").isEmpty()) {                     \
+      std::fprintf(stderr, "SKIP: needs an X server (run under xvfb-run)\n");    \
+      return 77;                                                                 \
+    }                                                                            \
+    QTemporaryDir config;                                                        \
+    qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());                     \
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());   \
+    QApplication app(argc, argv);                                                \
+    QApplication::setOrganizationName(QStringLiteral("TrackingWorkbenchTests")); \
+    QApplication::setApplicationName(QStringLiteral(#TestClass));                \
+    TestClass t;                                                                 \
+    return QTest::qExec(&t, argc, argv);                                         \
   }

@@ -147,7 +147,8 @@ class TestCameraPanel : public QObject {
     loc0->setText(dir.path());
     QTest::mouseClick(restart, Qt::LeftButton);
     QVERIFY2(status->text().contains(QStringLiteral("3 cameras running")), qPrintable(status->text()));
-    QTRY_VERIFY_WITH_TIMEOUT(p->viewCount() == 3 && p->view(0).source.startsWith(QStringLiteral("file ")) && p->view(0).frames > 3, 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        p->viewCount() == 3 && p->view(0).source.startsWith(QStringLiteral("file ")) && p->view(0).frames > 3, 5000);
     QTRY_VERIFY_WITH_TIMEOUT(p->view(0).boxes.size() == 1, 5000);  // f1 or f2 against f0
   }
 

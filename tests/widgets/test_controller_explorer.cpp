@@ -130,7 +130,8 @@ class TestControllerExplorer : public QObject {
     QVERIFY(r.diverged);
     QVERIFY(r.divergedAt > 0 && r.divergedAt < 5);
     const QString m = panel.message();
-    QVERIFY2(m.contains(QStringLiteral("diverged at t = ")) && m.contains(QStringLiteral(" s: the loop is unstable")), qPrintable(m));
+    QVERIFY2(m.contains(QStringLiteral("diverged at t = ")) && m.contains(QStringLiteral(" s: the loop is unstable")),
+             qPrintable(m));
     QVERIFY2(!m.contains(QStringLiteral("final")), qPrintable(m));
     // The scales follow the previous, sound run, not the blow-up.
     auto top = [](QwtPlot* p) { return p->axisScaleDiv(QwtPlot::yLeft).upperBound(); };
@@ -158,7 +159,8 @@ class TestControllerExplorer : public QObject {
     QTest::keyClicks(box, QStringLiteral("100000"));
     QTest::keyClick(box, Qt::Key_Return);
     QCOMPARE(box->value(), 25.0);
-    QVERIFY2(panel.message().contains(QStringLiteral("Bandwidth: 100000 rad/s is outside 0.50 rad/s … 500.00 rad/s; kept 25.00 rad/s")),
+    QVERIFY2(panel.message().contains(
+                 QStringLiteral("Bandwidth: 100000 rad/s is outside 0.50 rad/s … 500.00 rad/s; kept 25.00 rad/s")),
              qPrintable(panel.message()));
     QCOMPARE(panel.stabilityHint(), hint);
     auto* period = panel.findChild<QDoubleSpinBox*>(QStringLiteral("explorerPeriod"));

@@ -52,13 +52,14 @@ class TestIdentificationPanel : public QObject {
     QCOMPARE(p.modelTable()->rowCount(), 4);
     // The summary prints each per cent sign once.
     const QString summary = p.message()->text();
-    QVERIFY2(!summary.contains(QStringLiteral("%%")) && summary.contains(QStringLiteral(" %, validation fit ")), qPrintable(summary));
+    QVERIFY2(!summary.contains(QStringLiteral("%%")) && summary.contains(QStringLiteral(" %, validation fit ")),
+             qPrintable(summary));
     // Every legend entry has a name.
     for (QwtPlot* plot : p.plots())
       for (QwtPlotItem* item : plot->itemList(QwtPlotItem::Rtti_PlotCurve))
         if (item->testItemAttribute(QwtPlotItem::Legend))
           QVERIFY2(!item->title().text().isEmpty(), qPrintable(plot->objectName() + QStringLiteral(": an unnamed legend entry")));
-    QCOMPARE(curves(p.plots()[0]), 4);  // measured and model, training and validation
+    QCOMPARE(curves(p.plots()[0]), 4);   // measured and model, training and validation
     QVERIFY(curves(p.plots()[1]) >= 3);  // correlations and their bounds
     QVERIFY(p.orderScan());
     QCOMPARE(p.scanTable()->rowCount(), 16);

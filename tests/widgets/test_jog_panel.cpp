@@ -211,7 +211,8 @@ class TestJogPanel : public QObject {
     QTRY_VERIFY(QString::fromLatin1(w.engine()->lastStatus().controller) == QLatin1String("nmpc-lm"));
     QTRY_VERIFY_WITH_TIMEOUT(w.engine()->lastStatus().motionsFinished == finished + 1, 20000);
     for (int i = 0; i < 6; ++i)
-      QVERIFY2(std::abs(joint(w, i) - goal[i]) < 0.03, qPrintable(QStringLiteral("joint %1: %2 vs %3").arg(i + 1).arg(joint(w, i)).arg(goal[i])));
+      QVERIFY2(std::abs(joint(w, i) - goal[i]) < 0.03,
+               qPrintable(QStringLiteral("joint %1: %2 vs %3").arg(i + 1).arg(joint(w, i)).arg(goal[i])));
     QCOMPARE(w.engine()->lastStatus().stop, wb::engine::StopReason::None);
     ex->addSphere(0.3, 0.25, 0.3, 0.05);  // one in view, for a look
     QCOMPARE(w.armView()->obstacleCount(), 2);

@@ -65,14 +65,15 @@ QString writeUrdfArm(const QTemporaryDir& dir) {
   QFile stl(dir.filePath(QStringLiteral("base.stl")));
   stl.open(QIODevice::WriteOnly);
   // A square pyramid, 0.3 m wide and 0.15 m high.
-  stl.write("solid p\n"
-            "facet normal 0 0 -1\nouter loop\nvertex -0.15 -0.15 0\nvertex 0.15 0.15 0\nvertex 0.15 -0.15 0\nendloop\nendfacet\n"
-            "facet normal 0 0 -1\nouter loop\nvertex -0.15 -0.15 0\nvertex -0.15 0.15 0\nvertex 0.15 0.15 0\nendloop\nendfacet\n"
-            "facet normal 0 -1 1\nouter loop\nvertex -0.15 -0.15 0\nvertex 0.15 -0.15 0\nvertex 0 0 0.15\nendloop\nendfacet\n"
-            "facet normal 1 0 1\nouter loop\nvertex 0.15 -0.15 0\nvertex 0.15 0.15 0\nvertex 0 0 0.15\nendloop\nendfacet\n"
-            "facet normal 0 1 1\nouter loop\nvertex 0.15 0.15 0\nvertex -0.15 0.15 0\nvertex 0 0 0.15\nendloop\nendfacet\n"
-            "facet normal -1 0 1\nouter loop\nvertex -0.15 0.15 0\nvertex -0.15 -0.15 0\nvertex 0 0 0.15\nendloop\nendfacet\n"
-            "endsolid p\n");
+  stl.write(
+      "solid p\n"
+      "facet normal 0 0 -1\nouter loop\nvertex -0.15 -0.15 0\nvertex 0.15 0.15 0\nvertex 0.15 -0.15 0\nendloop\nendfacet\n"
+      "facet normal 0 0 -1\nouter loop\nvertex -0.15 -0.15 0\nvertex -0.15 0.15 0\nvertex 0.15 0.15 0\nendloop\nendfacet\n"
+      "facet normal 0 -1 1\nouter loop\nvertex -0.15 -0.15 0\nvertex 0.15 -0.15 0\nvertex 0 0 0.15\nendloop\nendfacet\n"
+      "facet normal 1 0 1\nouter loop\nvertex 0.15 -0.15 0\nvertex 0.15 0.15 0\nvertex 0 0 0.15\nendloop\nendfacet\n"
+      "facet normal 0 1 1\nouter loop\nvertex 0.15 0.15 0\nvertex -0.15 0.15 0\nvertex 0 0 0.15\nendloop\nendfacet\n"
+      "facet normal -1 0 1\nouter loop\nvertex -0.15 0.15 0\nvertex -0.15 -0.15 0\nvertex 0 0 0.15\nendloop\nendfacet\n"
+      "endsolid p\n");
   stl.close();
   QFile f(dir.filePath(QStringLiteral("arm.urdf")));
   f.open(QIODevice::WriteOnly);
@@ -107,7 +108,7 @@ class TestMainWindow : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&w));
     const QString before = w.poseText();
     QVERIFY(before.contains(QStringLiteral("z 965.0 mm")));  // home = zero pose, tool at 965 mm
-    w.jointPanel()->slider(1)->setValue(300);               // J2 to 30 deg
+    w.jointPanel()->slider(1)->setValue(300);                // J2 to 30 deg
     QTRY_VERIFY(w.poseText() != before);
     Eigen::VectorXd q = Eigen::VectorXd::Zero(6);
     q[1] = 30.0 * M_PI / 180;
@@ -232,8 +233,10 @@ class TestMainWindow : public QObject {
       w.show();
       QVERIFY(QTest::qWaitForWindowExposed(&w));
       QTest::qWait(100);
-      QVERIFY2(available.contains(w.geometry()), qPrintable(QStringLiteral("%1x%2 on %3x%4").arg(w.width()).arg(w.height())
-                                                             .arg(available.width()).arg(available.height())));
+      QVERIFY2(
+          available.contains(w.geometry()),
+          qPrintable(
+              QStringLiteral("%1x%2 on %3x%4").arg(w.width()).arg(w.height()).arg(available.width()).arg(available.height())));
       QVERIFY(w.width() <= available.width() * 9 / 10 + 1);
       w.resize(1000, 700);
       QTest::qWait(100);
@@ -268,8 +271,10 @@ class TestMainWindow : public QObject {
     // Every panel can be made small (nothing pins the docks open).
     for (const QString& name : w.dockNames()) {
       auto* dock = w.findChild<QDockWidget*>(name);
-      QVERIFY2(dock->minimumSizeHint().height() < 200 && dock->minimumSizeHint().width() < 320,
-               qPrintable(QStringLiteral("%1: %2x%3").arg(name).arg(dock->minimumSizeHint().width()).arg(dock->minimumSizeHint().height())));
+      QVERIFY2(
+          dock->minimumSizeHint().height() < 200 && dock->minimumSizeHint().width() < 320,
+          qPrintable(
+              QStringLiteral("%1: %2x%3").arg(name).arg(dock->minimumSizeHint().width()).arg(dock->minimumSizeHint().height())));
     }
   }
 
@@ -310,7 +315,8 @@ class TestMainWindow : public QObject {
     QStringList help;
     for (QAction* a : w.helpMenu()->actions()) help << a->text();
     const QString all = help.join(QLatin1Char('|'));
-    QVERIFY2(all.contains(QStringLiteral("About")) && all.contains(QStringLiteral("shortcuts")) && all.contains(QStringLiteral("manual")),
+    QVERIFY2(all.contains(QStringLiteral("About")) && all.contains(QStringLiteral("shortcuts")) &&
+                 all.contains(QStringLiteral("manual")),
              qPrintable(all));
     const QString about = MainWindow::aboutText();
     for (const char* must : {WB_VERSION, "Qt 5", "VTK 9", "Qwt 6", "OpenCV 4", "Zwonarz", "AGH", "Licence"})

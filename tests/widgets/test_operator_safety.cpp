@@ -168,10 +168,9 @@ class TestOperatorSafety : public QObject {
     for (QAction* a : w.findChildren<QAction*>())
       if (a->shortcut() == QKeySequence(QKeySequence::Open)) open = a;
     QVERIFY(open);
-    stopUnder("open robot file (Ctrl+O)", [open] { open->trigger(); }, true);
-    stopUnder("record to (file dialog)", [&] {
-      w.jogPanel()->findChild<QPushButton*>(QStringLiteral("record"))->click();
-    });
+    stopUnder(
+        "open robot file (Ctrl+O)", [open] { open->trigger(); }, true);
+    stopUnder("record to (file dialog)", [&] { w.jogPanel()->findChild<QPushButton*>(QStringLiteral("record"))->click(); });
     QVERIFY(!w.engine()->recording());
     stopUnder("cannot load robot (message box)", [&] { w.loadRobot(QStringLiteral("/nonexistent/robot.json")); });
     stopUnder("switch the robot (question)", [&] { QVERIFY(!w.requestRobot(QStringLiteral("puma560"))); });
@@ -275,12 +274,13 @@ class TestOperatorSafety : public QObject {
     QVERIFY(w.stopStatusLabel()->isVisible());
     QVERIFY(w.stopStatusLabel()->text().contains(QStringLiteral("STOPPED")));
     // Every motion control refused, saying why.
-    for (QWidget* c : std::initializer_list<QWidget*>{jog->jogButton(0, true), jog->jogButton(5, false), jog->cartesianButton(2, true),
-                                                      jog->homeButton(), jog->runButton(), w.jointPanel()->slider(3),
-                                                      w.jointPanel()->spinBox(3), w.jointPanel()->homeButton(),
-                                                      w.explorerPanel()->liveButton()}) {
+    for (QWidget* c : std::initializer_list<QWidget*>{jog->jogButton(0, true), jog->jogButton(5, false),
+                                                      jog->cartesianButton(2, true), jog->homeButton(), jog->runButton(),
+                                                      w.jointPanel()->slider(3), w.jointPanel()->spinBox(3),
+                                                      w.jointPanel()->homeButton(), w.explorerPanel()->liveButton()}) {
       QVERIFY2(!c->isEnabled(), qPrintable(c->objectName()));
-      QVERIFY2(c->toolTip().contains(QStringLiteral("Stopped")), qPrintable(c->objectName() + QStringLiteral(": ") + c->toolTip()));
+      QVERIFY2(c->toolTip().contains(QStringLiteral("Stopped")),
+               qPrintable(c->objectName() + QStringLiteral(": ") + c->toolTip()));
     }
     // J4 = 30 typed into its box changes nothing (the box takes no input).
     const double j4 = jog->jointValues().at(3);
@@ -328,8 +328,8 @@ class TestOperatorSafety : public QObject {
     QVERIFY2(still(), "keys moved the arm");
     // The wheel over the slider and over the spin box.
     for (QWidget* target : {static_cast<QWidget*>(s), static_cast<QWidget*>(w.jointPanel()->spinBox(0))}) {
-      QWheelEvent wheel(QPointF(5, 5), target->mapToGlobal(QPoint(5, 5)), QPoint(), QPoint(0, 120), Qt::NoButton,
-                        Qt::NoModifier, Qt::NoScrollPhase, false);
+      QWheelEvent wheel(QPointF(5, 5), target->mapToGlobal(QPoint(5, 5)), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                        Qt::NoScrollPhase, false);
       QApplication::sendEvent(target, &wheel);
     }
     QVERIFY2(still(), "the wheel moved the arm");

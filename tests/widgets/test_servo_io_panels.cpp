@@ -154,8 +154,10 @@ class TestServoIoPanels : public QObject {
     QTest::mousePress(w.jogPanel()->jogButton(0, true), Qt::LeftButton);
     QTest::qWait(600);
     QTest::mouseRelease(w.jogPanel()->jogButton(0, true), Qt::LeftButton);
-    QTRY_VERIFY2_WITH_TIMEOUT(p->capture().stopped(), qPrintable(p->findChild<QLabel*>(QStringLiteral("scopeState"))->text() +
-        QStringLiteral(" J1 moved %1 rad").arg(w.jogPanel()->jointValues().at(0) - j1)), 5000);
+    QTRY_VERIFY2_WITH_TIMEOUT(p->capture().stopped(),
+                              qPrintable(p->findChild<QLabel*>(QStringLiteral("scopeState"))->text() +
+                                         QStringLiteral(" J1 moved %1 rad").arg(w.jogPanel()->jointValues().at(0) - j1)),
+                              5000);
     QVERIFY(p->capture().frameTriggered());
     QVERIFY(p->curveCount() >= 2);
     // Just after the trigger the commanded current is above the level, and the delivered one
@@ -214,7 +216,7 @@ class TestServoIoPanels : public QObject {
     w.resize(1500, 950);
     IoPanel* io = w.ioPanel();
     QCOMPARE(io->names().outputs.value(0), QStringLiteral("gripper close"));  // shipped names loaded
-    QVERIFY(!io->writeOutputs());  // not connected
+    QVERIFY(!io->writeOutputs());                                             // not connected
     QVERIFY(w.connectEngine(QStringLiteral("melfa://") + sim.address));
     QTRY_VERIFY(io->state().inputsValid && io->state().outputsValid);
     QCOMPARE(io->state().inputs & 0x0B, 0x0B);  // servo on, operation enabled, door closed
@@ -225,7 +227,10 @@ class TestServoIoPanels : public QObject {
     // Declined: nothing written.
     io->stageOutput(1, true);
     QString asked;
-    io->setConfirm([&](const QString& changes) { asked = changes; return false; });
+    io->setConfirm([&](const QString& changes) {
+      asked = changes;
+      return false;
+    });
     QVERIFY(!io->writeOutputs());
     QVERIFY2(asked.contains(QStringLiteral("output 1 (gripper open): 0 → 1")), qPrintable(asked));
     QTest::qWait(200);
@@ -262,7 +267,11 @@ class TestServoIoPanels : public QObject {
       f.write(text);
       return dir.filePath(QLatin1String(name));
     };
-    struct Case { const char* file; const char* text; const char* says; } cases[] = {
+    struct Case {
+      const char* file;
+      const char* text;
+      const char* says;
+    } cases[] = {
         {"broken.json", "{\"inputs\": {", "not valid JSON"},
         {"array.json", "[1, 2]", "expected an object"},
         {"section.json", "{\"inputs\": [1]}", "\"inputs\" must be an object"},

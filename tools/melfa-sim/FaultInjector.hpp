@@ -9,15 +9,15 @@
 namespace wb::melfasim {
 
 struct FaultConfig {
-  double loss = 0;            ///< probability a reply is dropped
-  double delayMs = 0;         ///< every reply sent this much later
-  double jitterMs = 0;        ///< plus a uniform random 0..jitter
-  int burstLoss = 0;          ///< drop this many consecutive replies, once, from exchange burstAt
+  double loss = 0;      ///< probability a reply is dropped
+  double delayMs = 0;   ///< every reply sent this much later
+  double jitterMs = 0;  ///< plus a uniform random 0..jitter
+  int burstLoss = 0;    ///< drop this many consecutive replies, once, from exchange burstAt
   long burstAt = 200;
-  double corrupt = 0;         ///< probability a reply is corrupted (size, Command, type, NaN or a joint jump)
-  double duplicate = 0;       ///< probability a reply is sent twice
-  double reorder = 0;         ///< probability a reply is held back and sent after the next one
-  long stopAfter = 0;         ///< stop answering after this many exchanges (0: never)
+  double corrupt = 0;    ///< probability a reply is corrupted (size, Command, type, NaN or a joint jump)
+  double duplicate = 0;  ///< probability a reply is sent twice
+  double reorder = 0;    ///< probability a reply is held back and sent after the next one
+  long stopAfter = 0;    ///< stop answering after this many exchanges (0: never)
   std::uint32_t seed = 1;
 };
 

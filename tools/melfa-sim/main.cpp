@@ -23,9 +23,7 @@ namespace {
 volatile std::sig_atomic_t gStop = 0;
 void onSignal(int) { gStop = 1; }
 
-double nowS() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double nowS() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 struct Pending {
   double at;
@@ -78,21 +76,28 @@ int main(int argc, char** argv) {
   double filterMs = 10;
   melfasim::FaultConfig f;
   app.add_option("--bind", bind, "address to listen on")->capture_default_str();
-  app.add_option("--port", port, "UDP port (0: any free port, printed at start)")->capture_default_str()->check(CLI::Range(0, 65535));
+  app.add_option("--port", port, "UDP port (0: any free port, printed at start)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 65535));
   app.add_option("--robot", robotName, "robot name or file (its joint limits and dynamics)")->capture_default_str();
   app.add_option("--period-ms", periodMs, "control period: 3.5 (CR800-R/D) or 7.11 (CR750, CR800-Q)")
-      ->capture_default_str()->check(CLI::Range(0.1, 1000.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 1000.0));
   app.add_option("--filter-ms", filterMs, "the Mxt command filter reported as FJOINT/FPULSE/FPOSE (0: none)")
-      ->capture_default_str()->check(CLI::Range(0.0, 1000.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1000.0));
   app.add_option("--loss", f.loss, "probability a reply is dropped")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--burst-loss", f.burstLoss, "drop N consecutive replies once, from exchange --burst-at")->check(CLI::NonNegativeNumber);
+  app.add_option("--burst-loss", f.burstLoss, "drop N consecutive replies once, from exchange --burst-at")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--burst-at", f.burstAt, "exchange where the burst starts")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_option("--delay-ms", f.delayMs, "delay every reply by this many ms")->check(CLI::Range(0.0, 10000.0));
-  app.add_option("--jitter-ms", f.jitterMs, "add a uniform random 0..J ms to each reply's delay")->check(CLI::Range(0.0, 10000.0));
+  app.add_option("--jitter-ms", f.jitterMs, "add a uniform random 0..J ms to each reply's delay")
+      ->check(CLI::Range(0.0, 10000.0));
   app.add_option("--corrupt", f.corrupt, "probability a reply is corrupted")->check(CLI::Range(0.0, 1.0));
   app.add_option("--duplicate", f.duplicate, "probability a reply is sent twice")->check(CLI::Range(0.0, 1.0));
   app.add_option("--reorder", f.reorder, "probability a reply is held back and sent after the next")->check(CLI::Range(0.0, 1.0));
-  app.add_option("--stop-after", f.stopAfter, "stop answering after N exchanges (the controller goes away)")->check(CLI::NonNegativeNumber);
+  app.add_option("--stop-after", f.stopAfter, "stop answering after N exchanges (the controller goes away)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--seed", f.seed, "random seed of the faults")->capture_default_str();
   app.add_flag("--json", json, "counters as JSON on exit");
   bool verbose = false;
@@ -131,7 +136,7 @@ int main(int argc, char** argv) {
             << periodMs << " ms)" << std::endl;
 
   Counters c;
-  std::deque<Pending> out;           // replies waiting for their send time
+  std::deque<Pending> out;             // replies waiting for their send time
   std::vector<std::uint8_t> heldBack;  // a reordered reply, sent after the next one
   bool havePeer = false;
   link::UdpAddress peer;
@@ -173,7 +178,8 @@ int main(int argc, char** argv) {
       ++c.malformed;
       status = link::kPacketMalformed;
     } else {
-      if (lastCCount != 0 && req.cCount - lastCCount > 1) tCount = static_cast<std::uint16_t>(tCount + (req.cCount - lastCCount - 1));
+      if (lastCCount != 0 && req.cCount - lastCCount > 1)
+        tCount = static_cast<std::uint16_t>(tCount + (req.cCount - lastCCount - 1));
       lastCCount = req.cCount;
       if (req.command == link::melfa::kMove) {
         if (req.sendType != link::melfa::kJoint) {
@@ -238,18 +244,20 @@ int main(int argc, char** argv) {
 
   const auto& fc = faults.counters();
   if (json) {
-    std::cout << nlohmann::json{{"requests", c.requests}, {"replies", c.replies}, {"malformed", c.malformed},
-                                {"foreign", c.foreign}, {"rejected", c.rejected}, {"rejected_targets", ctrl.rejectedTargets()},
-                                {"sessions", c.sessions}, {"ends", c.ends}, {"dropped", fc.dropped},
-                                {"burst_dropped", fc.burstDropped}, {"corrupted", fc.corrupted},
-                                {"duplicated", fc.duplicated}, {"reordered", fc.reordered}, {"delayed", fc.delayed}}
+    std::cout << nlohmann::json{{"requests", c.requests},    {"replies", c.replies},
+                                {"malformed", c.malformed},  {"foreign", c.foreign},
+                                {"rejected", c.rejected},    {"rejected_targets", ctrl.rejectedTargets()},
+                                {"sessions", c.sessions},    {"ends", c.ends},
+                                {"dropped", fc.dropped},     {"burst_dropped", fc.burstDropped},
+                                {"corrupted", fc.corrupted}, {"duplicated", fc.duplicated},
+                                {"reordered", fc.reordered}, {"delayed", fc.delayed}}
                      .dump()
               << std::endl;
   } else {
     std::cout << "melfa-sim: " << c.requests << " requests, " << c.replies << " replies, " << c.rejected << " rejected, "
               << c.malformed << " malformed, " << c.foreign << " foreign; faults: " << fc.dropped << " dropped, "
-              << fc.burstDropped << " burst-dropped, " << fc.corrupted << " corrupted, " << fc.duplicated
-              << " duplicated, " << fc.reordered << " reordered, " << fc.delayed << " delayed" << std::endl;
+              << fc.burstDropped << " burst-dropped, " << fc.corrupted << " corrupted, " << fc.duplicated << " duplicated, "
+              << fc.reordered << " reordered, " << fc.delayed << " delayed" << std::endl;
   }
   return 0;
 }

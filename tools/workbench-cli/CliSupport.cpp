@@ -37,8 +37,8 @@ Eigen::VectorXd parseList(const std::string& text, const std::string& what) {
 Eigen::VectorXd parseJoints(const model::RobotModel& m, const std::string& text, const std::string& what) {
   Eigen::VectorXd q = parseList(text, what);
   if (q.size() != m.dof())
-    throw UsageError(what + ": robot " + m.name + " has " + std::to_string(m.dof()) + " joints, got " +
-                     std::to_string(q.size()) + " values");
+    throw UsageError(what + ": robot " + m.name + " has " + std::to_string(m.dof()) + " joints, got " + std::to_string(q.size()) +
+                     " values");
   return q;
 }
 
@@ -72,8 +72,8 @@ nlohmann::json limitWarnings(const model::RobotModel& m, const Eigen::VectorXd& 
     const auto& l = m.joints[i].limits;
     if (q[i] < l.min - 1e-12 || q[i] > l.max + 1e-12) {
       std::ostringstream os;
-      os << m.joints[i].name << " = " << q[i] << (m.joints[i].revolute() ? " rad" : " m") << " is outside its limits ["
-         << l.min << ", " << l.max << "]";
+      os << m.joints[i].name << " = " << q[i] << (m.joints[i].revolute() ? " rad" : " m") << " is outside its limits [" << l.min
+         << ", " << l.max << "]";
       w.push_back(os.str());
     }
   }

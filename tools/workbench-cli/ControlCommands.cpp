@@ -58,13 +58,18 @@ void runControllers(const Output& out, const ExperimentArgs& a) {
   t << "controllers on " << m.name << " (" << c.plant << " plant), joint sweep of " << std::fixed << std::setprecision(2)
     << c.duration << " s, wn " << a.bandwidth << " rad/s, dt " << a.dt * 1e3 << " ms\n";
   t << std::left << std::setw(22) << "controller" << std::right << std::setw(14) << "max err [rad]" << std::setw(14)
-    << "RMS err [rad]" << std::setw(17) << "final err [rad]" << std::setw(17) << "RMS torque [Nm]" << "\n";
+    << "RMS err [rad]" << std::setw(17) << "final err [rad]" << std::setw(17) << "RMS torque [Nm]"
+    << "\n";
   for (const auto& e : c.entries) {
     const auto& r = e.result;
     // A diverged run has no final error: null in JSON, the time it blew up instead.
-    rows.push_back({{"name", e.name}, {"max_error_rad", r.maxError}, {"rms_error_rad", r.rmsError},
-                    {"final_error_rad", r.diverged ? json(nullptr) : json(r.finalError)}, {"rms_torque_nm", r.rmsTorque},
-                    {"healthy", r.healthy}, {"diverged_at_s", r.diverged ? json(r.divergedAt) : json(nullptr)}});
+    rows.push_back({{"name", e.name},
+                    {"max_error_rad", r.maxError},
+                    {"rms_error_rad", r.rmsError},
+                    {"final_error_rad", r.diverged ? json(nullptr) : json(r.finalError)},
+                    {"rms_torque_nm", r.rmsTorque},
+                    {"healthy", r.healthy},
+                    {"diverged_at_s", r.diverged ? json(r.divergedAt) : json(nullptr)}});
     t << std::left << std::setw(22) << e.name << std::right << std::scientific << std::setprecision(2) << std::setw(14)
       << r.maxError << std::setw(14) << r.rmsError << std::setw(17);
     if (r.diverged) t << "-";
@@ -74,9 +79,15 @@ void runControllers(const Output& out, const ExperimentArgs& a) {
     else if (!r.healthy) t << "  (plant failed)";
     t << "\n";
   }
-  json j = {{"experiment", "controllers"}, {"robot", m.name}, {"plant", c.plant}, {"duration_s", c.duration},
-            {"bandwidth_rad_s", a.bandwidth}, {"dt_s", a.dt}, {"start", vectorToJson(c.start)},
-            {"target", vectorToJson(c.target)}, {"controllers", rows}};
+  json j = {{"experiment", "controllers"},
+            {"robot", m.name},
+            {"plant", c.plant},
+            {"duration_s", c.duration},
+            {"bandwidth_rad_s", a.bandwidth},
+            {"dt_s", a.dt},
+            {"start", vectorToJson(c.start)},
+            {"target", vectorToJson(c.target)},
+            {"controllers", rows}};
   if (!a.csv.empty()) j["csv"] = a.csv;
   emit(out, j, t.str());
 }
@@ -112,10 +123,11 @@ void runNmpcObstacles(const Output& out, const ExperimentArgs& a) {
   const auto solvers = solversOf(a.solver);
   json runs = json::array();
   std::ostringstream t;
-  t << "nmpc-obstacles (rv2f, " << a.obstacles << ", horizon " << a.horizon << ", cycles of 3.5 ms)\n" << std::left
-    << std::setw(8) << "solver" << std::right << std::setw(11) << "max err" << std::setw(11) << "RMS err" << std::setw(11)
-    << "final err" << std::setw(14) << "min dist 1" << std::setw(14) << "min dist 2" << std::setw(8) << "evals"
-    << std::setw(30) << "step p50/p99/p99.9/max [us]" << "\n";
+  t << "nmpc-obstacles (rv2f, " << a.obstacles << ", horizon " << a.horizon << ", cycles of 3.5 ms)\n"
+    << std::left << std::setw(8) << "solver" << std::right << std::setw(11) << "max err" << std::setw(11) << "RMS err"
+    << std::setw(11) << "final err" << std::setw(14) << "min dist 1" << std::setw(14) << "min dist 2" << std::setw(8) << "evals"
+    << std::setw(30) << "step p50/p99/p99.9/max [us]"
+    << "\n";
   const std::string unit = a.obstacles == "boxes" ? "rad" : "m";
   for (nmpc::Solver s : solvers) {
     o.solver = s;
@@ -143,22 +155,27 @@ void runNmpcObstacles(const Output& out, const ExperimentArgs& a) {
                            {"min_clearance_m", r.minDistance[b]},
                            {"min_clearance_at_s", r.minDistanceAt[b]},
                            {"entered", r.minDistance[b] <= 0}});
-    json run = {{"solver", nmpc::solverName(s)}, {"cycles", r.samples.size()},
-                {"max_tracking_error_rad", r.maxTrackingError}, {"rms_tracking_error_rad", r.rmsTrackingError},
-                {"final_error_rad", r.finalError}, {"max_joint2_deviation_rad", r.maxDeviation},
-                {"max_evaluations_per_step", r.evaluationsMax}, {"step_time_us", stepTimesJson(r.stepTimes)},
-                {"stopped", r.stopped}, {"obstacles", obstacles}};
+    json run = {{"solver", nmpc::solverName(s)},
+                {"cycles", r.samples.size()},
+                {"max_tracking_error_rad", r.maxTrackingError},
+                {"rms_tracking_error_rad", r.rmsTrackingError},
+                {"final_error_rad", r.finalError},
+                {"max_joint2_deviation_rad", r.maxDeviation},
+                {"max_evaluations_per_step", r.evaluationsMax},
+                {"step_time_us", stepTimesJson(r.stepTimes)},
+                {"stopped", r.stopped},
+                {"obstacles", obstacles}};
     if (!csv.empty()) run["csv"] = csv;
     runs.push_back(run);
-    t << std::left << std::setw(8) << nmpc::solverName(s) << std::right << std::fixed << std::setprecision(4)
-      << std::setw(11) << r.maxTrackingError << std::setw(11) << r.rmsTrackingError << std::setw(11) << r.finalError
-      << std::setw(10) << r.minDistance[0] << " " << unit << std::setw(10) << r.minDistance[1] << " " << unit
-      << std::setw(8) << r.evaluationsMax << std::setprecision(0) << std::setw(12) << r.stepTimes.p50 * 1e6 << "/"
-      << r.stepTimes.p99 * 1e6 << "/" << r.stepTimes.p999 * 1e6 << "/" << r.stepTimes.max * 1e6 << "\n";
+    t << std::left << std::setw(8) << nmpc::solverName(s) << std::right << std::fixed << std::setprecision(4) << std::setw(11)
+      << r.maxTrackingError << std::setw(11) << r.rmsTrackingError << std::setw(11) << r.finalError << std::setw(10)
+      << r.minDistance[0] << " " << unit << std::setw(10) << r.minDistance[1] << " " << unit << std::setw(8) << r.evaluationsMax
+      << std::setprecision(0) << std::setw(12) << r.stepTimes.p50 * 1e6 << "/" << r.stepTimes.p99 * 1e6 << "/"
+      << r.stepTimes.p999 * 1e6 << "/" << r.stepTimes.max * 1e6 << "\n";
   }
   t << "errors in rad; min dist > 0: never entered; step times are wall time on this machine\n";
-  json j = {{"experiment", "nmpc-obstacles"}, {"robot", "rv2f"}, {"horizon", a.horizon}, {"obstacle_kind", a.obstacles},
-            {"period_s", o.period}, {"runs", runs}};
+  json j = {{"experiment", "nmpc-obstacles"}, {"robot", "rv2f"},      {"horizon", a.horizon},
+            {"obstacle_kind", a.obstacles},   {"period_s", o.period}, {"runs", runs}};
   emit(out, j, t.str());
 }
 
@@ -177,17 +194,24 @@ void runNmpcHorizons(const Output& out, const ExperimentArgs& a) {
   json rows = json::array();
   std::ostringstream t;
   t << "nmpc-horizons (" << nmpc::solverName(o.solver) << ", rigid plant, control every " << o.dt * 1e3 << " ms)\n"
-    << std::left << std::setw(10) << "robot" << std::setw(8) << "horizon" << std::right << std::setw(15)
-    << "max err [rad]" << std::setw(15) << "RMS err [rad]" << std::setw(17) << "early max [rad]" << std::setw(15)
-    << "max tool [m]" << std::setw(15) << "RMS tool [m]" << std::setw(24) << "mean tool x/y/z [mm]" << "\n";
+    << std::left << std::setw(10) << "robot" << std::setw(8) << "horizon" << std::right << std::setw(15) << "max err [rad]"
+    << std::setw(15) << "RMS err [rad]" << std::setw(17) << "early max [rad]" << std::setw(15) << "max tool [m]" << std::setw(15)
+    << "RMS tool [m]" << std::setw(24) << "mean tool x/y/z [mm]"
+    << "\n";
   for (const auto& r : runs) {
-    rows.push_back({{"robot", r.robot}, {"horizon", r.preset}, {"horizon_s", r.horizon.length}, {"step_s", r.horizon.step},
-                    {"max_error_rad", r.result.maxError}, {"rms_error_rad", r.result.rmsError},
+    rows.push_back({{"robot", r.robot},
+                    {"horizon", r.preset},
+                    {"horizon_s", r.horizon.length},
+                    {"step_s", r.horizon.step},
+                    {"max_error_rad", r.result.maxError},
+                    {"rms_error_rad", r.result.rmsError},
                     {"final_error_rad", r.result.diverged ? json(nullptr) : json(r.result.finalError)},
                     {"early_max_error_rad", r.earlyMaxError},
-                    {"max_tool_error_m", r.maxToolError}, {"rms_tool_error_m", r.rmsToolError},
+                    {"max_tool_error_m", r.maxToolError},
+                    {"rms_tool_error_m", r.rmsToolError},
                     {"mean_tool_error_m", {r.meanToolError.x(), r.meanToolError.y(), r.meanToolError.z()}},
-                    {"max_evaluations_per_step", r.evaluationsMax}, {"step_time_us", stepTimesJson(r.stepTimes)},
+                    {"max_evaluations_per_step", r.evaluationsMax},
+                    {"step_time_us", stepTimesJson(r.stepTimes)},
                     {"healthy", r.result.healthy}});
     t << std::left << std::setw(10) << r.robot << std::setw(8) << r.preset << std::right << std::scientific
       << std::setprecision(2) << std::setw(15) << r.result.maxError << std::setw(15) << r.result.rmsError << std::setw(17)
@@ -195,8 +219,7 @@ void runNmpcHorizons(const Output& out, const ExperimentArgs& a) {
       << std::setprecision(2) << std::setw(10) << r.meanToolError.x() * 1e3 << "/" << r.meanToolError.y() * 1e3 << "/"
       << r.meanToolError.z() * 1e3 << "\n";
   }
-  emit(out, {{"experiment", "nmpc-horizons"}, {"solver", nmpc::solverName(o.solver)}, {"dt_s", o.dt}, {"runs", rows}},
-       t.str());
+  emit(out, {{"experiment", "nmpc-horizons"}, {"solver", nmpc::solverName(o.solver)}, {"dt_s", o.dt}, {"runs", rows}}, t.str());
 }
 
 }  // namespace
@@ -221,7 +244,8 @@ void addControlCommands(CLI::App& app, const Output& out, std::function<void()>&
       ->capture_default_str();
   ex->add_option("--robot", a->robot, "robot name or file (default puma560)");
   ex->add_option("--bandwidth", a->bandwidth, "closed-loop natural frequency of every controller [rad/s]")
-      ->capture_default_str()->check(CLI::Range(0.5, 500.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.5, 500.0));
   ex->add_option("--dt", a->dt, "control period [s]")->capture_default_str()->check(CLI::Range(1e-5, 0.05));
   ex->add_option("--csv", a->csv, "write every run's q, q_ref and tau (every 10th step)");
   ex->callback([&out, &action, a] {

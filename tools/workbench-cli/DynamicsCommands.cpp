@@ -15,8 +15,8 @@
 namespace wb::cli {
 namespace {
 
-using nlohmann::json;
 using Eigen::VectorXd;
+using nlohmann::json;
 
 struct Args {
   std::string robot = "rv2f";
@@ -71,13 +71,20 @@ void runDynamics(const Output& out, const Args& a) {
   dynamics::coriolisMatrix(m, q, qd, ws, C);
   c = C * qd;
   if (s.opt.motors || s.opt.friction) dynamics::dissipativeTorque(m, qd, s.opt, fr);
-  json j{{"robot", m.name}, {"tau", vectorToJson(tau)}, {"M", matrixToJson(D)}, {"g", vectorToJson(g)},
-         {"C", matrixToJson(C)}, {"c", vectorToJson(c)}, {"friction", vectorToJson(fr)},
-         {"gravity", vectorToJson(m.gravity)}, {"with_motors", s.opt.motors}, {"with_friction", s.opt.friction},
+  json j{{"robot", m.name},
+         {"tau", vectorToJson(tau)},
+         {"M", matrixToJson(D)},
+         {"g", vectorToJson(g)},
+         {"C", matrixToJson(C)},
+         {"c", vectorToJson(c)},
+         {"friction", vectorToJson(fr)},
+         {"gravity", vectorToJson(m.gravity)},
+         {"with_motors", s.opt.motors},
+         {"with_friction", s.opt.friction},
          {"warnings", limitWarnings(m, q)}};
   std::ostringstream text;
-  text << "tau [N m | N] = " << fmt(tau) << "\ng(q)          = " << fmt(g) << "\nC(q,qd) qd    = " << fmt(c)
-       << "\nM(q) =\n" << std::setprecision(6) << D << "\n";
+  text << "tau [N m | N] = " << fmt(tau) << "\ng(q)          = " << fmt(g) << "\nC(q,qd) qd    = " << fmt(c) << "\nM(q) =\n"
+       << std::setprecision(6) << D << "\n";
   emit(out, j, text.str());
 }
 
@@ -106,17 +113,24 @@ void runIntegrators(const Output& out, const Args& a) {
   std::ostringstream text;
   text << "free motion of " << m.name << " over " << r.horizon << " s, step " << r.step << " s, against ode5 at "
        << r.referenceStep << " s\n"
-       << std::left << std::setw(8) << "method" << std::setw(14) << "max error" << std::setw(14) << "rms error"
-       << std::setw(14) << "evaluations" << "seconds\n";
+       << std::left << std::setw(8) << "method" << std::setw(14) << "max error" << std::setw(14) << "rms error" << std::setw(14)
+       << "evaluations"
+       << "seconds\n";
   for (const auto& run : r.runs) {
-    runs.push_back({{"method", sim::methodName(run.method)}, {"max_error", run.maxError}, {"rms_error", run.rmsError},
-                    {"evaluations", run.evaluations}, {"seconds", run.seconds}});
+    runs.push_back({{"method", sim::methodName(run.method)},
+                    {"max_error", run.maxError},
+                    {"rms_error", run.rmsError},
+                    {"evaluations", run.evaluations},
+                    {"seconds", run.seconds}});
     text << std::setw(8) << sim::methodName(run.method) << std::setw(14) << run.maxError << std::setw(14) << run.rmsError
          << std::setw(14) << run.evaluations << run.seconds << "\n";
   }
   emit(out,
-       json{{"robot", m.name}, {"horizon", r.horizon}, {"step", r.step},
-            {"reference", {{"method", "ode5"}, {"step", r.referenceStep}}}, {"methods", runs}},
+       json{{"robot", m.name},
+            {"horizon", r.horizon},
+            {"step", r.step},
+            {"reference", {{"method", "ode5"}, {"step", r.referenceStep}}},
+            {"methods", runs}},
        text.str());
 }
 
@@ -143,8 +157,7 @@ void addDynamicsCommands(CLI::App& app, const Output& out, std::function<void()>
   fd->add_option("--tau", args->tau, "joint torques / forces [N m, N]")->required();
   fd->callback([&out, &action, args] { action = [&out, args] { runFd(out, *args); }; });
 
-  auto* integ = app.add_subcommand("integrators",
-                                   "Compare euler, ode3, ode4, ode5 on a free motion against ode5 at a fine step");
+  auto* integ = app.add_subcommand("integrators", "Compare euler, ode3, ode4, ode5 on a free motion against ode5 at a fine step");
   integ->add_option("--robot", args->robot, robotHelp)->default_val("stanford");
   integ->add_option("--horizon", args->horizon, "simulated time [s]")->capture_default_str();
   integ->add_option("--step", args->step, "step of the compared methods [s]")->capture_default_str();

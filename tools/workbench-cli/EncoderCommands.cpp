@@ -36,9 +36,14 @@ void runGenerate(const Output& out, const GenerateArgs& a) {
   std::size_t requests = 0;
   for (const auto& t : g.transfers) requests += t.request;
   std::ostringstream t;
-  t << g.transfers.size() << " transfers (" << requests << " requests) on " << a.o.axes << " buses over " << a.o.duration << " s written to "
-    << a.out << "\n";
-  emit(out, {{"command", "encoder generate"}, {"file", a.out}, {"transfers", g.transfers.size()}, {"requests", requests}, {"axes", a.o.axes}},
+  t << g.transfers.size() << " transfers (" << requests << " requests) on " << a.o.axes << " buses over " << a.o.duration
+    << " s written to " << a.out << "\n";
+  emit(out,
+       {{"command", "encoder generate"},
+        {"file", a.out},
+        {"transfers", g.transfers.size()},
+        {"requests", requests},
+        {"axes", a.o.axes}},
        t.str());
 }
 
@@ -64,10 +69,16 @@ void runReplay(const Output& out, const ReplayArgs& a) {
   for (std::size_t i = 0; i < axes.size(); ++i) {
     const auto& r = axes[i];
     const double turns = r.absolute.empty() ? 0 : static_cast<double>(r.absolute.back()) / encoder::kCountRange;
-    list.push_back({{"axis", i + 1}, {"good", r.counters.good}, {"bad_checksum", r.counters.badChecksum}, {"bad_frame", r.counters.badFrame},
-                    {"skipped_bytes", r.counters.skippedBytes}, {"timed_out", r.counters.timedOut}, {"ids", r.counters.ids},
+    list.push_back({{"axis", i + 1},
+                    {"good", r.counters.good},
+                    {"bad_checksum", r.counters.badChecksum},
+                    {"bad_frame", r.counters.badFrame},
+                    {"skipped_bytes", r.counters.skippedBytes},
+                    {"timed_out", r.counters.timedOut},
+                    {"ids", r.counters.ids},
                     {"last_count", r.count.empty() ? json(nullptr) : json(r.count.back())},
-                    {"absolute_counts", r.absolute.empty() ? json(nullptr) : json(r.absolute.back())}, {"turns", turns},
+                    {"absolute_counts", r.absolute.empty() ? json(nullptr) : json(r.absolute.back())},
+                    {"turns", turns},
                     {"mean_rate_counts_per_s", r.rate}});
     char line[200];
     std::snprintf(line, sizeof line, "%4zu %9llu %11llu %11llu %11llu %11llu %10u %16.4f %10.0f\n", i + 1,
@@ -113,21 +124,35 @@ void runLive(const Output& out, const LiveArgs& a) {
   t << "axis  device            id      frames  bad check  bad frame  timed out   IC         angle [deg]  rate [deg/s]\n";
   for (int i = 0; i < s.axes; ++i) {
     const auto& r = s.axis[static_cast<std::size_t>(i)];
-    list.push_back({{"axis", i + 1}, {"device", src.devices[static_cast<std::size_t>(i)]}, {"id", r.haveId ? json(r.id) : json(nullptr)},
-                    {"requests", r.requests}, {"good", r.counters.good}, {"bad_checksum", r.counters.badChecksum},
-                    {"bad_frame", r.counters.badFrame}, {"timed_out", r.counters.timedOut}, {"count", r.valid ? json(r.count) : json(nullptr)},
-                    {"absolute_counts", r.absolute}, {"angle_rad", r.angle}, {"rate_rad_s", r.rate},
-                    {"resolution_assumed", i < static_cast<int>(scales.size()) ? scales[static_cast<std::size_t>(i)].assumed : true}});
+    list.push_back(
+        {{"axis", i + 1},
+         {"device", src.devices[static_cast<std::size_t>(i)]},
+         {"id", r.haveId ? json(r.id) : json(nullptr)},
+         {"requests", r.requests},
+         {"good", r.counters.good},
+         {"bad_checksum", r.counters.badChecksum},
+         {"bad_frame", r.counters.badFrame},
+         {"timed_out", r.counters.timedOut},
+         {"count", r.valid ? json(r.count) : json(nullptr)},
+         {"absolute_counts", r.absolute},
+         {"angle_rad", r.angle},
+         {"rate_rad_s", r.rate},
+         {"resolution_assumed", i < static_cast<int>(scales.size()) ? scales[static_cast<std::size_t>(i)].assumed : true}});
     char line[220];
     std::snprintf(line, sizeof line, "%4d  %-16s %6s %9llu %10llu %10llu %10llu %10u %12.4f %13.3f\n", i + 1,
                   src.devices[static_cast<std::size_t>(i)].c_str(), r.haveId ? std::to_string(r.id).c_str() : "-",
                   static_cast<unsigned long long>(r.counters.good), static_cast<unsigned long long>(r.counters.badChecksum),
-                  static_cast<unsigned long long>(r.counters.badFrame), static_cast<unsigned long long>(r.counters.timedOut), r.count,
-                  r.angle * 180 / M_PI, r.rate * 180 / M_PI);
+                  static_cast<unsigned long long>(r.counters.badFrame), static_cast<unsigned long long>(r.counters.timedOut),
+                  r.count, r.angle * 180 / M_PI, r.rate * 180 / M_PI);
     t << line;
   }
   if (s.error[0]) t << "stopped: " << s.error << "\n";
-  emit(out, {{"command", "encoder live"}, {"seconds", a.seconds}, {"axes", list}, {"error", s.error[0] ? json(s.error) : json(nullptr)}}, t.str());
+  emit(out,
+       {{"command", "encoder live"},
+        {"seconds", a.seconds},
+        {"axes", list},
+        {"error", s.error[0] ? json(s.error) : json(nullptr)}},
+       t.str());
 }
 
 }  // namespace
@@ -136,21 +161,31 @@ void addEncoderCommands(CLI::App& app, const Output& out, std::function<void()>&
   CLI::App* e = app.add_subcommand("encoder", "The RV-2F encoder bus: captures, their replay and decoding");
   e->require_subcommand(1);
   auto g = std::make_shared<GenerateArgs>();
-  CLI::App* gen = e->add_subcommand("generate", "Write a realistic capture: each axis polled ~4 times per ms, encoders following a motion,\n"
-                                                "with optional garbage, dropped and corrupted bytes and unanswered requests");
+  CLI::App* gen = e->add_subcommand("generate",
+                                    "Write a realistic capture: each axis polled ~4 times per ms, encoders following a motion,\n"
+                                    "with optional garbage, dropped and corrupted bytes and unanswered requests");
   gen->add_option("--out", g->out, "capture file (text: <time s> <axis> <'>'|'<'> <hex bytes>)")->required();
   gen->add_option("--axes", g->o.axes, "buses")->capture_default_str()->check(CLI::Range(1, 16));
   gen->add_option("--duration", g->o.duration, "[s]")->capture_default_str()->check(CLI::Range(0.001, 600.0));
-  gen->add_option("--rate", g->o.requestRate, "requests per second and bus")->capture_default_str()->check(CLI::Range(1.0, 20000.0));
-  gen->add_option("--garbage", g->o.garbageRate, "share of replies after a burst of garbage")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  gen->add_option("--rate", g->o.requestRate, "requests per second and bus")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 20000.0));
+  gen->add_option("--garbage", g->o.garbageRate, "share of replies after a burst of garbage")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   gen->add_option("--drop", g->o.dropRate, "share of replies losing a byte")->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  gen->add_option("--corrupt", g->o.corruptRate, "share of replies with a byte changed")->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  gen->add_option("--silence", g->o.silenceRate, "share of requests never answered")->capture_default_str()->check(CLI::Range(0.0, 1.0));
+  gen->add_option("--corrupt", g->o.corruptRate, "share of replies with a byte changed")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  gen->add_option("--silence", g->o.silenceRate, "share of requests never answered")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   gen->add_option("--seed", g->o.seed, "random seed")->capture_default_str();
   gen->callback([&out, &action, g] { action = [&out, g] { runGenerate(out, *g); }; });
 
   auto r = std::make_shared<ReplayArgs>();
-  CLI::App* rep = e->add_subcommand("replay", "Decode a capture: frames per axis, error counters, counts and turns across the wrap-around");
+  CLI::App* rep = e->add_subcommand("replay",
+                                    "Decode a capture: frames per axis, error counters, counts and turns across the wrap-around");
   rep->add_option("file", r->file, "capture file")->required();
   rep->add_option("--axes", r->axes, "buses to decode")->capture_default_str()->check(CLI::Range(1, 16));
   rep->add_option("--timeout-us", r->timeoutUs, "a reply later than this after its request is timed out [us]")
@@ -159,14 +194,19 @@ void addEncoderCommands(CLI::App& app, const Output& out, std::function<void()>&
   rep->callback([&out, &action, r] { action = [&out, r] { runReplay(out, *r); }; });
 
   auto l = std::make_shared<LiveArgs>();
-  CLI::App* live = e->add_subcommand("live", "Poll encoders on serial ports (one RS-485 bus per axis, 2.5 Mbit/s 8N1) and report\n"
-                                             "their IDs, frames, errors, counts and joint angles (through the robot file's encoder data)");
+  CLI::App* live = e->add_subcommand(
+      "live",
+      "Poll encoders on serial ports (one RS-485 bus per axis, 2.5 Mbit/s 8N1) and report\n"
+      "their IDs, frames, errors, counts and joint angles (through the robot file's encoder data)");
   live->add_option("--devices", l->devices, "serial devices in axis order, e.g. /dev/ttyUSB0,/dev/ttyUSB1")->required();
   live->add_option("--seconds", l->seconds, "how long to poll [s]")->capture_default_str()->check(CLI::Range(0.01, 3600.0));
   live->add_option("--baud", l->baud, "bit rate [bit/s]")->capture_default_str()->check(CLI::Range(1200, 12000000));
-  live->add_option("--period-us", l->periodUs, "between requests on each bus [us]")->capture_default_str()->check(CLI::Range(50.0, 1e6));
+  live->add_option("--period-us", l->periodUs, "between requests on each bus [us]")
+      ->capture_default_str()
+      ->check(CLI::Range(50.0, 1e6));
   live->add_option("--timeout-us", l->timeoutUs, "reply timeout [us]")->capture_default_str()->check(CLI::Range(10.0, 1e6));
-  live->add_option("--robot", l->robot, "robot whose encoder resolution and gear ratios turn counts into angles")->capture_default_str();
+  live->add_option("--robot", l->robot, "robot whose encoder resolution and gear ratios turn counts into angles")
+      ->capture_default_str();
   live->callback([&out, &action, l] { action = [&out, l] { runLive(out, *l); }; });
 }
 

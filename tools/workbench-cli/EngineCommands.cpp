@@ -33,8 +33,8 @@ struct JitterArgs {
 };
 
 json percentilesJson(const util::Percentiles& p) {
-  return {{"min", p.min}, {"mean", p.mean}, {"p50", p.p50}, {"p99", p.p99}, {"p99_9", p.p999}, {"max", p.max},
-          {"count", p.count}};
+  return {{"min", p.min},    {"mean", p.mean}, {"p50", p.p50},    {"p99", p.p99},
+          {"p99_9", p.p999}, {"max", p.max},   {"count", p.count}};
 }
 
 std::string us(double s) {
@@ -46,8 +46,8 @@ std::string us(double s) {
 }
 
 std::string percentileLine(const util::Percentiles& p) {
-  return "min " + us(p.min) + "  p50 " + us(p.p50) + "  p99 " + us(p.p99) + "  p99.9 " + us(p.p999) + "  max " +
-         us(p.max) + " us";
+  return "min " + us(p.min) + "  p50 " + us(p.p50) + "  p99 " + us(p.p99) + "  p99.9 " + us(p.p999) + "  max " + us(p.max) +
+         " us";
 }
 
 std::shared_ptr<const trajectory::JointTrajectory> taskTrajectory(const RunArgs& a, const model::RobotModel& m,
@@ -113,11 +113,12 @@ void runEngine(const Output& out, const RunArgs& a) {
 
   double maxErr = 0;
   record::SampleDrain drain(eng.samples(), nullptr, [&](const engine::CycleSample& s) {
-    for (int i = 0; i < s.dof; ++i) maxErr = std::max(maxErr, std::abs(s.qRef[static_cast<std::size_t>(i)] - s.q[static_cast<std::size_t>(i)]));
+    for (int i = 0; i < s.dof; ++i)
+      maxErr = std::max(maxErr, std::abs(s.qRef[static_cast<std::size_t>(i)] - s.q[static_cast<std::size_t>(i)]));
   });
   if (!a.record.empty()) {
-    record::RunInfo info{model->name, linkName, task ? std::string("trajectory") : std::string("hold"), eng.period(), model->dof(),
-                         model};
+    record::RunInfo info{model->name,  linkName,     task ? std::string("trajectory") : std::string("hold"),
+                         eng.period(), model->dof(), model};
     if (!drain.startRecording(a.record, info, err)) throw UsageError("--record: " + err);
   }
   drain.start();
@@ -172,9 +173,9 @@ void runEngine(const Output& out, const RunArgs& a) {
   std::ostringstream t;
   t << "run on " << linkName << " (" << model->name << ", " << eng.period() * 1e3 << " ms): " << s.cycles << " cycles, "
     << (completed ? "completed" : std::string("stopped: ") + engine::stopReasonText(s.stop)) << "\n"
-    << "  losses " << s.link.timeouts << ", malformed " << s.link.malformed << ", stale " << s.link.stale
-    << ", foreign " << s.link.foreign << ", rejected " << s.link.rejected << ", implausible " << s.implausibleFeedback
-    << ", overruns " << s.overruns << "\n"
+    << "  losses " << s.link.timeouts << ", malformed " << s.link.malformed << ", stale " << s.link.stale << ", foreign "
+    << s.link.foreign << ", rejected " << s.link.rejected << ", implausible " << s.implausibleFeedback << ", overruns "
+    << s.overruns << "\n"
     << "  max tracking error " << maxErr << " rad\n"
     << "  wake latency " << percentileLine(s.wakeLatency) << "\n"
     << "  compute      " << percentileLine(s.compute) << "\n";
@@ -207,11 +208,15 @@ void runJitter(const Output& out, const JitterArgs& a) {
                   {"engine_wake_latency_s", percentilesJson(s.wakeLatency)},
                   {"engine_compute_s", percentilesJson(s.compute)},
                   {"engine_overruns", s.overruns},
-                  {"ratio_engine_to_bare", {{"p50", ratio(s.wakeLatency.p50, b.p50)}, {"p99", ratio(s.wakeLatency.p99, b.p99)},
-                                            {"p99_9", ratio(s.wakeLatency.p999, b.p999)}, {"max", ratio(s.wakeLatency.max, b.max)}}},
+                  {"ratio_engine_to_bare",
+                   {{"p50", ratio(s.wakeLatency.p50, b.p50)},
+                    {"p99", ratio(s.wakeLatency.p99, b.p99)},
+                    {"p99_9", ratio(s.wakeLatency.p999, b.p999)},
+                    {"max", ratio(s.wakeLatency.max, b.max)}}},
                   {"thesis_worst_case_s", 400e-6}};
   std::ostringstream t;
-  t << "jitter at " << a.periodMs << " ms, " << a.seconds << " s each, " << a.load << " busy threads (" << eng.realtimeNote() << ")\n"
+  t << "jitter at " << a.periodMs << " ms, " << a.seconds << " s each, " << a.load << " busy threads (" << eng.realtimeNote()
+    << ")\n"
     << "  bare loop wake latency " << percentileLine(b) << "\n"
     << "  engine wake latency    " << percentileLine(s.wakeLatency) << "\n"
     << "  engine compute         " << percentileLine(s.compute) << "\n"
@@ -233,18 +238,24 @@ void addEngineCommands(CLI::App& app, const Output& out, std::function<void()>& 
   run->add_option("--hold", ra->hold, "hold position for this many seconds")->check(CLI::NonNegativeNumber);
   run->add_option("--trajectory", ra->trajectory, "joint path file (wb-joint-path/1 JSON)");
   run->add_option("--preset", ra->preset, "trajectory preset (see workbench-cli trajectory)");
-  run->add_option("--method", ra->method, "approximation for --preset: ptp3, ptp5, spline3, spline5, bspline2")->capture_default_str();
-  run->add_option("--speed", ra->speed, "speed scale of the move to the start, of the limits")->capture_default_str()->check(CLI::Range(0.01, 1.0));
+  run->add_option("--method", ra->method, "approximation for --preset: ptp3, ptp5, spline3, spline5, bspline2")
+      ->capture_default_str();
+  run->add_option("--speed", ra->speed, "speed scale of the move to the start, of the limits")
+      ->capture_default_str()
+      ->check(CLI::Range(0.01, 1.0));
   run->add_option("--period-ms", ra->periodMs, "cycle period: 3.5 (CR800-R/D) or 7.11 (CR750/CR800-Q); any for sim")
-      ->capture_default_str()->check(CLI::Range(0.2, 100.0));
+      ->capture_default_str()
+      ->check(CLI::Range(0.2, 100.0));
   run->add_option("--record", ra->record, "write the run to CSV (plus FILE.json describing it)");
   run->add_option("--start", ra->start, "simulated arm's start pose, rad (default: the robot's ready pose)");
   run->add_option("--axis-model", ra->axisModels,
                   "N=MODEL.json: simulated axis N answers as this identified model (from `identify --save`), repeatable");
   run->add_option("--lost-after", ra->lostAfter, "consecutive missing replies that declare a MELFA link lost")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   run->add_option("--watchdog", ra->watchdog, "cycles without feedback before the engine stops")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   run->add_flag("--virtual-time", ra->virtualTime, "sim only: simulated clock, as fast as possible, deterministic");
   run->callback([&out, &action, ra] { action = [&out, ra] { runEngine(out, *ra); }; });
 
@@ -254,7 +265,9 @@ void addEngineCommands(CLI::App& app, const Output& out, std::function<void()>& 
       "Jitter benchmark: a bare clock_nanosleep loop, then the engine on the simulated RV-2F, each for\n"
       "--seconds at --period-ms with --load busy threads; wake latency and compute time percentiles.");
   jit->add_option("--period-ms", ja->periodMs, "cycle period")->capture_default_str()->check(CLI::Range(0.2, 100.0));
-  jit->add_option("--seconds", ja->seconds, "duration of each of the two runs")->capture_default_str()->check(CLI::Range(0.1, 3600.0));
+  jit->add_option("--seconds", ja->seconds, "duration of each of the two runs")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 3600.0));
   jit->add_option("--load", ja->load, "busy background threads")->capture_default_str()->check(CLI::Range(0, 64));
   jit->callback([&out, &action, ja] { action = [&out, ja] { runJitter(out, *ja); }; });
 }

@@ -83,16 +83,22 @@ void runIdentify(const Output& out, const IdentifyArgs& a) {
     t << "  na  nb  nk   params        loss         AIC         FPE   validation fit %\n";
     for (const auto& s : rows) {
       const ident::OrderScanRow& r = s.row;
-      table.push_back({{"na", r.na}, {"nb", r.nb}, {"nk", r.nk}, {"parameters", r.parameters}, {"loss", r.loss}, {"aic", r.aic},
-                       {"fpe", r.fpe}, {"stable", s.stable},
+      table.push_back({{"na", r.na},
+                       {"nb", r.nb},
+                       {"nk", r.nk},
+                       {"parameters", r.parameters},
+                       {"loss", r.loss},
+                       {"aic", r.aic},
+                       {"fpe", r.fpe},
+                       {"stable", s.stable},
                        {"validation_fit_percent", s.stable ? json(s.validationFitPercent) : json(nullptr)}});
       char line[160];
       if (s.stable)
-        std::snprintf(line, sizeof line, "%4d%4d%4d%9d%12.4e%12.1f%12.4e%19.2f\n", r.na, r.nb, r.nk, r.parameters, r.loss, r.aic, r.fpe,
-                      s.validationFitPercent);
+        std::snprintf(line, sizeof line, "%4d%4d%4d%9d%12.4e%12.1f%12.4e%19.2f\n", r.na, r.nb, r.nk, r.parameters, r.loss, r.aic,
+                      r.fpe, s.validationFitPercent);
       else
-        std::snprintf(line, sizeof line, "%4d%4d%4d%9d%12.4e%12.1f%12.4e%19s\n", r.na, r.nb, r.nk, r.parameters, r.loss, r.aic, r.fpe,
-                      "unstable A");
+        std::snprintf(line, sizeof line, "%4d%4d%4d%9d%12.4e%12.1f%12.4e%19s\n", r.na, r.nb, r.nk, r.parameters, r.loss, r.aic,
+                      r.fpe, "unstable A");
       t << line;
     }
     emit(out, {{"command", "identify"}, {"order_scan", table}, {"samples", d.train.y.size()}, {"warnings", warnings}}, t.str());
@@ -136,14 +142,17 @@ void runIdentify(const Output& out, const IdentifyArgs& a) {
       << ev.trainFitPercent << " %, validation fit " << v.fitPercent << " %, one-step " << v.oneStepFitPercent << " %\n";
   } else {
     const ident::PolyModel& p = *m.poly;
-    result["residuals"] = {{"bound_99", v.correlations.bound}, {"auto_outside_share", v.correlations.autoOutside()},
-                           {"cross_outside_share", v.correlations.crossOutside()}, {"auto", v.correlations.auto_},
+    result["residuals"] = {{"bound_99", v.correlations.bound},
+                           {"auto_outside_share", v.correlations.autoOutside()},
+                           {"cross_outside_share", v.correlations.crossOutside()},
+                           {"auto", v.correlations.auto_},
                            {"cross", v.correlations.cross}};
     result["iterations"] = m.iterations;
     t << ident::structureName(p.structure) << " (na " << p.orders().na << ", nb " << p.orders().nb << ", nc " << p.orders().nc
       << ", nd " << p.orders().nd << ", nf " << p.orders().nf << ", nk " << p.nk << "): fit " << ev.trainFitPercent
-      << " %, validation fit " << v.fitPercent << " %, one-step " << v.oneStepFitPercent << " %; residuals outside the 99 % bound: "
-      << v.correlations.autoOutside() * 100 << " % (auto), " << v.correlations.crossOutside() * 100 << " % (with the input)\n";
+      << " %, validation fit " << v.fitPercent << " %, one-step " << v.oneStepFitPercent
+      << " %; residuals outside the 99 % bound: " << v.correlations.autoOutside() * 100 << " % (auto), "
+      << v.correlations.crossOutside() * 100 << " % (with the input)\n";
     auto poly = [&](const char* name, const Eigen::VectorXd& c) {
       t << "  " << name << " =";
       for (Eigen::Index k = 0; k < c.size(); ++k) t << " " << std::setprecision(6) << c[k];
@@ -179,7 +188,8 @@ struct ExciteArgs {
 void runExcite(const Output& out, const ExciteArgs& a) {
   const model::RobotModel m = loadRobotOrThrow(a.robot);
   ident::ExcitationOptions o;
-  if (!ident::parseSignal(a.signal, o.signal)) throw UsageError("--signal: '" + a.signal + "' is not step, square, prbs or chirp");
+  if (!ident::parseSignal(a.signal, o.signal))
+    throw UsageError("--signal: '" + a.signal + "' is not step, square, prbs or chirp");
   o.amplitude = a.amplitude;
   o.period = a.period;
   o.bitTime = a.bitTime;
@@ -201,12 +211,19 @@ void runExcite(const Output& out, const ExciteArgs& a) {
   }
   const std::string n = std::to_string(a.axis);
   std::ostringstream t;
-  t << ident::signalName(o.signal) << " on axis " << a.axis << " of the " << m.name << ": " << r.t.size() << " samples at " << a.periodMs
-    << " ms written to " << a.out << " (columns t_s, q_cmd" << n << "_rad, q" << n << "_rad, qd" << n << "_rad_per_s)\n";
+  t << ident::signalName(o.signal) << " on axis " << a.axis << " of the " << m.name << ": " << r.t.size() << " samples at "
+    << a.periodMs << " ms written to " << a.out << " (columns t_s, q_cmd" << n << "_rad, q" << n << "_rad, qd" << n
+    << "_rad_per_s)\n";
   for (const auto& w : r.warnings) t << "warning: " << w << "\n";
   emit(out,
-       {{"command", "excite"}, {"robot", m.name}, {"axis", a.axis}, {"signal", ident::signalName(o.signal)}, {"samples", r.t.size()},
-        {"dt", r.dt}, {"file", a.out}, {"columns", {"t_s", "q_cmd" + n + "_rad", "q" + n + "_rad", "qd" + n + "_rad_per_s"}},
+       {{"command", "excite"},
+        {"robot", m.name},
+        {"axis", a.axis},
+        {"signal", ident::signalName(o.signal)},
+        {"samples", r.t.size()},
+        {"dt", r.dt},
+        {"file", a.out},
+        {"columns", {"t_s", "q_cmd" + n + "_rad", "q" + n + "_rad", "qd" + n + "_rad_per_s"}},
         {"warnings", r.warnings}},
        t.str());
 }
@@ -235,17 +252,28 @@ void runPhysical(const Output& out, const PhysicalArgs& a) {
   std::ostringstream t;
   t << m.name << ": " << r.baseParameters << " base parameters of " << r.parameters << " (" << r.samples
     << " samples of a Fourier excitation), condition number " << std::setprecision(3) << r.conditionNumber << "\n";
-  t << "validation: torque error RMS " << r.validationErrorRms << " N m of " << r.validationTorqueRms << " N m; largest base-parameter error "
-    << 100 * r.largestRelativeError << " %\n";
-  t << std::left << std::setw(36) << "base parameter" << std::right << std::setw(14) << "identified" << std::setw(14) << "robot file" << "\n";
+  t << "validation: torque error RMS " << r.validationErrorRms << " N m of " << r.validationTorqueRms
+    << " N m; largest base-parameter error " << 100 * r.largestRelativeError << " %\n";
+  t << std::left << std::setw(36) << "base parameter" << std::right << std::setw(14) << "identified" << std::setw(14)
+    << "robot file"
+    << "\n";
   for (int k = 0; k < r.baseParameters; ++k) {
-    base.push_back({{"name", r.baseNames[static_cast<std::size_t>(k)]}, {"identified", r.estimated[k]}, {"from_file", r.fromFile[k]}});
+    base.push_back(
+        {{"name", r.baseNames[static_cast<std::size_t>(k)]}, {"identified", r.estimated[k]}, {"from_file", r.fromFile[k]}});
     t << std::left << std::setw(36) << r.baseNames[static_cast<std::size_t>(k)] << std::right << std::setw(14) << r.estimated[k]
       << std::setw(14) << r.fromFile[k] << "\n";
   }
-  emit(out, {{"command", "identify-dynamics"}, {"robot", m.name}, {"parameters", r.parameters}, {"base_parameters", r.baseParameters},
-             {"samples", r.samples}, {"condition_number", r.conditionNumber}, {"validation_torque_rms", r.validationTorqueRms},
-             {"validation_error_rms", r.validationErrorRms}, {"largest_relative_error", r.largestRelativeError}, {"base", base}},
+  emit(out,
+       {{"command", "identify-dynamics"},
+        {"robot", m.name},
+        {"parameters", r.parameters},
+        {"base_parameters", r.baseParameters},
+        {"samples", r.samples},
+        {"condition_number", r.conditionNumber},
+        {"validation_torque_rms", r.validationTorqueRms},
+        {"validation_error_rms", r.validationErrorRms},
+        {"largest_relative_error", r.largestRelativeError},
+        {"base", base}},
        t.str());
 }
 
@@ -296,26 +324,33 @@ void addIdentCommands(CLI::App& app, const Output& out, std::function<void()>& a
   id->add_option("--nk", a->nk, "input delay [samples]")->capture_default_str();
   id->add_option("--validation", a->validation, "a separate validation CSV (same columns); default: the data's last 30 %");
   id->add_option("--split", a->split, "training share of --data when no --validation is given")->capture_default_str();
-  id->add_option("--detrend", a->detrend, "none, mean or linear (the means are kept as the model's u0, y0)")->capture_default_str();
+  id->add_option("--detrend", a->detrend, "none, mean or linear (the means are kept as the model's u0, y0)")
+      ->capture_default_str();
   id->add_option("--order-scan", a->orderScan, "na=LO..HI,nb=LO..HI: ARX for each, AIC/FPE table (best first)");
-  id->add_option("--epochs", a->epochs, "nn: at most this many epochs (early stopping)")->capture_default_str()->check(CLI::Range(1, 100000));
+  id->add_option("--epochs", a->epochs, "nn: at most this many epochs (early stopping)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   id->add_option("--hidden", a->hidden, "nn: hidden layer sizes")->capture_default_str();
   id->add_option("--save", a->save, "write the model (JSON) here");
   id->callback([&out, &action, a] { action = [&out, a] { runIdentify(out, *a); }; });
 
   auto ph = std::make_shared<PhysicalArgs>();
-  CLI::App* pd = app.add_subcommand("identify-dynamics",
-                                    "Identify the rigid-body model's base parameters (inertial; with --actuation also armature and\n"
-                                    "friction) from a simulated multi-axis excitation, against the robot file's values");
+  CLI::App* pd = app.add_subcommand(
+      "identify-dynamics",
+      "Identify the rigid-body model's base parameters (inertial; with --actuation also armature and\n"
+      "friction) from a simulated multi-axis excitation, against the robot file's values");
   pd->add_option("--robot", ph->robot, "shipped robot or robot file")->capture_default_str();
   pd->add_flag("--actuation", ph->actuation, "also the motors' armature and the friction (needs motor data)");
   pd->add_option("--duration", ph->duration, "excitation [s]")->capture_default_str()->check(CLI::Range(1.0, 600.0));
-  pd->add_option("--noise", ph->noise, "torque measurement noise, std dev [N m]")->capture_default_str()->check(CLI::Range(0.0, 100.0));
+  pd->add_option("--noise", ph->noise, "torque measurement noise, std dev [N m]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
   pd->add_option("--seed", ph->seed, "excitation's random coefficients")->capture_default_str();
   pd->callback([&out, &action, ph] { action = [&out, ph] { runPhysical(out, *ph); }; });
 
   auto e = std::make_shared<ExciteArgs>();
-  CLI::App* ex = app.add_subcommand("excite", "Excite one axis of the simulated robot (its controller closing the loop) and record it");
+  CLI::App* ex = app.add_subcommand("excite",
+                                    "Excite one axis of the simulated robot (its controller closing the loop) and record it");
   ex->add_option("--robot", e->robot, "shipped robot or robot file")->capture_default_str();
   ex->add_option("--axis", e->axis, "axis, from 1")->capture_default_str();
   ex->add_option("--signal", e->signal, "step, square, prbs or chirp")->capture_default_str();

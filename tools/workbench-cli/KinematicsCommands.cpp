@@ -40,9 +40,10 @@ json jointsJson(const model::RobotModel& m) {
   for (const auto& j : m.joints)
     joints.push_back({{"name", j.name},
                       {"type", j.revolute() ? "revolute" : "prismatic"},
-                      {"limits", {{"position", {j.limits.min, j.limits.max}},
-                                  {"velocity", j.limits.velocity},
-                                  {"acceleration", j.limits.acceleration}}}});
+                      {"limits",
+                       {{"position", {j.limits.min, j.limits.max}},
+                        {"velocity", j.limits.velocity},
+                        {"acceleration", j.limits.acceleration}}}});
   return joints;
 }
 
@@ -56,17 +57,24 @@ void runImport(const Output& out, const Args& a) {
   }
   json links = json::array();
   for (std::size_t i = 0; i < m.links.size(); ++i)
-    links.push_back({{"index", i}, {"mass_kg", m.links[i].mass}, {"com_m", {m.links[i].com.x(), m.links[i].com.y(), m.links[i].com.z()}},
+    links.push_back({{"index", i},
+                     {"mass_kg", m.links[i].mass},
+                     {"com_m", {m.links[i].com.x(), m.links[i].com.y(), m.links[i].com.z()}},
                      {"visuals", m.visuals.empty() ? 0 : m.visuals[i].size()}});
   const auto& T = m.tool;
-  const json j = {{"name", m.name}, {"dof", m.dof()}, {"file", m.filePath}, {"source", m.source}, {"joints", jointsJson(m)},
-                  {"links", links}, {"tool", m.hasTool ? json{{"xyz_m", {T.p.x(), T.p.y(), T.p.z()}}} : json(nullptr)},
+  const json j = {{"name", m.name},
+                  {"dof", m.dof()},
+                  {"file", m.filePath},
+                  {"source", m.source},
+                  {"joints", jointsJson(m)},
+                  {"links", links},
+                  {"tool", m.hasTool ? json{{"xyz_m", {T.p.x(), T.p.y(), T.p.z()}}} : json(nullptr)},
                   {"notes", m.importNotes}};
   std::ostringstream t;
   t << a.importFile << ": " << m.name << ", " << m.dof() << " moving joints" << (m.hasTool ? ", with a tool frame" : "") << "\n";
   for (const auto& jt : m.joints)
-    t << "  " << std::left << std::setw(12) << jt.name << (jt.revolute() ? "revolute " : "prismatic") << " [" << jt.limits.min << ", "
-      << jt.limits.max << "]\n";
+    t << "  " << std::left << std::setw(12) << jt.name << (jt.revolute() ? "revolute " : "prismatic") << " [" << jt.limits.min
+      << ", " << jt.limits.max << "]\n";
   for (const auto& n : m.importNotes) t << "  note: " << n << "\n";
   emit(out, j, t.str());
 }
@@ -101,8 +109,12 @@ void runRobots(const Output& out, const Args& a) {
   for (const auto& name : model::listRobots()) {
     try {
       const model::RobotModel m = model::loadRobot(name);
-      list.push_back({{"name", m.name}, {"display_name", m.displayName}, {"dof", m.dof()},
-                      {"convention", model::conventionName(m.convention)}, {"file", m.filePath}, {"joints", jointsJson(m)}});
+      list.push_back({{"name", m.name},
+                      {"display_name", m.displayName},
+                      {"dof", m.dof()},
+                      {"convention", model::conventionName(m.convention)},
+                      {"file", m.filePath},
+                      {"joints", jointsJson(m)}});
       text << std::left << std::setw(10) << m.name << " " << m.dof() << " joints  " << std::setw(12)
            << model::conventionName(m.convention) << " " << m.displayName << "\n";
     } catch (const model::ModelError& e) {
@@ -118,8 +130,12 @@ void runFk(const Output& out, const Args& a) {
   const Eigen::VectorXd q = parseJoints(m, a.q, "--q");
   const math::Transform T = kinematics::toolPose(m, q, a.flange);
   const Eigen::Vector3d rpy = math::rotationToRpy(T.R);
-  json j{{"robot", m.name}, {"frame", a.flange || !m.hasTool ? "flange" : "tool"}, {"T", matrixToJson(T.matrix())},
-         {"position", vectorToJson(T.p)}, {"rpy", vectorToJson(rpy)}, {"warnings", limitWarnings(m, q)}};
+  json j{{"robot", m.name},
+         {"frame", a.flange || !m.hasTool ? "flange" : "tool"},
+         {"T", matrixToJson(T.matrix())},
+         {"position", vectorToJson(T.p)},
+         {"rpy", vectorToJson(rpy)},
+         {"warnings", limitWarnings(m, q)}};
   std::ostringstream text;
   text << "position [m]:        " << fmtVec(T.p) << "\nroll, pitch, yaw [rad]: " << fmtVec(rpy) << "\n";
   for (const auto& w : j["warnings"]) text << "warning: " << w.get<std::string>() << "\n";
@@ -136,12 +152,17 @@ void runJacobian(const Output& out, const Args& a) {
   const kinematics::SingularityReport rep = kinematics::analyseSingularity(m, J);
   json lost = json::array();
   for (const auto& d : rep.lostDirections) lost.push_back(d);
-  json j{{"robot", m.name}, {"J", matrixToJson(J)}, {"manipulability", rep.manipulability},
-         {"sigma_min", rep.sigmaMin}, {"rank", rep.rank}, {"singular", rep.singular},
-         {"lost_directions", lost}, {"warnings", limitWarnings(m, q)}};
+  json j{{"robot", m.name},
+         {"J", matrixToJson(J)},
+         {"manipulability", rep.manipulability},
+         {"sigma_min", rep.sigmaMin},
+         {"rank", rep.rank},
+         {"singular", rep.singular},
+         {"lost_directions", lost},
+         {"warnings", limitWarnings(m, q)}};
   std::ostringstream text;
-  text << "geometric Jacobian (rows vx vy vz wx wy wz, reference point "
-       << (a.flange ? "flange" : "tool") << "):\n" << std::fixed << std::setprecision(6) << J << "\n"
+  text << "geometric Jacobian (rows vx vy vz wx wy wz, reference point " << (a.flange ? "flange" : "tool") << "):\n"
+       << std::fixed << std::setprecision(6) << J << "\n"
        << "manipulability " << rep.manipulability << ", sigma_min " << rep.sigmaMin << "; " << rep.describe() << "\n";
   emit(out, j, text.str());
 }
@@ -157,8 +178,7 @@ void runIk(const Output& out, const Args& a) {
   const kinematics::IkResult r = kinematics::solveIk(m, target, seed, a.flange);
   json sols = json::array(), confs = json::array(), outside = json::array();
   std::ostringstream text;
-  text << "method " << r.method << ", " << (r.reachable ? "reachable" : "NOT reachable") << ", residual "
-       << r.residual << "\n";
+  text << "method " << r.method << ", " << (r.reachable ? "reachable" : "NOT reachable") << ", residual " << r.residual << "\n";
   for (const auto& s : r.solutions) {
     sols.push_back(vectorToJson(s.q));
     confs.push_back({{"shoulder", s.shoulder}, {"elbow", s.elbow}, {"wrist", s.wrist}});
@@ -168,9 +188,14 @@ void runIk(const Output& out, const Args& a) {
   }
   for (const auto& s : r.outsideLimits) outside.push_back(vectorToJson(s.q));
   if (!r.message.empty()) text << r.message << "\n";
-  json j{{"robot", m.name}, {"method", r.method}, {"reachable", r.reachable}, {"residual", r.residual},
-         {"solutions", r.reachable ? sols : json::array()}, {"configurations", r.reachable ? confs : json::array()},
-         {"outside_limits", outside}, {"message", r.message}};
+  json j{{"robot", m.name},
+         {"method", r.method},
+         {"reachable", r.reachable},
+         {"residual", r.residual},
+         {"solutions", r.reachable ? sols : json::array()},
+         {"configurations", r.reachable ? confs : json::array()},
+         {"outside_limits", outside},
+         {"message", r.message}};
   if (!r.reachable && !r.solutions.empty()) j["closest"] = vectorToJson(r.solutions.front().q);
   emit(out, j, text.str());
 }
@@ -202,8 +227,7 @@ void addKinematicsCommands(CLI::App& app, const Output& out, std::function<void(
 
   auto* ik = app.add_subcommand("ik", "Inverse kinematics: every solution (closed form) or damped least squares");
   ik->add_option("--robot", args->robot, robotHelp)->capture_default_str();
-  ik->add_option("--pose", args->pose, "target x,y,z [m], roll,pitch,yaw [rad] (R = Rz(yaw) Ry(pitch) Rx(roll))")
-      ->required();
+  ik->add_option("--pose", args->pose, "target x,y,z [m], roll,pitch,yaw [rad] (R = Rz(yaw) Ry(pitch) Rx(roll))")->required();
   ik->add_option("--seed", args->seed, "joint values the solutions are ordered by (default: home)");
   ik->add_flag("--flange", args->flange, "the pose is of the flange, not the tool");
   ik->callback([&out, &action, args] { action = [&out, args] { runIk(out, *args); }; });

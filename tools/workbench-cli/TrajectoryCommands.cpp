@@ -109,13 +109,17 @@ void run(const Output& out, const Args& a) {
   json list = json::array();
   std::ostringstream text;
   text << m.name << ", " << path->kind() << ", " << knots << " knots (" << tr::placementName(placement) << ")\n"
-       << std::left << std::setw(10) << "method" << std::setw(14) << "max error" << std::setw(14) << "rms error"
-       << std::setw(12) << "t of max" << "limit violations\n";
+       << std::left << std::setw(10) << "method" << std::setw(14) << "max error" << std::setw(14) << "rms error" << std::setw(12)
+       << "t of max"
+       << "limit violations\n";
   for (const auto& entry : study.entries) {
     const tr::Method meth = entry.method;
     const tr::Sampled& s = entry.sampled;
-    json item{{"method", tr::methodName(meth)}, {"max_error", s.maxError}, {"rms_error", s.rmsError},
-              {"time_of_max", s.timeOfMax}, {"violations", violationsJson(s)}};
+    json item{{"method", tr::methodName(meth)},
+              {"max_error", s.maxError},
+              {"rms_error", s.rmsError},
+              {"time_of_max", s.timeOfMax},
+              {"violations", violationsJson(s)}};
     std::string viol;
     for (const auto& v : s.violations) {
       std::ostringstream os;
@@ -123,11 +127,11 @@ void run(const Output& out, const Args& a) {
       os << v.jointName << " " << v.kind << " " << v.value << ">" << v.limit << " at " << v.time << " s; ";
       viol += os.str();
     }
-    text << std::setw(10) << tr::methodName(meth) << std::setw(14) << s.maxError << std::setw(14) << s.rmsError
-         << std::setw(12) << s.timeOfMax << (viol.empty() ? "none" : viol) << "\n";
+    text << std::setw(10) << tr::methodName(meth) << std::setw(14) << s.maxError << std::setw(14) << s.rmsError << std::setw(12)
+         << s.timeOfMax << (viol.empty() ? "none" : viol) << "\n";
     if (!a.compare) {
-      item["samples"] = {{"t", s.t}, {"q", rows(s.q)}, {"qd", rows(s.qd)}, {"qdd", rows(s.qdd)}, {"x", rows3(s.x)},
-                          {"x_ref", rows3(s.xRef)}, {"error", s.error}};
+      item["samples"] = {{"t", s.t},        {"q", rows(s.q)},         {"qd", rows(s.qd)}, {"qdd", rows(s.qdd)},
+                         {"x", rows3(s.x)}, {"x_ref", rows3(s.xRef)}, {"error", s.error}};
       if (!a.csv.empty()) {
         std::ofstream f(a.csv);
         if (!f) throw UsageError("--csv: cannot write '" + a.csv + "'");
@@ -141,14 +145,17 @@ void run(const Output& out, const Args& a) {
         for (std::size_t i = 0; i < s.t.size(); ++i) {
           f << s.t[i];
           for (int j = 0; j < m.dof(); ++j) f << "," << s.q[i][j] << "," << s.qd[i][j] << "," << s.qdd[i][j];
-          f << "," << s.x[i].x() << "," << s.x[i].y() << "," << s.x[i].z() << "," << s.xRef[i].x() << "," << s.xRef[i].y()
-            << "," << s.xRef[i].z() << "," << s.error[i] << "\n";
+          f << "," << s.x[i].x() << "," << s.x[i].y() << "," << s.x[i].z() << "," << s.xRef[i].x() << "," << s.xRef[i].y() << ","
+            << s.xRef[i].z() << "," << s.error[i] << "\n";
         }
       }
     }
     list.push_back(item);
   }
-  json j{{"robot", m.name}, {"path", path->kind()}, {"placement", tr::placementName(placement)}, {"knots", knotsJson},
+  json j{{"robot", m.name},
+         {"path", path->kind()},
+         {"placement", tr::placementName(placement)},
+         {"knots", knotsJson},
          {"warnings", warnings}};
   if (!source.empty()) j["preset"] = source;
   if (a.compare) {
@@ -163,8 +170,7 @@ void run(const Output& out, const Args& a) {
 
 void addTrajectoryCommands(CLI::App& app, const Output& out, std::function<void()>& action) {
   auto args = std::make_shared<Args>();
-  auto* c = app.add_subcommand("trajectory",
-                               "Approximate a line/helix/ellipse path in joint space and measure the tool's error");
+  auto* c = app.add_subcommand("trajectory", "Approximate a line/helix/ellipse path in joint space and measure the tool's error");
   c->add_option("--robot", args->robot, "shipped robot name or robot .json file")->capture_default_str();
   c->add_option("--preset", args->preset, "preset name (resources/presets: e.g. line, helix, ellipse) or file");
   c->add_option("--path", args->path, "path type: line, helix or ellipse (overrides the preset's)");

@@ -127,7 +127,8 @@ void runDetect(const Output& out, const DetectArgs& a) {
   if (rig.size() < 2) throw UsageError("--calibration: fusion needs at least two cameras, got " + std::to_string(rig.size()));
   const auto bgs = splitCommas(a.background), frames = splitCommas(a.frames);
   if (bgs.size() != rig.size())
-    throw UsageError("--background: " + std::to_string(rig.size()) + " cameras but " + std::to_string(bgs.size()) + " background images");
+    throw UsageError("--background: " + std::to_string(rig.size()) + " cameras but " + std::to_string(bgs.size()) +
+                     " background images");
   if (frames.size() != rig.size())
     throw UsageError("--frames: " + std::to_string(rig.size()) + " cameras but " + std::to_string(frames.size()) + " frames");
   vision::PipelineOptions po;
@@ -155,22 +156,34 @@ void runDetect(const Output& out, const DetectArgs& a) {
     const auto& st = pipes[c].times();
     json blobs = json::array();
     for (const auto& b : views.back().blobs)
-      blobs.push_back({{"u", b.centroid.x()}, {"v", b.centroid.y()}, {"area", b.area},
+      blobs.push_back({{"u", b.centroid.x()},
+                       {"v", b.centroid.y()},
+                       {"area", b.area},
                        {"box", {b.box.x, b.box.y, b.box.width, b.box.height}}});
-    cams.push_back({{"name", rig[c].name}, {"blobs", blobs}, {"ms", st.total() * 1e3},
-                    {"stage_ms", {{"table", st.table * 1e3}, {"mask", st.mask * 1e3}, {"background", st.edges * 1e3},
-                                  {"change", st.difference * 1e3}, {"blobs", st.blobs * 1e3}}}});
+    cams.push_back({{"name", rig[c].name},
+                    {"blobs", blobs},
+                    {"ms", st.total() * 1e3},
+                    {"stage_ms",
+                     {{"table", st.table * 1e3},
+                      {"mask", st.mask * 1e3},
+                      {"background", st.edges * 1e3},
+                      {"change", st.difference * 1e3},
+                      {"blobs", st.blobs * 1e3}}}});
     t << rig[c].name << ": " << views.back().blobs.size() << " blobs, " << st.total() * 1e3 << " ms\n";
   }
   vision::Fusion fusion;
   json obstacles = json::array();
   for (const auto& f : fusion.update(views, 0.0)) {
-    obstacles.push_back({{"position", vec3(f.centre)}, {"radius", f.radius}, {"cameras", f.views}, {"residual", f.gap},
-                         {"reprojection_px", f.reprojection}, {"dlt_position", vec3(f.dlt)},
+    obstacles.push_back({{"position", vec3(f.centre)},
+                         {"radius", f.radius},
+                         {"cameras", f.views},
+                         {"residual", f.gap},
+                         {"reprojection_px", f.reprojection},
+                         {"dlt_position", vec3(f.dlt)},
                          {"dlt_reprojection_px", f.dltReprojection}});
     t << "obstacle at (" << f.centre.x() << ", " << f.centre.y() << ", " << f.centre.z() << ") m, radius " << f.radius
-      << " m, cameras " << f.views.size() << ", ray gap " << f.gap * 1e3 << " mm, reprojection " << f.reprojection
-      << " px; DLT (" << f.dlt.x() << ", " << f.dlt.y() << ", " << f.dlt.z() << ") m, " << f.dltReprojection << " px\n";
+      << " m, cameras " << f.views.size() << ", ray gap " << f.gap * 1e3 << " mm, reprojection " << f.reprojection << " px; DLT ("
+      << f.dlt.x() << ", " << f.dlt.y() << ", " << f.dlt.z() << ") m, " << f.dltReprojection << " px\n";
   }
   emit(out, {{"command", "vision detect"}, {"method", a.method}, {"obstacles", obstacles}, {"cameras", cams}}, t.str());
 }
@@ -252,15 +265,20 @@ void runBench(const Output& out, const BenchArgs& a) {
       total.push_back(s.total() * 1e3);
     }
     const util::Percentiles tot = util::percentiles(total);
-    modes.push_back({{"width", size.width}, {"height", size.height}, {"frames", a.frames},
+    modes.push_back({{"width", size.width},
+                     {"height", size.height},
+                     {"frames", a.frames},
                      {"objects_per_frame", static_cast<double>(found) / a.frames},
-                     {"stage_ms", {{"table", toJson(util::percentiles(table))}, {"mask", toJson(util::percentiles(msk))}, {"background", toJson(util::percentiles(back))},
-                                   {"change", toJson(util::percentiles(change))}, {"blobs", toJson(util::percentiles(blobs))}}},
+                     {"stage_ms",
+                      {{"table", toJson(util::percentiles(table))},
+                       {"mask", toJson(util::percentiles(msk))},
+                       {"background", toJson(util::percentiles(back))},
+                       {"change", toJson(util::percentiles(change))},
+                       {"blobs", toJson(util::percentiles(blobs))}}},
                      {"total_ms", toJson(tot)}});
-    t << size.width << "x" << size.height << ": pipeline median " << tot.p50 << " ms, p99 " << tot.p99 << " ms over "
-      << a.frames << " frames (" << static_cast<double>(found) / a.frames << " objects per frame)\n";
+    t << size.width << "x" << size.height << ": pipeline median " << tot.p50 << " ms, p99 " << tot.p99 << " ms over " << a.frames
+      << " frames (" << static_cast<double>(found) / a.frames << " objects per frame)\n";
   }
-
 
   // Two cameras at 50 fps in parallel threads: how regular is each camera's task?
   json jitter = json::array();
@@ -288,14 +306,15 @@ void runBench(const Output& out, const BenchArgs& a) {
     // Each camera's results as they come: capture-to-capture interval and processing time.
     std::vector<std::vector<double>> intervals(2), process(2), pipeline(2);
     std::vector<double> last(2, -1);
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                            std::chrono::duration<double>(a.seconds));
+    const auto end = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(a.seconds));
     while (std::chrono::steady_clock::now() < end)
       for (int c = 0; c < 2; ++c) {
         vision::CameraResult r;
         if (!workers[static_cast<std::size_t>(c)]->forFusion().waitTake(r, std::chrono::milliseconds(5))) continue;
         const double done = r.frame.stamp + r.processSeconds;
-        if (last[static_cast<std::size_t>(c)] >= 0) intervals[static_cast<std::size_t>(c)].push_back((done - last[static_cast<std::size_t>(c)]) * 1e3);
+        if (last[static_cast<std::size_t>(c)] >= 0)
+          intervals[static_cast<std::size_t>(c)].push_back((done - last[static_cast<std::size_t>(c)]) * 1e3);
         last[static_cast<std::size_t>(c)] = done;
         process[static_cast<std::size_t>(c)].push_back(r.processSeconds * 1e3);
         pipeline[static_cast<std::size_t>(c)].push_back(r.times.total() * 1e3);
@@ -311,14 +330,21 @@ void runBench(const Output& out, const BenchArgs& a) {
         worst = std::max(worst, std::abs(x - 20.0));
       }
       sd = std::sqrt(sd / std::max<std::size_t>(1, iv.size()));
-      const util::Percentiles pr = util::percentiles(process[static_cast<std::size_t>(c)]), pl = util::percentiles(pipeline[static_cast<std::size_t>(c)]);
+      const util::Percentiles pr = util::percentiles(process[static_cast<std::size_t>(c)]),
+                              pl = util::percentiles(pipeline[static_cast<std::size_t>(c)]);
       const auto st = w.stats();
-      jitter.push_back({{"camera", w.camera().name}, {"frames", st.frames}, {"dropped", st.dropped}, {"period_ms", 20.0},
-                        {"interval_mean_ms", mean}, {"interval_std_ms", sd}, {"interval_worst_deviation_ms", worst},
-                        {"process_ms", toJson(pr)}, {"pipeline_ms", toJson(pl)}});
+      jitter.push_back({{"camera", w.camera().name},
+                        {"frames", st.frames},
+                        {"dropped", st.dropped},
+                        {"period_ms", 20.0},
+                        {"interval_mean_ms", mean},
+                        {"interval_std_ms", sd},
+                        {"interval_worst_deviation_ms", worst},
+                        {"process_ms", toJson(pr)},
+                        {"pipeline_ms", toJson(pl)}});
       t << w.camera().name << " at 50 fps beside another camera: interval " << mean << " ms +- " << sd << " (worst deviation "
-        << worst << " ms), processing median " << pr.p50 << " ms, p99 " << pr.p99 << " ms (pipeline "
-        << pl.p50 << " / " << pl.p99 << "), " << st.frames << " frames\n";
+        << worst << " ms), processing median " << pr.p50 << " ms, p99 " << pr.p99 << " ms (pipeline " << pl.p50 << " / " << pl.p99
+        << "), " << st.frames << " frames\n";
     }
     for (auto& w : workers) w->stop();
   }
@@ -359,7 +385,8 @@ void runOperators(const Output& out, const OperatorArgs& a) {
   time("fast", grey, [](const cv::Mat& g) { return vision::fastCorners(g).size(); });
   time("susan", grey, [](const cv::Mat& g) { return vision::susanCorners(g).size(); });
   time("sobel", grey, [](const cv::Mat& g) { return static_cast<std::size_t>(cv::countNonZero(vision::sobelEdges(g) > 20)); });
-  time("scharr", grey, [](const cv::Mat& g) { return static_cast<std::size_t>(cv::countNonZero(vision::scharrEdgesGrey(g) > 20)); });
+  time("scharr", grey,
+       [](const cv::Mat& g) { return static_cast<std::size_t>(cv::countNonZero(vision::scharrEdgesGrey(g) > 20)); });
   time("canny", grey, [](const cv::Mat& g) { return static_cast<std::size_t>(cv::countNonZero(vision::cannyEdges(g))); });
   time("log-1.4", grey, [](const cv::Mat& g) { return vision::logBlobs(g, 1.4).size(); });
   time("mser", grey, [](const cv::Mat& g) { return vision::mserRegions(g).size(); });
@@ -374,15 +401,16 @@ void runOperators(const Output& out, const OperatorArgs& a) {
   const auto sa = surf.detectAndCompute(tex);
   const auto fa = vision::siftFeatures(tex);
   t << "\nrepeatability    SURF    SIFT\n";
-  for (const auto& [deg, scale] : std::vector<std::pair<double, double>>{{15, 1.0}, {30, 1.0}, {45, 1.0}, {90, 1.0}, {0, 1.2}, {0, 1.5}, {30, 1.2}}) {
+  for (const auto& [deg, scale] :
+       std::vector<std::pair<double, double>>{{15, 1.0}, {30, 1.0}, {45, 1.0}, {90, 1.0}, {0, 1.2}, {0, 1.5}, {30, 1.2}}) {
     const cv::Mat A = cv::getRotationMatrix2D(cv::Point2f(160, 120), deg, scale);
     cv::Mat w;
     cv::warpAffine(tex, w, A, tex.size(), cv::INTER_LINEAR, cv::BORDER_REFLECT);
     const auto rs = vision::repeatability(sa.keypoints, surf.detectAndCompute(w).keypoints, A, tex.size(), w.size());
     const auto rf = vision::repeatability(fa, vision::siftFeatures(w), A, tex.size(), w.size());
     rep.push_back({{"rotation_deg", deg}, {"scale", scale}, {"surf", rs.ratio}, {"sift", rf.ratio}});
-    t << std::setw(4) << static_cast<int>(deg) << " deg x" << std::setprecision(1) << scale << std::setprecision(3) << std::setw(10)
-      << rs.ratio << std::setw(8) << rf.ratio << "\n";
+    t << std::setw(4) << static_cast<int>(deg) << " deg x" << std::setprecision(1) << scale << std::setprecision(3)
+      << std::setw(10) << rs.ratio << std::setw(8) << rf.ratio << "\n";
   }
   emit(out, {{"command", "vision operators"}, {"operators", ops}, {"repeatability", rep}}, t.str());
 }
@@ -396,14 +424,16 @@ struct CalibArgs {
 
 void runCalibrate(const Output& out, const CalibArgs& a) {
   vision::Chessboard board;
-  if (!vision::Chessboard::parse(a.board, board)) throw UsageError("--board: '" + a.board + "' is not COLSxROWS of inner corners (e.g. 9x6)");
+  if (!vision::Chessboard::parse(a.board, board))
+    throw UsageError("--board: '" + a.board + "' is not COLSxROWS of inner corners (e.g. 9x6)");
   board.square = a.square;
   std::error_code ec;
   if (!fs::is_directory(a.images, ec)) throw UsageError("--images: " + a.images + ": not a folder");
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(a.images, ec)) {
     const std::string ext = e.path().extension().string();
-    if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".ppm" || ext == ".pgm") files.push_back(e.path().string());
+    if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".ppm" || ext == ".pgm")
+      files.push_back(e.path().string());
   }
   std::sort(files.begin(), files.end());
   if (files.empty()) throw UsageError("--images: " + a.images + " holds no images (png, jpg, bmp, ppm, pgm)");
@@ -430,15 +460,25 @@ void runCalibrate(const Output& out, const CalibArgs& a) {
   json dist = json::array();
   for (int i = 0; i < 5; ++i) dist.push_back(r.camera.dist(i));
   emit(out,
-       {{"command", "vision calibrate"}, {"rms_px", r.rms}, {"fx", K(0, 0)}, {"fy", K(1, 1)}, {"cx", K(0, 2)}, {"cy", K(1, 2)},
-        {"distortion", dist}, {"width", r.camera.width}, {"height", r.camera.height}, {"used", r.used}, {"rejected", r.rejected},
+       {{"command", "vision calibrate"},
+        {"rms_px", r.rms},
+        {"fx", K(0, 0)},
+        {"fy", K(1, 1)},
+        {"cx", K(0, 2)},
+        {"cy", K(1, 2)},
+        {"distortion", dist},
+        {"width", r.camera.width},
+        {"height", r.camera.height},
+        {"used", r.used},
+        {"rejected", r.rejected},
         {"file", a.out}},
        t.str());
 }
 
 void runBoard(const Output& out, const CalibArgs& a) {
   vision::Chessboard board;
-  if (!vision::Chessboard::parse(a.board, board)) throw UsageError("--board: '" + a.board + "' is not COLSxROWS of inner corners (e.g. 9x6)");
+  if (!vision::Chessboard::parse(a.board, board))
+    throw UsageError("--board: '" + a.board + "' is not COLSxROWS of inner corners (e.g. 9x6)");
   board.square = a.square;
   vision::Camera c;
   try {
@@ -456,7 +496,8 @@ void runBoard(const Output& out, const CalibArgs& a) {
     if (!cv::imwrite(f, vision::renderChessboard(v, board))) throw UsageError("--out: cannot write " + f);
     files.push_back(f);
   }
-  emit(out, {{"command", "vision board"}, {"files", files}}, std::to_string(files.size()) + " chessboard views in " + a.out + "\n");
+  emit(out, {{"command", "vision board"}, {"files", files}},
+       std::to_string(files.size()) + " chessboard views in " + a.out + "\n");
 }
 
 void runLocate(const Output& out, const CalibArgs& a) {
@@ -479,10 +520,12 @@ void runLocate(const Output& out, const CalibArgs& a) {
   std::vector<Eigen::Vector2d> px;
   for (std::size_t i = 0; i < j.size(); ++i) {
     const std::string w = "--points: " + a.points + ": /" + std::to_string(i);
-    if (!j[i].is_object() || !j[i].contains("world") || !j[i].contains("pixel")) throw UsageError(w + ": want {\"world\": [x, y, z], \"pixel\": [u, v]}");
+    if (!j[i].is_object() || !j[i].contains("world") || !j[i].contains("pixel"))
+      throw UsageError(w + ": want {\"world\": [x, y, z], \"pixel\": [u, v]}");
     world.push_back(readVec3(j[i]["world"], w + "/world"));
     const json& p = j[i]["pixel"];
-    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) throw UsageError(w + "/pixel: want [u, v] in px");
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
+      throw UsageError(w + "/pixel: want [u, v] in px");
     px.emplace_back(p[0].get<double>(), p[1].get<double>());
   }
   double rms = 0;
@@ -502,9 +545,15 @@ void runLocate(const Output& out, const CalibArgs& a) {
   for (int r = 0; r < 3; ++r) R.push_back({located.R(r, 0), located.R(r, 1), located.R(r, 2)});
   std::ostringstream t;
   t << std::fixed << std::setprecision(4) << "camera centre (" << located.centre().x() << ", " << located.centre().y() << ", "
-    << located.centre().z() << ") m, reprojection RMS " << rms << " px over " << world.size() << " points; written to " << target << "\n";
-  emit(out, {{"command", "vision locate"}, {"rotation_matrix", R}, {"translation_vector", vec3(located.t)},
-             {"centre", vec3(located.centre())}, {"rms_px", rms}, {"file", target}},
+    << located.centre().z() << ") m, reprojection RMS " << rms << " px over " << world.size() << " points; written to " << target
+    << "\n";
+  emit(out,
+       {{"command", "vision locate"},
+        {"rotation_matrix", R},
+        {"translation_vector", vec3(located.t)},
+        {"centre", vec3(located.centre())},
+        {"rms_px", rms},
+        {"file", target}},
        t.str());
 }
 
@@ -515,8 +564,9 @@ void addVisionCommands(CLI::App& app, const Output& out, std::function<void()>& 
   v->require_subcommand(1);
 
   auto sa = std::make_shared<SynthArgs>();
-  CLI::App* s = v->add_subcommand("synth", "Render a scene file through the cameras: <camera>-background.png (the empty\n"
-                                           "cell) and <camera>-frame.png (with the scene's obstacles) per camera.");
+  CLI::App* s = v->add_subcommand("synth",
+                                  "Render a scene file through the cameras: <camera>-background.png (the empty\n"
+                                  "cell) and <camera>-frame.png (with the scene's obstacles) per camera.");
   s->add_option("--calibration", sa->calibration, "camera files A,B[,C] (default: resources/cameras/rv2f-*.yaml)");
   s->add_option("--scene", sa->scene,
                 "scene JSON: {\"robot\", \"q\", \"spheres\": [{\"centre\", \"radius\", \"colour\"}], \"boxes\": [{\"centre\",\n"
@@ -542,18 +592,24 @@ void addVisionCommands(CLI::App& app, const Output& out, std::function<void()>& 
   d->callback([&out, &action, da] { action = [&out, da] { runDetect(out, *da); }; });
 
   auto ba = std::make_shared<BenchArgs>();
-  CLI::App* b = v->add_subcommand("bench", "Per-stage time per frame at 320x240 and 160x120 (median, p99) and the jitter of\n"
-                                           "two cameras' tasks at 50 fps in parallel threads.");
+  CLI::App* b = v->add_subcommand("bench",
+                                  "Per-stage time per frame at 320x240 and 160x120 (median, p99) and the jitter of\n"
+                                  "two cameras' tasks at 50 fps in parallel threads.");
   b->add_option("--frames", ba->frames, "frames per mode")->capture_default_str()->check(CLI::Range(10, 1000000));
-  b->add_option("--seconds", ba->seconds, "how long the two-camera run lasts [s] (0: skip it)")->capture_default_str()->check(CLI::Range(0.0, 600.0));
+  b->add_option("--seconds", ba->seconds, "how long the two-camera run lasts [s] (0: skip it)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 600.0));
   b->add_option("--method", ba->method, "background method: scharr-diff, diff, running-average or mog2")->capture_default_str();
   b->callback([&out, &action, ba] { action = [&out, ba] { runBench(out, *ba); }; });
 
   auto oa = std::make_shared<OperatorArgs>();
-  CLI::App* op = v->add_subcommand("operators", "Time the operator catalogue (Harris, FAST, SUSAN, Sobel, Scharr, Canny, LoG, MSER,\n"
-                                                 "SIFT, SURF, HOG) at 320x240, and SURF's repeatability beside SIFT's under rotation\n"
-                                                 "and scale.");
-  op->add_option("--runs", oa->runs, "runs per operator (the median is reported)")->capture_default_str()->check(CLI::Range(1, 10000));
+  CLI::App* op = v->add_subcommand("operators",
+                                   "Time the operator catalogue (Harris, FAST, SUSAN, Sobel, Scharr, Canny, LoG, MSER,\n"
+                                   "SIFT, SURF, HOG) at 320x240, and SURF's repeatability beside SIFT's under rotation\n"
+                                   "and scale.");
+  op->add_option("--runs", oa->runs, "runs per operator (the median is reported)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
   op->callback([&out, &action, oa] { action = [&out, oa] { runOperators(out, *oa); }; });
 
   auto ca = std::make_shared<CalibArgs>();
@@ -565,7 +621,8 @@ void addVisionCommands(CLI::App& app, const Output& out, std::function<void()>& 
   c->callback([&out, &action, ca] { action = [&out, ca] { runCalibrate(out, *ca); }; });
 
   auto ga = std::make_shared<CalibArgs>();
-  CLI::App* g = v->add_subcommand("board", "Render synthetic chessboard views through a camera (for calibration tests and demos).");
+  CLI::App* g = v->add_subcommand("board",
+                                  "Render synthetic chessboard views through a camera (for calibration tests and demos).");
   g->add_option("--camera", ga->camera, "camera file whose K and distortion are used (default: the rig's first)");
   g->add_option("--board", ga->board, "inner corners COLSxROWS")->capture_default_str();
   g->add_option("--square", ga->square, "square size [m]")->capture_default_str()->check(CLI::Range(1e-4, 1.0));
@@ -574,8 +631,9 @@ void addVisionCommands(CLI::App& app, const Output& out, std::function<void()>& 
   g->callback([&out, &action, ga] { action = [&out, ga] { runBoard(out, *ga); }; });
 
   auto la = std::make_shared<CalibArgs>();
-  CLI::App* l = v->add_subcommand("locate", "A camera's pose (extrinsics) from reference points with known world coordinates and\n"
-                                            "their pixels (solvePnP); K and distortion are kept.");
+  CLI::App* l = v->add_subcommand("locate",
+                                  "A camera's pose (extrinsics) from reference points with known world coordinates and\n"
+                                  "their pixels (solvePnP); K and distortion are kept.");
   l->add_option("--camera", la->camera, "camera file (its intrinsics)")->required();
   l->add_option("--points", la->points, "JSON [{\"world\": [x, y, z], \"pixel\": [u, v]}, ...], at least 4")->required();
   l->add_option("--out", la->out, "write the located camera here (default: update --camera)");

@@ -26,9 +26,10 @@ int main(int argc, char** argv) {
     return 2;
   };
 
-  CLI::App app{"Tracking Workbench command line: robot models, kinematics, dynamics, trajectories and the real-time engine, headless.\n"
-               "Angles in rad, lengths in m. Errors go to stderr with exit code 2.",
-               "workbench-cli"};
+  CLI::App app{
+      "Tracking Workbench command line: robot models, kinematics, dynamics, trajectories and the real-time engine, headless.\n"
+      "Angles in rad, lengths in m. Errors go to stderr with exit code 2.",
+      "workbench-cli"};
   app.set_version_flag("--version", "workbench-cli " WB_VERSION);
   app.add_flag("--json", out.json, "machine-readable JSON on stdout (errors as {\"error\": ...})");
   bool verbose = false;
@@ -66,8 +67,8 @@ int main(int argc, char** argv) {
   }
   const auto started = std::chrono::steady_clock::now();
   if (verbose)
-    for (const auto& [what, env] : {std::pair{"robots", "WB_ROBOT_PATH"}, std::pair{"presets", "WB_PRESET_PATH"},
-                                    std::pair{"cameras", "WB_CAMERA_PATH"}}) {
+    for (const auto& [what, env] :
+         {std::pair{"robots", "WB_ROBOT_PATH"}, std::pair{"presets", "WB_PRESET_PATH"}, std::pair{"cameras", "WB_CAMERA_PATH"}}) {
       std::cerr << "workbench-cli: " << what << " from";
       for (const auto& d : wb::util::resourceSearchPath(env, what)) std::cerr << " " << d;
       std::cerr << "\n";
@@ -75,8 +76,8 @@ int main(int argc, char** argv) {
   try {
     if (action) action();
     if (verbose)
-      std::cerr << "workbench-cli: done in "
-                << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() << " s\n";
+      std::cerr << "workbench-cli: done in " << std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()
+                << " s\n";
     return 0;
   } catch (const wb::cli::UsageError& e) {
     return fail(e.what());
