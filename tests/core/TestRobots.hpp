@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// Helpers shared by the core tests: shipped robots and seeded random configurations.
+// Helpers shared by the core tests: shipped robots, seeded random configurations and states.
+#include <algorithm>
 #include <random>
 #include <string>
 #include <vector>
@@ -25,5 +26,18 @@ inline Eigen::VectorXd randomConfiguration(const model::RobotModel& m, std::mt19
   }
   return q;
 }
+
+/// A joint state for the dynamics tests: q inside the limits, qd and qdd uniform in +-1.5.
+struct State {
+  Eigen::VectorXd q, qd, qdd;
+};
+inline State randomState(const model::RobotModel& m, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  State s{randomConfiguration(m, rng), Eigen::VectorXd(m.dof()), Eigen::VectorXd(m.dof())};
+  for (int i = 0; i < m.dof(); ++i) s.qd[i] = u(rng), s.qdd[i] = u(rng);
+  return s;
+}
+/// The scale a relative tolerance is taken of: the largest entry, at least 1.
+inline double scaleOf(const Eigen::VectorXd& v) { return std::max(1.0, v.cwiseAbs().maxCoeff()); }
 
 }  // namespace wb::test

@@ -16,22 +16,9 @@ using namespace wb;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-namespace {
-
-struct State {
-  VectorXd q, qd, qdd;
-};
-
-State randomState(const model::RobotModel& m, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-1.5, 1.5);
-  State s{test::randomConfiguration(m, rng), VectorXd(m.dof()), VectorXd(m.dof())};
-  for (int i = 0; i < m.dof(); ++i) s.qd[i] = u(rng), s.qdd[i] = u(rng);
-  return s;
-}
-
-double scaleOf(const VectorXd& v) { return std::max(1.0, v.cwiseAbs().maxCoeff()); }
-
-}  // namespace
+using test::randomState;
+using test::scaleOf;
+using test::State;
 
 TEST(Dynamics, AgreesWithKdl) {
   std::mt19937 rng(3);
