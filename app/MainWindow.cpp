@@ -446,7 +446,7 @@ bool MainWindow::connectEngine(const QString& spec, double period, QString* why)
   jogPanel_->setConnected(true, engine_->linkName());
   showStopped(QString(), false);
   jitterPanel_->clear();
-  liveSource_->poll();
+  liveSource_->refresh();
   statusBar()->showMessage(tr("Engine running on %1").arg(engine_->linkName()), 5000);
   return true;
 }
@@ -579,7 +579,7 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
   QSettings().setValue(QStringLiteral("robot/last"), spec);
   refreshRobotSelector();
   publishJoints(jointPanel_->jointValues());
-  armSource_->poll();  // show the new robot at once, not at the next tick
+  armSource_->refresh();  // show the new robot at once, not at the next tick
   if (reconnectSim_) connectEngine(QStringLiteral("sim"));
   reconnectSim_ = false;
   qCInfo(coreqt::lcUi).noquote() << "robot" << QString::fromStdString(robot_->name) << "from"

@@ -118,6 +118,9 @@ class MainWindow : public QMainWindow {
   /// Publish joint values to the arm-state buffer (what the engine will do).
   void publishJoints(const QVector<double>& q);
 
+  /// Run the Trajectory panel's trajectory on the engine (after a move to its start).
+  void runTrajectory();
+
  public slots:
   void openRobotFile();
 
@@ -138,7 +141,6 @@ class MainWindow : public QMainWindow {
   void updateRunAvailability();
   void showArmState(const QVector<double>& q);
   void showLiveState(const QVector<double>& q);
-  void runTrajectory();
   void toggleRecording(bool on);
   void moveTo(const QVector<double>& target);
   void refreshRobotSelector();

@@ -7,10 +7,12 @@
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <cstdio>
+#include <memory>
 
 #include "ArmView.hpp"
 #include "JointPanel.hpp"
 #include "MainWindow.hpp"
+#include "Soak.hpp"
 #include "qt/EngineController.hpp"
 #include "qt/Logging.hpp"
 
@@ -52,6 +54,18 @@ struct Options {
                                  QStringLiteral("Stop motion the window started when the window stops answering for this "
                                                 "long, in ms (default 500; 0 turns the check off)."),
                                  QStringLiteral("ms"), QStringLiteral("500")};
+  QCommandLineOption soakOpt{
+      QStringLiteral("soak"),
+      QStringLiteral("Run a soak for this many seconds: the engine follows the Trajectory panel's path in a loop with the "
+                     "cameras, plots and a recording on; memory, CPU by part, drops and frames go to --soak-csv every "
+                     "--soak-every s, then a bare-loop comparison and a summary (exit 1 if memory grew by 5 MB or more after "
+                     "the warm-up, or samples were dropped)."),
+      QStringLiteral("s")};
+  QCommandLineOption soakCsvOpt{QStringLiteral("soak-csv"), QStringLiteral("Where the soak writes its rows (default soak.csv)."),
+                                QStringLiteral("file"), QStringLiteral("soak.csv")};
+  QCommandLineOption soakEveryOpt{QStringLiteral("soak-every"), QStringLiteral("Seconds between soak rows (default 10)."),
+                                  QStringLiteral("s"), QStringLiteral("10")};
+  QCommandLineOption soakRestOpt{QStringLiteral("soak-rest"), QStringLiteral("Soak with the arm at rest (no trajectory).")};
   QCommandLineOption verboseOpt{QStringLiteral("verbose"),
                                 QStringLiteral(
                                     "Log what the engine, links, cameras and plugins do (wb.* categories) on stderr.")};
@@ -63,7 +77,8 @@ struct Options {
     cli.addHelpOption();
     cli.addVersionOption();
     cli.addOptions(
-        {robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt, livenessOpt, verboseOpt});
+        {robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt, livenessOpt, soakOpt,
+         soakCsvOpt, soakEveryOpt, soakRestOpt, verboseOpt});
   }
 };
 
@@ -189,6 +204,23 @@ int main(int argc, char** argv) {
     }
     window.setInitialSize(QSize(w, h));
   }
+  wb::app::SoakOptions soak;
+  if (cli.isSet(o.soakOpt)) {
+    bool okS = false, okE = false;
+    soak.seconds = cli.value(o.soakOpt).toDouble(&okS);
+    soak.every = cli.value(o.soakEveryOpt).toDouble(&okE);
+    if (!okS || !(soak.seconds >= 10 && soak.seconds <= 7 * 86400)) {
+      std::fprintf(stderr, "workbench: --soak: '%s' is not a duration between 10 s and a week\n", qPrintable(cli.value(o.soakOpt)));
+      return 2;
+    }
+    if (!okE || !(soak.every >= 1 && soak.every <= soak.seconds)) {
+      std::fprintf(stderr, "workbench: --soak-every: '%s' is not between 1 s and the soak's duration\n",
+                   qPrintable(cli.value(o.soakEveryOpt)));
+      return 2;
+    }
+    soak.csv = cli.value(o.soakCsvOpt);
+    soak.moving = !cli.isSet(o.soakRestOpt);
+  }
   QObject::connect(&app, &QApplication::aboutToQuit, &window, &wb::app::MainWindow::saveLayout);
   window.show();
 
@@ -199,6 +231,17 @@ int main(int argc, char** argv) {
       const bool ok = window.grab().save(file);
       std::fprintf(ok ? stdout : stderr, ok ? "workbench: saved %s\n" : "workbench: cannot write %s\n", qPrintable(file));
       QApplication::exit(ok ? 0 : 2);
+    });
+  }
+  std::unique_ptr<wb::app::Soak> soakRun;
+  if (cli.isSet(o.soakOpt)) {
+    soakRun = std::make_unique<wb::app::Soak>(window, soak);
+    QTimer::singleShot(1000, &window, [&soakRun] {
+      QString error;
+      if (!soakRun->start(error)) {
+        std::fprintf(stderr, "workbench: --soak: %s\n", qPrintable(error));
+        QApplication::exit(2);
+      }
     });
   }
   return app.exec();

@@ -14,7 +14,10 @@ function(wb_core_library folder)
   target_include_directories(wb_${folder} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   set_target_properties(wb_${folder} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   # sin and cos of one angle fuse into one sincos call only when they need not set errno.
-  target_compile_options(wb_${folder} PRIVATE -fno-math-errno $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
+  target_compile_options(wb_${folder} PRIVATE -fno-math-errno)
+  if(NOT WB_SANITIZE)
+    target_compile_options(wb_${folder} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O3>)
+  endif()
   wb_warnings(wb_${folder})
   set(WB_CORE_LIBRARIES ${WB_CORE_LIBRARIES} ${folder} PARENT_SCOPE)
 endfunction()
@@ -28,7 +31,7 @@ endfunction()
 # ---- foundations
 wb_core_headers(concurrency)           # LatestValue, SpscRing: lock-free hand-overs between threads
 target_link_libraries(wb_concurrency INTERFACE Threads::Threads)
-wb_core_library(util util/SearchPath.cpp util/Statistics.cpp)
+wb_core_library(util util/Printable.cpp util/ProcessStats.cpp util/SearchPath.cpp util/Statistics.cpp)
 target_compile_definitions(wb_util PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
 wb_core_library(math math/Rotation.cpp)
 target_link_libraries(wb_math PUBLIC Eigen3::Eigen)
@@ -54,7 +57,7 @@ target_link_libraries(wb_trajectory PUBLIC wb_kinematics PRIVATE nlohmann_json::
 
 # ---- the real-time side
 wb_core_library(link link/ControllerEmulator.cpp link/SimulatedLink.cpp link/MelfaPacket.cpp link/Monitor.cpp
-  link/IoBank.cpp link/UdpSocket.cpp link/MelfaLink.cpp link/LinkFactory.cpp)
+  link/IoBank.cpp link/IoNames.cpp link/UdpSocket.cpp link/MelfaLink.cpp link/LinkFactory.cpp)
 target_link_libraries(wb_link PUBLIC wb_sim PRIVATE nlohmann_json::nlohmann_json)
 wb_core_library(engine engine/Clock.cpp engine/TimingStats.cpp engine/Status.cpp engine/Safety.cpp
   engine/FollowTrajectory.cpp engine/JogMotion.cpp engine/Engine.cpp engine/MoveTo.cpp engine/BareLoop.cpp

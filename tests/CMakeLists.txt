@@ -2,9 +2,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_subdirectory(core)
+add_subdirectory(plugins)
 if(WB_BUILD_GUI)
   add_subdirectory(widgets)
-  add_subdirectory(plugins)
 endif()
 add_subdirectory(integration)
 
@@ -14,6 +14,18 @@ target_link_libraries(fuzz_melfa_packet PRIVATE wb_core)
 wb_warnings(fuzz_melfa_packet)
 add_test(NAME fuzz_melfa_packet COMMAND fuzz_melfa_packet 1000000 1)
 set_tests_properties(fuzz_melfa_packet PROPERTIES LABELS fuzz)
+
+# Every file format the workbench reads, mutated WB_FUZZ_CASES times each with a fixed seed
+# (10^4 in the normal suite; the sanitizer leg, scripts/sanitize.sh asan, runs 10^5).
+set(WB_FUZZ_CASES 10000 CACHE STRING "mutated files per format in the fuzz tests")
+add_executable(fuzz_formats fuzz/fuzz_formats.cpp)
+target_link_libraries(fuzz_formats PRIVATE wb_core wb_ident wb_encoder wb_vision)
+target_compile_definitions(fuzz_formats PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
+wb_warnings(fuzz_formats)
+foreach(format robot urdf camera-yaml camera-json preset joint-path ident-csv encoder-capture io-names scene axis-model)
+  add_test(NAME fuzz_${format} COMMAND fuzz_formats ${format} ${WB_FUZZ_CASES} 1)
+  set_tests_properties(fuzz_${format} PROPERTIES LABELS fuzz TIMEOUT 1500)
+endforeach()
 
 # The installed tree on its own (cmake --install into a temporary prefix; the source and
 # build trees hidden while its programs run).

@@ -3,6 +3,7 @@
 
 #include <QLabel>
 #include <QResizeEvent>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
@@ -523,12 +524,24 @@ void ArmView::resetView() {
 }
 
 void ArmView::render() {
+  if (renderQueued_) return;
+  renderQueued_ = true;
+  const qint64 since = lastFrame_.isValid() ? lastFrame_.elapsed() : kMinFrameMs;
+  QTimer::singleShot(since >= kMinFrameMs ? 0 : static_cast<int>(kMinFrameMs - since), this, [this] {
+    if (renderQueued_) renderNow();
+  });
+}
+
+void ArmView::renderNow() {
+  renderQueued_ = false;
+  lastFrame_.start();
+  ++frames_;
   if (window_) window_->Render();
   vtk_->update();
 }
 
 QImage ArmView::grabView() {
-  render();
+  renderNow();
   return vtk_->grabFramebuffer();
 }
 

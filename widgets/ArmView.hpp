@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
+#include <QElapsedTimer>
+#include <cstdint>
 #include <QImage>
 #include <QVector>
 #include <QVector3D>
@@ -63,6 +65,8 @@ class ArmView : public QWidget {
   /// The rendered 3D image (renders first).
   QImage grabView();
   QVTKOpenGLNativeWidget* vtkWidget() const { return vtk_; }
+  /// Frames drawn so far (the soak's frame rate).
+  std::uint64_t frames() const { return frames_; }
 
  public slots:
   void resetView();
@@ -73,7 +77,14 @@ class ArmView : public QWidget {
  private:
   void rebuildScene();
   void updatePose();
+  /// Ask for a frame: every change within one event-loop pass draws once, at most every
+  /// kMinFrameMs (software OpenGL makes each frame costly; nothing changed, nothing drawn).
   void render();
+  void renderNow();
+  static constexpr int kMinFrameMs = 16;
+  bool renderQueued_ = false;
+  QElapsedTimer lastFrame_;
+  std::uint64_t frames_ = 0;
 
   std::unique_ptr<model::RobotModel> model_;
   std::unique_ptr<kinematics::KinematicsWorkspace> ws_, ghostWs_;

@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// Names of I/O bits for the I/O panel, from a JSON file:
-//   {"inputs": {"0": "servo on", ...}, "outputs": {"0": "gripper close", ...}}
-// Bit numbers are 0..65535; other keys ("source", comments) are ignored.
+// Names of I/O bits for the I/O panel: link::IoNames (the file format and its checks, in
+// core) held as Qt strings.
 #include <QHash>
 #include <QString>
 

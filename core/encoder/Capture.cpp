@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "util/Error.hpp"
+
 namespace wb::encoder {
 
 std::vector<Transfer> readCapture(std::istream& in, const std::string& name) {
@@ -21,21 +23,21 @@ std::vector<Transfer> readCapture(std::istream& in, const std::string& name) {
     Transfer t;
     std::string dir;
     if (!(s >> t.time >> t.axis >> dir) || (dir != ">" && dir != "<"))
-      throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": want '<time s> <axis> <'>' or '<'> <hex bytes>'");
+      throw Error(name + ":" + std::to_string(lineNo), {}, std::string("want '<time s> <axis> <'>' or '<'> <hex bytes>'"));
     if (t.axis < 1 || t.axis > 16)
-      throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": axis " + std::to_string(t.axis) + " is not 1..16");
+      throw Error(name + ":" + std::to_string(lineNo), {}, std::string("axis " + std::to_string(t.axis) + " is not 1..16"));
     if (!out.empty() && t.time < out.back().time)
-      throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": time goes backwards");
+      throw Error(name + ":" + std::to_string(lineNo), {}, std::string("time goes backwards"));
     t.request = dir == ">";
     std::string hex;
     while (s >> hex) {
       char* end = nullptr;
       const unsigned long v = std::strtoul(hex.c_str(), &end, 16);
       if (*end != 0 || hex.size() > 2 || v > 0xFF)
-        throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": '" + hex + "' is not a hex byte");
+        throw Error(name + ":" + std::to_string(lineNo), {}, std::string("'" + hex + "' is not a hex byte"));
       t.bytes.push_back(static_cast<std::uint8_t>(v));
     }
-    if (t.bytes.empty()) throw std::runtime_error(name + ":" + std::to_string(lineNo) + ": no bytes");
+    if (t.bytes.empty()) throw Error(name + ":" + std::to_string(lineNo), {}, std::string("no bytes"));
     out.push_back(std::move(t));
   }
   return out;

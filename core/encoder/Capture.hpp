@@ -29,7 +29,7 @@ struct Transfer {
   std::vector<std::uint8_t> bytes;
 };
 
-/// Throws std::runtime_error naming the source, the line and what is wrong.
+/// Throws wb::Error naming the source, the line and what is wrong.
 std::vector<Transfer> readCapture(std::istream& in, const std::string& name);
 void writeCapture(std::ostream& out, const std::vector<Transfer>& t);
 

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "engine/Engine.hpp"
+#include "util/ProcessStats.hpp"
 
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
+#include <time.h>
 
 #include <algorithm>
 #include <cmath>
@@ -88,7 +90,10 @@ bool Engine::open(std::string& error) {
 void Engine::start() {
   if (thread_.joinable()) return;
   stopRequested_ = false;
-  thread_ = std::thread([this] { threadMain(); });
+  thread_ = std::thread([this] {
+    util::nameThisThread("wb-engine");
+    threadMain();
+  });
 }
 
 void Engine::threadMain() {
@@ -101,6 +106,16 @@ void Engine::stop() {
   if (thread_.joinable()) thread_.join();
   if (opened_) link_->close();
   opened_ = false;
+}
+
+double Engine::threadCpuSeconds() const noexcept {
+  if (!thread_.joinable()) return 0;
+  clockid_t id;
+  auto& t = const_cast<std::thread&>(thread_);  // native_handle() is not const; nothing changes
+  if (pthread_getcpuclockid(t.native_handle(), &id) != 0) return 0;
+  timespec ts{};
+  if (clock_gettime(id, &ts) != 0) return 0;
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 std::uint64_t Engine::runCycles(std::uint64_t cycles, bool untilTaskDone) {

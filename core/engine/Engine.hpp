@@ -79,6 +79,9 @@ class Engine {
   concurrency::SpscRing<CycleSample>& samples() { return samples_; }
   concurrency::LatestValue<ArmState>& armState() { return armState_; }
   concurrency::LatestValue<EngineStatus>& status() { return status_; }
+  /// CPU time the engine's thread has used (s); 0 when no thread runs (the thread that
+  /// calls start() and stop()).
+  double threadCpuSeconds() const noexcept;
 
   // --- after a run (or from the thread that runs runCycles) ---
   EngineSummary summary() const;

@@ -164,6 +164,22 @@ link::AxisResponse axisResponseFromJson(const nlohmann::json& model, int axis, c
   return toAxisResponse(polyModelFromJson(model), axis, source);
 }
 
+link::AxisResponse loadAxisModelFile(const std::string& path, int axis) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DataError(path, {}, "cannot be read");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {
+    throw DataError(path, {}, std::string("not JSON (") + e.what() + ")");
+  }
+  try {
+    return axisResponseFromJson(j, axis, path);
+  } catch (const std::exception& e) {
+    throw DataError(path, {}, e.what());
+  }
+}
+
 std::vector<ScannedOrder> orderScan(const PreparedData& d, int naMin, int naMax, int nbMin, int nbMax, int nk) {
   std::vector<ScannedOrder> out;
   for (const OrderScanRow& r : arxOrderScan(d.train, naMin, naMax, nbMin, nbMax, nk)) {

@@ -92,6 +92,8 @@ void saveModel(const FittedModel& m, const std::string& path);
 /// A saved model as a simulated axis (0-based `axis`); a neural model is refused (the link
 /// runs polynomial responses). Throws std::runtime_error / std::invalid_argument naming why.
 [[nodiscard]] link::AxisResponse axisResponseFromJson(const nlohmann::json& model, int axis, const std::string& source);
+/// The same from a saved model file; throws DataError naming the file and why.
+[[nodiscard]] link::AxisResponse loadAxisModelFile(const std::string& path, int axis);
 
 struct ScannedOrder {
   OrderScanRow row;

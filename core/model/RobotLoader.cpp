@@ -284,7 +284,7 @@ RobotModel loadRobotFromString(const std::string& text, const std::string& origi
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers beyond a double (out_of_range)
     throw ModelError(origin, "", std::string("not valid JSON: ") + e.what());
   }
   const Reader root(doc, "", origin);

@@ -14,9 +14,18 @@ ArmStateSource::ArmStateSource(concurrency::LatestValue<engine::ArmState>& buffe
 
 void ArmStateSource::poll() {
   if (!buffer_.read(last_)) return;
-  QVector<double> q(last_.dof);
-  for (int i = 0; i < last_.dof; ++i) q[i] = last_.q[i];
-  emit armStateChanged(q);
+  bool changed = force_ || emitted_.size() != last_.dof;
+  for (int i = 0; i < last_.dof && !changed; ++i) changed = std::abs(last_.q[i] - emitted_[i]) > kUnchanged;
+  if (!changed) return;
+  force_ = false;
+  emitted_.resize(last_.dof);
+  for (int i = 0; i < last_.dof; ++i) emitted_[i] = last_.q[i];
+  emit armStateChanged(emitted_);
+}
+
+void ArmStateSource::refresh() {
+  force_ = true;
+  poll();
 }
 
 }  // namespace wb::coreqt

@@ -10,13 +10,19 @@
 namespace wb::coreqt {
 
 /// Drains an arm-state latest-value buffer on a GUI-thread timer and emits the freshest joint
-/// values once per tick, so the GUI redraws at most at `hz` whatever the writer's rate.
+/// values at most once per tick, so the GUI redraws at most at `hz` whatever the writer's
+/// rate, and only when they changed: an arm at rest (the engine still publishes every cycle)
+/// costs no redraw at all.
 class ArmStateSource : public QObject {
   Q_OBJECT
  public:
   explicit ArmStateSource(concurrency::LatestValue<engine::ArmState>& buffer, double hz = 60.0, QObject* parent = nullptr);
-  /// Read now (tests, and the first frame after a robot change).
+  /// Read now; emits when the values moved by more than `kUnchanged` since the last emission.
   void poll();
+  /// Emit the next fresh values even if they did not change (after a robot change, a connect).
+  void refresh();
+  /// rad or m: a change this small is not drawn (far below what any display shows).
+  static constexpr double kUnchanged = 1e-7;
   const engine::ArmState& last() const { return last_; }
 
  signals:
@@ -25,6 +31,8 @@ class ArmStateSource : public QObject {
  private:
   concurrency::LatestValue<engine::ArmState>& buffer_;
   engine::ArmState last_;
+  QVector<double> emitted_;
+  bool force_ = true;
   QTimer timer_;
 };
 

@@ -61,6 +61,11 @@ class EngineController : public QObject {
   bool startRecording(const QString& path, QString& error);
   void stopRecording();
   bool recording() const { return drain_ && drain_->recording(); }
+  /// CPU time of the engine's thread (s); 0 when not connected.
+  double engineThreadCpuSeconds() const { return engine_ ? engine_->threadCpuSeconds() : 0; }
+  /// Samples the GUI's copy of the stream could not take (the engine's own ring: lastStatus()).
+  std::uint64_t guiSamplesDropped() const { return drain_ ? drain_->forwardDropped() : 0; }
+  double period() const { return engine_ ? engine_->period() : 0; }
   /// Drain now (tests; the timer does this on its own).
   void poll();
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "record/SampleDrain.hpp"
+#include "util/ProcessStats.hpp"
 
 #include <chrono>
 
@@ -19,6 +20,7 @@ void SampleDrain::start() {
   if (thread_.joinable()) return;
   stop_ = false;
   thread_ = std::thread([this] {
+    util::nameThisThread("wb-drain");
     while (!stop_.load()) {
       drainOnce();
       std::this_thread::sleep_for(std::chrono::milliseconds(10));

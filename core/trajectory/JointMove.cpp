@@ -54,14 +54,15 @@ std::unique_ptr<JointTrajectory> parseJointPath(const std::string& text, const s
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse errors, and numbers beyond a double
     throw fail("$", std::string("not valid JSON (") + e.what() + ")");
   }
   if (!j.is_object()) throw fail("$", "expected an object");
   for (auto it = j.begin(); it != j.end(); ++it)
     if (it.key() != "format" && it.key() != "angle_unit" && it.key() != "method" && it.key() != "points")
       throw fail("$." + it.key(), "unknown field (format, angle_unit, method, points)");
-  if (j.value("format", "") != "wb-joint-path/1") throw fail("$.format", "expected \"wb-joint-path/1\"");
+  if (!j.contains("format") || j["format"] != "wb-joint-path/1") throw fail("$.format", "expected \"wb-joint-path/1\"");
+  if (j.contains("angle_unit") && !j["angle_unit"].is_string()) throw fail("$.angle_unit", "expected \"rad\" or \"deg\"");
   const std::string unit = j.value("angle_unit", "rad");
   if (unit != "rad" && unit != "deg") throw fail("$.angle_unit", "expected \"rad\" or \"deg\"");
   Method method = Method::Spline3;

@@ -42,6 +42,11 @@ Preset parse(const std::string& file) {
     if (!o[key].is_number()) throw fail(path + "/" + key, "expected a number");
     return o[key].get<double>();
   };
+  auto str = [&](const json& o, const char* key, const std::string& fallback, const std::string& path) {
+    if (!o.contains(key)) return fallback;
+    if (!o[key].is_string()) throw fail(path + "/" + key, "expected a string");
+    return o[key].get<std::string>();
+  };
   auto vec = [&](const json& o, const char* key, const std::string& path) {
     if (!o.contains(key)) throw fail(path + "/" + key, "missing required field");
     const json& a = o[key];
@@ -49,14 +54,15 @@ Preset parse(const std::string& file) {
       throw fail(path + "/" + key, "expected 3 numbers [m]");
     return Eigen::Vector3d(a[0].get<double>(), a[1].get<double>(), a[2].get<double>());
   };
+  if (!d.is_object()) throw fail("/", "expected an object");
   Preset p;
   p.file = file;
-  p.name = d.value("name", fs::path(file).stem().string());
-  p.robot = d.value("robot", "");
-  p.source = d.value("source", "");
+  p.name = str(d, "name", fs::path(file).stem().string(), "");
+  p.robot = str(d, "robot", "", "");
+  p.source = str(d, "source", "", "");
   if (!d.contains("path") || !d["path"].is_object()) throw fail("/path", "missing required object");
   const json& pj = d["path"];
-  p.path.type = pj.value("type", "");
+  p.path.type = str(pj, "type", "", "/path");
   p.path.duration = num(pj, "duration", "/path");
   if (p.path.type == "line") {
     p.path.start = vec(pj, "start", "/path");
@@ -79,7 +85,7 @@ Preset parse(const std::string& file) {
     if (!d["knots"].is_number_integer() || d["knots"].get<int>() < 2) throw fail("/knots", "expected a whole number >= 2");
     p.knots = d["knots"].get<int>();
   }
-  if (d.contains("placement") && !parsePlacement(d["placement"].get<std::string>(), p.placement))
+  if (d.contains("placement") && !parsePlacement(str(d, "placement", "", ""), p.placement))
     throw fail("/placement", "expected 'time' or 'curvature'");
   return p;
 }

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/core/persistence.hpp>
 
@@ -41,6 +42,38 @@ void expectSize(const cv::Mat& m, int rows, int cols, const std::string& path, c
              std::to_string(m.cols) + ")");
 }
 
+// OpenCV's FileStorage parsers recurse once per nesting level (a deeply nested file overflows
+// the stack) and hold the whole file: both are bounded before it sees the file. A camera file
+// is a few hundred bytes with three levels.
+constexpr std::uintmax_t kMaxCameraFileBytes = 1u << 20;
+constexpr int kMaxNesting = 32;
+
+void checkShape(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) fail(path, "", "cannot be read (" + ec.message() + ")");
+  if (size > kMaxCameraFileBytes)
+    fail(path, "", "is " + std::to_string(size) + " bytes; a camera file is a few kB (at most " +
+                       std::to_string(kMaxCameraFileBytes) + ")");
+  std::ifstream in(path, std::ios::binary);
+  int depth = 0, line = 1;
+  char quote = 0;
+  for (char ch; in.get(ch);) {
+    if (ch == '\n') ++line;
+    if (quote) {
+      if (ch == quote) quote = 0;
+      continue;
+    }
+    if (ch == '"' || ch == '\'') quote = ch;
+    else if (ch == '[' || ch == '{') {
+      if (++depth > kMaxNesting)
+        fail(path, "", "line " + std::to_string(line) + ": nested more than " + std::to_string(kMaxNesting) + " levels deep");
+    } else if ((ch == ']' || ch == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
 int integer(const cv::FileStorage& fs, const std::string& path, const char* field) {
   const cv::FileNode n = fs[field];
   if (n.empty()) fail(path, field, "is missing");
@@ -49,10 +82,23 @@ int integer(const cv::FileStorage& fs, const std::string& path, const char* fiel
   if (v <= 0 || v > 100000) fail(path, field, "must be between 1 and 100000 px (is " + std::to_string(v) + ")");
   return v;
 }
+Camera readCamera(const std::string& path);
 }  // namespace
 
 Camera loadCamera(const std::string& path) {
+  try {
+    return readCamera(path);
+  } catch (const CameraFileError&) {
+    throw;
+  } catch (const std::exception& e) {  // OpenCV's parser: cv::Exception, length_error, bad_alloc on absurd sizes
+    fail(path, "", std::string("cannot be read as a camera file (") + e.what() + ")");
+  }
+}
+
+namespace {
+Camera readCamera(const std::string& path) {
   if (!std::filesystem::exists(path)) fail(path, "", "does not exist");
+  checkShape(path);
   cv::FileStorage fs;
   try {
     if (!fs.open(path, cv::FileStorage::READ)) fail(path, "", "cannot be read as OpenCV FileStorage (YAML or JSON)");
@@ -89,6 +135,8 @@ Camera loadCamera(const std::string& path) {
   c.height = integer(fs, path, "image_height");
   return c;
 }
+
+}  // namespace
 
 void saveCamera(const Camera& c, const std::string& path) {
   cv::FileStorage fs;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "vision/CameraWorker.hpp"
+#include "util/ProcessStats.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -48,7 +49,10 @@ bool CameraWorker::start(std::string& error) {
     stats_.running = true;
   }
   wantBackground_ = true;
-  thread_ = std::thread([this] { run(); });
+  thread_ = std::thread([this] {
+    util::nameThisThread("wb-camera");
+    run();
+  });
   return true;
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "vision/VisionRig.hpp"
+#include "util/ProcessStats.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -40,7 +41,10 @@ bool VisionRig::start(std::string& error) {
   }
   stop_ = false;
   running_ = true;
-  thread_ = std::thread([this] { fuseLoop(); });
+  thread_ = std::thread([this] {
+    util::nameThisThread("wb-fusion");
+    fuseLoop();
+  });
   return true;
 }
 

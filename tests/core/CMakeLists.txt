@@ -41,6 +41,9 @@ wb_core_test(test_ident_workflow)
 target_link_libraries(test_ident_workflow PRIVATE wb_ident)
 wb_core_test(test_core_pieces)
 target_link_libraries(test_latest_value PRIVATE Threads::Threads)
+# Real threads on the hand-overs (also the ThreadSanitizer leg's own test).
+wb_core_test(test_threads)
+target_link_libraries(test_threads PRIVATE Threads::Threads)
 
 add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckLayering.cmake)
 set_tests_properties(layering PROPERTIES LABELS core)

@@ -27,9 +27,9 @@ TEST(ControlAllocation, StepsAllocateNothing) {
     const control::JointReference ref{&qr, &qdr, &qddr};
     for (auto& c : controllers) {
       c->step(1e-3, q, qd, ref, tau);  // warm
-      const long before = test::allocations();
+      test::AllocationCheck check;
       for (int k = 0; k < 100; ++k) c->step(1e-3, q, qd, ref, tau);
-      EXPECT_EQ(test::allocations() - before, 0) << name << " " << c->name();
+      EXPECT_EQ(check.count(), 0) << name << " " << c->name();
       EXPECT_TRUE(tau.allFinite()) << c->name();
     }
   }
@@ -56,13 +56,13 @@ TEST(NmpcAllocation, StepsAllocateNothing) {
       engine::MotionInput in{0.0, 3.5e-3, &q, &qd, &last};
       c.start(in);
       c.step(in, qRef, qCmd);  // warm
-      const long before = test::allocations();
+      test::AllocationCheck check;
       for (int i = 1; i < 50; ++i) {
         in.t = i * 3.5e-3;
         c.step(in, qRef, qCmd);
         q = qCmd;
       }
-      EXPECT_EQ(test::allocations() - before, 0) << c.name() << " horizon " << h.length;
+      EXPECT_EQ(check.count(), 0) << c.name() << " horizon " << h.length;
       EXPECT_TRUE(qCmd.allFinite());
     }
   // With the cameras' feed: taking a new set of spheres each step allocates nothing either.
@@ -79,14 +79,14 @@ TEST(NmpcAllocation, StepsAllocateNothing) {
     set.count = 2;
     set.spheres[0] = {0.3, 0.1, 0.3, 0.03};
     set.spheres[1] = {0.2, -0.1, 0.4, 0.05};
-    const long before = test::allocations();
+    test::AllocationCheck check;
     for (int i = 1; i < 50; ++i) {
       set.spheres[0][0] = 0.3 + 1e-3 * i;  // the cameras move it a little each time
       o.feed->publish(set);
       in.t = i * 3.5e-3;
       c.step(in, qRef, qCmd);
     }
-    EXPECT_EQ(test::allocations() - before, 0) << "nmpc with the obstacle feed";
+    EXPECT_EQ(check.count(), 0) << "nmpc with the obstacle feed";
     EXPECT_EQ(c.nmpc().cost().sphereCount(), 2);
   }
   // And the torque-level NMPC of the horizon experiment.
@@ -101,8 +101,8 @@ TEST(NmpcAllocation, StepsAllocateNothing) {
   Eigen::VectorXd qd = Eigen::VectorXd::Zero(6), tau(6);
   const control::JointReference none;
   c.step(1e-3, s0, qd, none, tau);
-  const long before = test::allocations();
+  test::AllocationCheck check;
   for (int i = 0; i < 50; ++i) c.step(1e-3, s0, qd, none, tau);
-  EXPECT_EQ(test::allocations() - before, 0) << "nmpc torque";
+  EXPECT_EQ(check.count(), 0) << "nmpc torque";
   EXPECT_TRUE(tau.allFinite());
 }

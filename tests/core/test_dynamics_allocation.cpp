@@ -34,7 +34,7 @@ TEST(DynamicsAllocation, PerStepCallsAllocateNothing) {
     dynamics::FeedbackLinearization flJoint(m, dynamics::OutputMap::Joints, 100, 20);
     dynamics::FeedbackLinearization flTool(m, dynamics::OutputMap::ToolPosition, 100, 20);
     const VectorXd s3 = VectorXd::Constant(3, 0.3), z3 = VectorXd::Zero(3);
-    const long before = test::allocations();
+    test::AllocationCheck check;
     for (int k = 0; k < 50; ++k) {
       q[0] = 0.01 * k;
       dynamics::inverseDynamics(m, q, qd, qdd, ws, tau);
@@ -49,7 +49,7 @@ TEST(DynamicsAllocation, PerStepCallsAllocateNothing) {
       flJoint.torque(q, qd, qdd, qd, qdd, out);
       flTool.torque(q, qd, s3, z3, z3, out);
     }
-    EXPECT_EQ(test::allocations() - before, 0) << name;
+    EXPECT_EQ(check.count(), 0) << name;
     EXPECT_TRUE(out.allFinite() && plant.healthy());
   }
   EXPECT_TRUE(test::counterCounts());

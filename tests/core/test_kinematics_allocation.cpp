@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The hot kinematics calls (FK, Jacobians) must not touch the heap: counted here by
-// replacing the global operator new.
+// The hot kinematics calls (FK, Jacobians) must not touch the heap (CountingAllocator.hpp
+// counts every allocation, Eigen's included).
 #include <gtest/gtest.h>
 
 #include "CountingAllocator.hpp"
@@ -17,7 +17,7 @@ TEST(KinematicsAllocation, ForwardKinematicsAndJacobiansAllocateNothing) {
     kinematics::KinematicsWorkspace ws(m);
     Eigen::MatrixXd J(6, m.dof()), Ja(6, m.dof());
     Eigen::VectorXd q = Eigen::VectorXd::Constant(m.dof(), 0.4);
-    const long before = test::allocations();
+    test::AllocationCheck check;
     double sink = 0;
     for (int k = 0; k < 1000; ++k) {
       q[0] = 0.001 * k;
@@ -26,7 +26,7 @@ TEST(KinematicsAllocation, ForwardKinematicsAndJacobiansAllocateNothing) {
       kinematics::analyticJacobian(m, ws, Ja);
       sink += J(0, 0) + Ja(5, 0) + ws.tool.p.x();
     }
-    EXPECT_EQ(test::allocations() - before, 0) << name;
+    EXPECT_EQ(check.count(), 0) << name;
     EXPECT_TRUE(std::isfinite(sink));
   }
   EXPECT_TRUE(test::counterCounts());

@@ -83,3 +83,18 @@ add_test(NAME workbench_version_without_display COMMAND ${CMAKE_COMMAND} -E env 
   $<TARGET_FILE:workbench> --version)
 set_tests_properties(workbench_version_without_display PROPERTIES LABELS "widgets;offscreen" TIMEOUT 30
   PASS_REGULAR_EXPRESSION "^workbench [0-9]+\\.[0-9]+\\.[0-9]+")
+
+# The soak, short: two minutes of the engine looping a trajectory with the cameras, plots and
+# a recording on; fails when memory grows by 5 MB or more after the warm-up or a sample is
+# dropped (the hour-long run is the same command with --soak 3600). Serial: alone on the machine.
+add_test(NAME workbench_soak_short
+  COMMAND workbench --soak 120 --soak-every 10 --soak-csv ${CMAKE_CURRENT_BINARY_DIR}/soak-short.csv)
+set_tests_properties(workbench_soak_short PROPERTIES LABELS "widgets;xcb;soak" RUN_SERIAL TRUE TIMEOUT 420
+  PASS_REGULAR_EXPRESSION "workbench: soak passed"
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/soak-config")
+
+# SIGKILL while recording and running on melfa-sim, then the next start.
+add_test(NAME workbench_kill_and_restart
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_restart.sh $<TARGET_FILE:workbench> $<TARGET_FILE:melfa-sim> ${CMAKE_CURRENT_BINARY_DIR}/kill-restart)
+set_tests_properties(workbench_kill_and_restart PROPERTIES LABELS "widgets;xcb" RUN_SERIAL TRUE TIMEOUT 180
+  PASS_REGULAR_EXPRESSION "kill_restart: recording read" ENVIRONMENT "QT_QPA_PLATFORM=xcb")

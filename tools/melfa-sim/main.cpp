@@ -31,7 +31,7 @@ struct Pending {
 };
 
 struct Counters {
-  std::uint64_t requests = 0, replies = 0, malformed = 0, foreign = 0, rejected = 0, sessions = 0, ends = 0;
+  std::uint64_t requests = 0, replies = 0, malformed = 0, foreign = 0, rejected = 0, sessions = 0, ends = 0, silences = 0;
 };
 
 const char* kHelp = R"(Emulates a Mitsubishi MELFA CR750/CR800 controller running real-time external
@@ -57,7 +57,10 @@ what RecvIOType asked for. Inputs 0 servo on, 1 operation enabled, 2 part presen
 every 2 s), 3 door closed; inputs 16..31 are outputs 0..15 looped back.
 
 The first peer to send is the session's PC; packets from any other
-address are ignored until that peer sends END. Each request moves the arm on by one period.
+address are ignored until that peer sends END or falls silent for --watchdog-ms: then, as a
+controller's communication watchdog does, the arm holds where it is and the session closes,
+so the next PC (a restarted workbench) can take over. Each request moves the arm on by one
+period.
 
 Faults (applied to replies, seeded by --seed): --loss, --burst-loss, --delay-ms,
 --jitter-ms, --corrupt (wrong size, bad Command, bad type, NaN, or a joint jumping by >= 1
@@ -100,6 +103,10 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--seed", f.seed, "random seed of the faults")->capture_default_str();
   app.add_flag("--json", json, "counters as JSON on exit");
+  double watchdogMs = 100;
+  app.add_option("--watchdog-ms", watchdogMs, "silence of the session's PC that holds the arm and ends the session")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 600000.0));
   bool verbose = false;
   app.add_flag("--verbose", verbose, "say on stderr why each refused or malformed request was refused");
   CLI11_PARSE(app, argc, argv);
@@ -143,6 +150,7 @@ int main(int argc, char** argv) {
   std::uint32_t lastCCount = 0;
   std::uint16_t tCount = 0;
   long exchanges = 0;
+  double lastRequestAt = 0;
   std::uint8_t buf[2048];
 
   while (!gStop) {
@@ -156,7 +164,14 @@ int main(int argc, char** argv) {
     double wait = 0.05;
     if (!out.empty()) wait = std::max(0.0, out.front().at - now);
     link::UdpAddress from;
-    const long n = sock.receiveFrom(buf, sizeof buf, from, static_cast<std::int64_t>(wait * 1e9));
+    const long n = sock.receiveFrom(buf, sizeof buf, from, static_cast<std::int64_t>(std::min(wait, 0.01) * 1e9));
+    if (havePeer && out.empty() && nowS() - lastRequestAt > watchdogMs * 1e-3) {
+      // The PC went away without END (killed, unplugged): no new target, the arm holds.
+      ++c.silences;
+      std::cerr << "melfa-sim: watchdog: no request from " << peer.toString() << " for " << watchdogMs
+                << " ms after " << exchanges << " exchanges; the arm holds, the session is closed" << std::endl;
+      havePeer = false;
+    }
     if (n == 0 || n == -1) continue;
     if (havePeer && from != peer) {
       ++c.foreign;
@@ -171,6 +186,7 @@ int main(int argc, char** argv) {
     }
     ++c.requests;
     ++exchanges;
+    lastRequestAt = nowS();
     link::MelfaPacket req, rep;
     const auto st = link::decode(buf, n < 0 ? 0 : static_cast<std::size_t>(n), req);
     std::uint16_t status = link::kTargetAccepted;
@@ -248,6 +264,7 @@ int main(int argc, char** argv) {
                                 {"malformed", c.malformed},  {"foreign", c.foreign},
                                 {"rejected", c.rejected},    {"rejected_targets", ctrl.rejectedTargets()},
                                 {"sessions", c.sessions},    {"ends", c.ends},
+                                {"silences", c.silences},
                                 {"dropped", fc.dropped},     {"burst_dropped", fc.burstDropped},
                                 {"corrupted", fc.corrupted}, {"duplicated", fc.duplicated},
                                 {"reordered", fc.reordered}, {"delayed", fc.delayed}}
@@ -255,7 +272,7 @@ int main(int argc, char** argv) {
               << std::endl;
   } else {
     std::cout << "melfa-sim: " << c.requests << " requests, " << c.replies << " replies, " << c.rejected << " rejected, "
-              << c.malformed << " malformed, " << c.foreign << " foreign; faults: " << fc.dropped << " dropped, "
+              << c.malformed << " malformed, " << c.foreign << " foreign, " << c.silences << " silences; faults: " << fc.dropped << " dropped, "
               << fc.burstDropped << " burst-dropped, " << fc.corrupted << " corrupted, " << fc.duplicated << " duplicated, "
               << fc.reordered << " reordered, " << fc.delayed << " delayed" << std::endl;
   }

@@ -81,7 +81,8 @@ nlohmann::json limitWarnings(const model::RobotModel& m, const Eigen::VectorXd& 
 }
 
 void emit(const Output& out, const nlohmann::json& j, const std::string& text) {
-  if (out.json) std::cout << j.dump(2) << "\n";
+  // Names read from a file may hold bytes that are not UTF-8: replaced, never an abort.
+  if (out.json) std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   else std::cout << text;
 }
 

@@ -288,19 +288,10 @@ link::AxisResponse loadAxisModel(const std::string& spec, const std::string& opt
     axis = 0;
   }
   if (axis < 1) throw UsageError(option + ": '" + spec + "' is not N=MODEL.json (N the axis, from 1)");
-  const std::string file = spec.substr(eq + 1);
-  std::ifstream in(file);
-  if (!in) throw UsageError(option + ": " + file + ": cannot be read");
-  json j;
   try {
-    in >> j;
-  } catch (const json::exception& e) {
-    throw UsageError(option + ": " + file + ": not JSON (" + e.what() + ")");
-  }
-  try {
-    return ident::axisResponseFromJson(j, axis - 1, file);
+    return ident::loadAxisModelFile(spec.substr(eq + 1), axis - 1);
   } catch (const std::exception& e) {
-    throw UsageError(option + ": " + file + ": " + e.what());
+    throw UsageError(option + ": " + e.what());
   }
 }
 

@@ -14,13 +14,16 @@
 #include "EngineCommands.hpp"
 #include "KinematicsCommands.hpp"
 #include "TrajectoryCommands.hpp"
+#include "util/Printable.hpp"
 #include "util/SearchPath.hpp"
 
 int main(int argc, char** argv) {
   wb::cli::Output out;
   for (int i = 1; i < argc; ++i)
     if (std::strcmp(argv[i], "--json") == 0) out.json = true;
-  auto fail = [&](const std::string& msg) {
+  auto fail = [&](const std::string& raw) {
+    // A message may quote the input's bytes: kept valid UTF-8 and bounded for the terminal and JSON.
+    const std::string msg = wb::util::printable(raw);
     std::cerr << "workbench-cli: " << msg << "\n";
     if (out.json) std::cout << nlohmann::json{{"error", msg}}.dump() << "\n";
     return 2;

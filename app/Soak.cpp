@@ -1,0 +1,198 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "Soak.hpp"
+
+#include <QApplication>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTextStream>
+#include <algorithm>
+#include <cstdio>
+
+#include "ArmView.hpp"
+#include "MainWindow.hpp"
+#include "engine/BareLoop.hpp"
+#include "engine/Status.hpp"
+#include "qt/EngineController.hpp"
+#include "util/ProcessStats.hpp"
+
+namespace wb::app {
+namespace {
+
+// The parts of the workbench by the threads that do their work.
+const char* partOf(const std::string& thread) {
+  if (thread == "main") return "gui";
+  if (thread.rfind("llvmpipe", 0) == 0) return "gl";
+  if (thread == "wb-engine") return "engine";
+  if (thread == "wb-camera") return "cameras";
+  if (thread == "wb-fusion") return "fusion";
+  if (thread == "wb-drain") return "drain";
+  return "other";
+}
+const char* const kParts[] = {"gui", "gl", "engine", "cameras", "fusion", "drain", "other"};
+
+}  // namespace
+
+Soak::Soak(MainWindow& window, SoakOptions o, QObject* parent) : QObject(parent), w_(window), o_(std::move(o)) {
+  if (o_.warmup < 0) o_.warmup = std::min(300.0, o_.seconds / 4);
+  if (o_.bareSeconds < 0) o_.bareSeconds = std::min(30.0, std::max(5.0, o_.seconds / 20));
+  timer_.setInterval(250);
+  connect(&timer_, &QTimer::timeout, this, &Soak::tick);
+}
+
+Soak::~Soak() {
+  if (bare_ && bare_->joinable()) bare_->join();
+}
+
+bool Soak::start(QString& error) {
+  coreqt::EngineController* e = w_.engine();
+  if (!e->connected()) {
+    error = tr("the engine is not connected (--link)");
+    return false;
+  }
+  period_ = e->period();
+  csv_.setFileName(o_.csv);
+  if (!csv_.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) {
+    error = tr("%1: cannot be written (%2)").arg(o_.csv, csv_.errorString());
+    return false;
+  }
+  recording_ = QFileInfo(o_.csv).absolutePath() + QLatin1Char('/') + QFileInfo(o_.csv).completeBaseName() +
+               QStringLiteral("-recording.csv");
+  if (!e->startRecording(recording_, error)) return false;
+  w_.raisePanel(QStringLiteral("jitter"));
+  w_.raisePanel(QStringLiteral("servo"));
+  connect(e, &coreqt::EngineController::samplesArrived, this, [this](const std::vector<engine::CycleSample>& batch) {
+    for (const auto& s : batch) wake_.add(s.wakeLatencyNs);
+  });
+  QTextStream(&csv_) << "t_s,rss_mb,cpu_cores,gui_cores,gl_cores,engine_cores,cameras_cores,fusion_cores,drain_cores,other_cores,"
+                        "frames_per_s,cycles,samples_dropped,gui_samples_dropped,motions_finished,moving\n";
+  csv_.flush();
+  lastCpu_ = util::processCpuSeconds();
+  lastThreads_ = util::threadCpuSecondsByName();
+  lastFrames_ = w_.armView()->frames();
+  clock_.start();
+  nextRow_ = o_.every;
+  timer_.start();
+  std::printf("workbench: soak for %.0f s, a row every %.0f s into %s (recording %s)\n", o_.seconds, o_.every,
+              qPrintable(o_.csv), qPrintable(recording_));
+  std::fflush(stdout);
+  tick();
+  return true;
+}
+
+void Soak::tick() {
+  const double t = elapsed();
+  if (bare_) {
+    if (bareDone_.load()) finish();
+    return;
+  }
+  coreqt::EngineController* e = w_.engine();
+  const engine::EngineStatus& st = e->lastStatus();
+  if (e->stopped() && stop_.isEmpty()) stop_ = QString::fromLatin1(engine::stopReasonName(st.stop));
+  if (o_.moving && e->connected() && !e->moving() && !e->stopped()) {
+    w_.runTrajectory();  // again: a move back to the start, then the path
+    ++runs_;
+  }
+  if (t >= nextRow_) {
+    writeRow(t);
+    nextRow_ += o_.every;
+  }
+  if (t >= o_.seconds) {
+    cycles_ = st.cycles;
+    dropped_ = st.samplesDropped;
+    motions_ = st.motionsFinished;
+    e->stopRecording();
+    w_.disconnectEngine();
+    startBareLoop();
+  }
+}
+
+void Soak::writeRow(double t) {
+  const double dt = std::max(1e-6, t - lastT_);
+  const double cpu = util::processCpuSeconds(), engineCpu = w_.engine()->engineThreadCpuSeconds();
+  const auto threads = util::threadCpuSecondsByName();
+  std::map<std::string, double> parts;
+  for (const auto& [name, seconds] : threads) {
+    const auto before = lastThreads_.find(name);
+    parts[partOf(name)] += std::max(0.0, seconds - (before == lastThreads_.end() ? 0.0 : before->second));
+  }
+  const std::uint64_t frames = w_.armView()->frames();
+  const double rss = static_cast<double>(util::residentBytes()) / (1024.0 * 1024.0);
+  const engine::EngineStatus& st = w_.engine()->lastStatus();
+  const double cores = (cpu - lastCpu_) / dt, framesPerS = static_cast<double>(frames - lastFrames_) / dt;
+  QTextStream out(&csv_);
+  out << QString::number(t, 'f', 1) << ',' << QString::number(rss, 'f', 2) << ',' << QString::number(cores, 'f', 3);
+  for (const char* p : kParts) out << ',' << QString::number(parts[p] / dt, 'f', 3);
+  out << ',' << QString::number(framesPerS, 'f', 1) << ',' << st.cycles << ',' << st.samplesDropped << ','
+      << w_.engine()->guiSamplesDropped() << ',' << st.motionsFinished << ',' << (w_.engine()->moving() ? 1 : 0) << '\n';
+  out.flush();
+  csv_.flush();
+  if (t >= o_.warmup) {
+    if (baselineRss_ < 0) baselineRss_ = rss;
+    maxRss_ = std::max(maxRss_, rss);
+    cpuSum_ += cores;
+    engineCpuSum_ += std::max(0.0, engineCpu - lastEngineCpu_) / dt;
+    framesSum_ += framesPerS;
+    ++measuredRows_;
+  }
+  lastRss_ = rss;
+  ++rows_;
+  lastT_ = t;
+  lastCpu_ = cpu;
+  lastEngineCpu_ = engineCpu;
+  lastThreads_ = threads;
+  lastFrames_ = frames;
+}
+
+void Soak::startBareLoop() {
+  std::printf("workbench: soak: the engine ran %.0f s; measuring a bare loop for %.0f s\n", elapsed(), o_.bareSeconds);
+  std::fflush(stdout);
+  bare_ = std::make_unique<std::thread>([this] {
+    util::nameThisThread("wb-bare-loop");
+    bareStats_ = engine::measureBareLoop(period_, o_.bareSeconds, true);
+    bareDone_ = true;
+  });
+}
+
+void Soak::finish() {
+  timer_.stop();
+  bare_->join();
+  const double growth = baselineRss_ < 0 ? 0 : lastRss_ - baselineRss_;
+  const double enginePct = wake_.quantile(0.99), barePct = bareStats_.quantile(0.99);
+  const int n = std::max(1, measuredRows_);
+  QJsonObject s;
+  s[QStringLiteral("seconds")] = o_.seconds;
+  s[QStringLiteral("rows")] = rows_;
+  s[QStringLiteral("warmup_s")] = o_.warmup;
+  s[QStringLiteral("rss_baseline_mb")] = baselineRss_;
+  s[QStringLiteral("rss_end_mb")] = lastRss_;
+  s[QStringLiteral("rss_max_mb")] = maxRss_;
+  s[QStringLiteral("rss_growth_mb")] = growth;
+  s[QStringLiteral("cycles")] = static_cast<double>(cycles_);
+  s[QStringLiteral("samples_dropped")] = static_cast<double>(dropped_);
+  s[QStringLiteral("motions_finished")] = static_cast<double>(motions_);
+  s[QStringLiteral("wake_p99_ms")] = enginePct * 1e3;
+  s[QStringLiteral("bare_wake_p99_ms")] = barePct * 1e3;
+  s[QStringLiteral("wake_p99_ratio")] = barePct > 0 ? enginePct / barePct : 0;
+  s[QStringLiteral("cpu_cores_mean")] = cpuSum_ / n;
+  s[QStringLiteral("engine_cores_mean")] = engineCpuSum_ / n;
+  s[QStringLiteral("frames_per_s_mean")] = framesSum_ / n;
+  s[QStringLiteral("moving")] = o_.moving;
+  s[QStringLiteral("stop")] = stop_;
+  const bool memoryOk = growth < o_.maxRssGrowthMb, dropsOk = dropped_ == 0, ranOk = stop_.isEmpty() && rows_ > 0;
+  s[QStringLiteral("memory_ok")] = memoryOk;
+  s[QStringLiteral("drops_ok")] = dropsOk;
+  s[QStringLiteral("engine_ok")] = ranOk;
+  const QString summary = QFileInfo(o_.csv).absolutePath() + QLatin1Char('/') + QFileInfo(o_.csv).completeBaseName() +
+                          QStringLiteral(".summary.json");
+  QFile f(summary);
+  if (f.open(QIODevice::WriteOnly | QIODevice::Truncate)) f.write(QJsonDocument(s).toJson());
+  std::printf("%s", QJsonDocument(s).toJson().constData());
+  std::printf("workbench: soak %s: memory growth %.2f MB after %.0f s (bound %.1f), %llu samples dropped%s\n",
+              memoryOk && dropsOk && ranOk ? "passed" : "FAILED", growth, o_.warmup, o_.maxRssGrowthMb,
+              static_cast<unsigned long long>(dropped_), ranOk ? "" : qPrintable(QStringLiteral(", the engine stopped: ") + stop_));
+  std::fflush(stdout);
+  QApplication::exit(memoryOk && dropsOk && ranOk ? 0 : 1);
+}
+
+}  // namespace wb::app
