@@ -6,6 +6,7 @@
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkOpenGLRenderWindow.h>
 #include <cstdio>
 #include <memory>
 
@@ -108,6 +109,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   // VTK's widget needs its OpenGL format set before the application exists.
+  // The 3D view draws without multisampling (ArmView): its surface asks for none either.
+  vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   // Qt's own dialogs, not the platform's: the E-STOP guard puts its button above them.
   QApplication::setAttribute(Qt::AA_DontUseNativeDialogs);

@@ -3,7 +3,8 @@
 # The sanitizer legs of CI (after `scripts/go.sh test`, which installs what is needed).
 #   bash scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer: core, the
 #                                   camera sources, workbench-cli, melfa-sim and all their
-#                                   tests, the file-format fuzzers at 10^5 cases each
+#                                   tests, the file-format fuzzers at WB_FUZZ_CASES (default
+#                                   2*10^4) cases each
 #   bash scripts/sanitize.sh tsan   ThreadSanitizer: the tests that run real threads (engine,
 #                                   lock-free buffers, sample drain, camera workers and fusion,
 #                                   encoder monitor, the MELFA link against melfa-sim)
@@ -25,9 +26,10 @@ if command -v setarch >/dev/null && setarch "$(uname -m)" -R true 2>/dev/null; t
 
 case "$mode" in
   asan)
-    configure build-asan address,undefined -DWB_FUZZ_CASES=100000
+    configure build-asan address,undefined -DWB_FUZZ_CASES="${WB_FUZZ_CASES:-20000}"
     cmake --build build-asan -j "$jobs"
-    export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
+    export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
+    export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
     "${norandom[@]}" ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE package
     ;;

@@ -4,6 +4,7 @@
 #include <QLabel>
 #include <QResizeEvent>
 #include <QTimer>
+#include <cmath>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
@@ -99,11 +100,15 @@ ArmView::ArmView(QWidget* parent) : QWidget(parent) {
   vtk_ = new QVTKOpenGLNativeWidget(this);
   vtk_->setObjectName(QStringLiteral("armView3d"));
   window_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  // No multisampling: with a software OpenGL renderer (most lab PCs under a VM, CI) an 8x
+  // multisampled frame costs twice a plain one; FXAA smooths the edges for a fraction of it.
+  window_->SetMultiSamples(0);
   vtk_->setRenderWindow(window_);
   renderer_ = vtkSmartPointer<vtkRenderer>::New();
   renderer_->GradientBackgroundOn();
   renderer_->SetBackground(0.16, 0.18, 0.22);
   renderer_->SetBackground2(0.42, 0.46, 0.52);
+  renderer_->UseFXAAOn();
   window_->AddRenderer(renderer_);
   auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
   window_->GetInteractor()->SetInteractorStyle(style);
@@ -160,7 +165,13 @@ void ArmView::setObstacles(const QVector<QVector4D>& spheres) {
 }
 
 void ArmView::setFusedObstacles(const QVector<QVector4D>& spheres) {
-  if (spheres == fused_) return;  // the cameras repeat themselves at 15 Hz
+  // The cameras report at 15 Hz and their estimates wander by fractions of a millimetre with
+  // the noise: a change nobody could see on the screen is not drawn.
+  bool same = spheres.size() == fused_.size();
+  for (int i = 0; same && i < spheres.size(); ++i)
+    same = (spheres[i].toVector3D() - fused_[i].toVector3D()).length() < kUnseenMove &&
+           std::abs(spheres[i].w() - fused_[i].w()) < kUnseenMove;
+  if (same) return;
   fused_ = spheres;
   redrawObstacles();
 }

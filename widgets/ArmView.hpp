@@ -82,6 +82,8 @@ class ArmView : public QWidget {
   void render();
   void renderNow();
   static constexpr int kMinFrameMs = 16;
+  /// m: camera estimates that moved less than this are not redrawn.
+  static constexpr float kUnseenMove = 1e-3f;
   bool renderQueued_ = false;
   QElapsedTimer lastFrame_;
   std::uint64_t frames_ = 0;

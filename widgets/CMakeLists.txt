@@ -27,6 +27,7 @@ add_library(wb_widgets STATIC
   FileDialogs.cpp FileDialogs.hpp
   Units.cpp Units.hpp
   RangeGuard.cpp RangeGuard.hpp
+  RedrawThrottle.cpp RedrawThrottle.hpp
   StopGuard.cpp StopGuard.hpp
 )
 set_target_properties(wb_widgets PROPERTIES AUTOMOC ON)

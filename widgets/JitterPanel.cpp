@@ -25,7 +25,7 @@
 
 namespace wb::widgets {
 
-JitterPanel::JitterPanel(QWidget* parent) : QWidget(parent) {
+JitterPanel::JitterPanel(QWidget* parent) : QWidget(parent), throttle_(new RedrawThrottle(this, [this] { redraw(); })) {
   auto* outer = new QVBoxLayout(this);
   auto* plots = new QHBoxLayout;
   plot_ = new QwtPlot(this);
@@ -120,7 +120,7 @@ void JitterPanel::addSamples(const std::vector<wb::engine::CycleSample>& batch) 
     if (s.flags & engine::kOverrun) ++overruns_;
   }
   while (points_.size() > kMaxPoints) points_.pop_front();
-  redraw();
+  throttle_->request();  // 50 batches a second arrive; drawn at most 10 times, and only when shown
 }
 
 void JitterPanel::clear() {
@@ -208,9 +208,15 @@ void JitterPanel::fillTable() {
   overrunLabel_->setText(tr("overruns: %1").arg(overruns_));
 }
 
-int JitterPanel::plottedPoints() const { return static_cast<int>(wakeCurve_->dataSize()); }
+int JitterPanel::plottedPoints() const {
+  throttle_->flush();
+  return static_cast<int>(wakeCurve_->dataSize());
+}
 
-bool JitterPanel::exportPlot(const QString& file) { return exportPlots({plot_, hist_}, {0.6, 0.4}, file); }
+bool JitterPanel::exportPlot(const QString& file) {
+  throttle_->flush();
+  return exportPlots({plot_, hist_}, {0.6, 0.4}, file);
+}
 
 bool JitterPanel::exportCsv(const QString& file) const {
   QFile f(file);

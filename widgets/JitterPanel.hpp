@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
+#include "RedrawThrottle.hpp"
 // Jitter panel: the engine's wake latency and compute time per cycle against time (a
 // scrolling window, min/max-decimated to the plot's width), a histogram of the wake latency,
 // and a percentile table for the session; export to PNG/SVG/PDF and CSV. Fed batches of
@@ -27,7 +28,10 @@ class JitterPanel : public QWidget {
 
   QwtPlot* timePlot() const { return plot_; }
   QwtPlot* histogramPlot() const { return hist_; }
-  QTableWidget* table() const { return table_; }
+  QTableWidget* table() const {
+    throttle_->flush();
+    return table_;
+  }
   std::size_t pointCount() const { return points_.size(); }
   const engine::TimingStats& wakeStats() const { return wake_; }
   const engine::TimingStats& computeStats() const { return compute_; }
@@ -45,6 +49,7 @@ class JitterPanel : public QWidget {
   void clear();
 
  private:
+  RedrawThrottle* throttle_;
   struct Point {
     double t, wakeUs, computeUs, periodUs;
   };

@@ -48,7 +48,8 @@ QColor axisColour(int slot, int axis) {
 }
 }  // namespace
 
-ServoMonitorPanel::ServoMonitorPanel(QWidget* parent) : QWidget(parent) {
+ServoMonitorPanel::ServoMonitorPanel(QWidget* parent)
+    : QWidget(parent), throttle_(new RedrawThrottle(this, [this] { redraw(); })) {
   auto* outer = new QHBoxLayout(this);
   auto* left = new QVBoxLayout;
   plot_ = makePlot(this, QStringLiteral("servoScope"), tr("value"));
@@ -254,7 +255,7 @@ void ServoMonitorPanel::clear() {
 void ServoMonitorPanel::addSamples(const std::vector<engine::CycleSample>& batch) {
   for (const auto& s : batch)
     if (s.flags & engine::kFeedbackOk) scope_.add(s.t, s.monitor);
-  redraw();
+  throttle_->request();  // 50 batches a second arrive; drawn at most 10 times, and only when shown
 }
 
 QString ServoMonitorPanel::channelName(int slot, int axis) const {
@@ -262,7 +263,10 @@ QString ServoMonitorPanel::channelName(int slot, int axis) const {
   return QStringLiteral("J%1 %2").arg(axis + 1).arg(QString::fromLatin1(link::melfa::dataTypeName(t)));
 }
 
-int ServoMonitorPanel::curveCount() const { return static_cast<int>(curves_.size()); }
+int ServoMonitorPanel::curveCount() const {
+  throttle_->flush();
+  return static_cast<int>(curves_.size());
+}
 
 void ServoMonitorPanel::redraw() {
   const auto& f = scope_.frame();
@@ -376,7 +380,10 @@ bool ServoMonitorPanel::eventFilter(QObject* o, QEvent* e) {
   return QWidget::eventFilter(o, e);
 }
 
-bool ServoMonitorPanel::exportPlot(const QString& file) { return exportPlots({plot_}, {1.0}, file); }
+bool ServoMonitorPanel::exportPlot(const QString& file) {
+  throttle_->flush();
+  return exportPlots({plot_}, {1.0}, file);
+}
 
 bool ServoMonitorPanel::exportCsv(const QString& file) const {
   QFile f(file);

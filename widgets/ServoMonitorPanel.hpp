@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
+#include "RedrawThrottle.hpp"
 // Servo monitor: an oscilloscope over the MELFA link's three monitor slots (motor currents,
 // encoder pulses, filtered command... per axis, every cycle). Choose each slot's data type
 // (sent to the link), which slot/axis pairs to draw, a window, a trigger (channel, level,
@@ -59,6 +60,7 @@ class ServoMonitorPanel : public QWidget {
   bool eventFilter(QObject* o, QEvent* e) override;
 
  private:
+  RedrawThrottle* throttle_;
   void applySettings();
   void redraw();
   void updateCursorText();

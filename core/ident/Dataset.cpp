@@ -83,7 +83,15 @@ LoadedData loadCsv(const std::string& path, const std::string& time, const std::
     std::snprintf(buf, sizeof buf, "%s: the time steps range from %.6g to %.6g s; resampled to %.6g s by linear interpolation",
                   path.c_str(), *mn, *mx, dt);
     out.warnings.push_back(buf);
-    const auto n = static_cast<std::size_t>(std::floor((t.back() - t.front()) / dt)) + 1;
+    // A wild time value (a gap of years in 3.5 ms data) would resample into more samples
+    // than memory holds: refused, naming the sizes, far above any honest resampling.
+    const double samples = std::floor((t.back() - t.front()) / dt) + 1;
+    const double most = std::max(1e7, 100.0 * static_cast<double>(t.size()));
+    if (!(samples <= most))
+      throw DataError(path + ": the time column spans " + std::to_string(t.back() - t.front()) + " s at a step of " +
+                      std::to_string(dt) + " s: resampling would make " + std::to_string(samples) + " samples from " +
+                      std::to_string(t.size()) + " rows (a wrong time value?)");
+    const auto n = static_cast<std::size_t>(samples);
     std::vector<double> tr(n), ur(n), yr(n);
     std::size_t j = 0;
     for (std::size_t i = 0; i < n; ++i) {

@@ -14,6 +14,7 @@
 #include "nmpc/LiveNmpc.hpp"
 #include "trajectory/JointMove.hpp"
 #include "util/Error.hpp"
+#include "util/Printable.hpp"
 #include "util/Statistics.hpp"
 
 using namespace wb;
@@ -27,6 +28,31 @@ TEST(Error, NamesFileFieldAndReasonThatApply) {
   EXPECT_EQ(m.jsonPath(), "/name");
   const Error& base = m;  // every refusal of core is caught as one type
   EXPECT_EQ(base.reason(), "want a string");
+}
+
+TEST(Printable, KeepsUtf8AndEscapesWhatJsonAndTheGuiCannotCarry) {
+  using util::isPrintable;
+  using util::printable;
+  const std::string fine = "joint 'J\xc5\x82okie\xc4\x87' at 90\xc2\xb0\tok";  // Polish letters, a degree sign, a tab
+  EXPECT_TRUE(isPrintable(fine));
+  EXPECT_EQ(printable(fine), fine);
+  EXPECT_EQ(printable("a\x80" "b"), "a\\x80b");                 // a lone continuation byte
+  EXPECT_EQ(printable("\xc3\x28"), "\\xc3(");                  // a lead byte without its continuation
+  EXPECT_EQ(printable("\xed\xa0\x80"), "\\xed\\xa0\\x80");     // a UTF-16 surrogate
+  EXPECT_EQ(printable("\xe0\x80\xaf"), "\\xe0\\x80\\xaf");     // an overlong '/'
+  EXPECT_EQ(printable("\xf4\x90\x80\x80"), "\\xf4\\x90\\x80\\x80");  // beyond U+10FFFF
+  EXPECT_EQ(printable(std::string("a\0b\x1b[1m\n", 8)), "a\\x00b\\x1b[1m\\x0a");
+  EXPECT_FALSE(isPrintable("\xff"));
+  const std::string big = std::string(5000, 'x') + "\xff";
+  const std::string cut = printable(big, 100);
+  EXPECT_EQ(cut, std::string(100, 'x') + "... (5001 bytes)");
+  // A cut never splits a character: 99 ASCII bytes, then a two-byte letter that does not fit whole.
+  const std::string atBoundary = printable(std::string(99, 'x') + "\xc5\x82" + std::string(10, 'y'), 100);
+  EXPECT_TRUE(isPrintable(atBoundary)) << atBoundary;
+  // Every wb::Error is printable whatever it quotes.
+  const Error e("f\xffile.json", "/name", "'\xc3' is not a name");
+  EXPECT_TRUE(isPrintable(e.what())) << e.what();
+  EXPECT_EQ(std::string(e.what()), "f\\xffile.json: /name: '\\xc3' is not a name");
 }
 
 TEST(Statistics, NearestRankPercentilesAgainstHandCountedRanks) {

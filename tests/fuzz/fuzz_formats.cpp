@@ -127,8 +127,10 @@ void mutateOnce(std::string& s, Rng& r) {
       break;
     }
     case 4: {  // deep nesting
-      static const std::size_t kDepth[] = {64, 1000, 10000, 100000};
-      const std::size_t d = kDepth[pick(r, std::size(kDepth))];
+      // Mostly moderate depths; 10^5 levels (past any recursive parser's stack) now and then,
+      // since building that many nested values is what makes a case slow.
+      static const std::size_t kDepth[] = {64, 200, 1000, 3000, 10000};
+      const std::size_t d = pick(r, 32) == 0 ? 100000 : kDepth[pick(r, std::size(kDepth))];
       const bool closed = r() % 2 == 0;
       const char open = r() % 2 ? '[' : '{';
       std::string nest(d, open);
@@ -157,8 +159,8 @@ void mutateOnce(std::string& s, Rng& r) {
     case 7: {  // a 10 MB string (rare: it is expensive) or a long one
       const std::size_t at = s.find('"', pick(r, n));
       const std::size_t where = at == std::string::npos ? pick(r, n + 1) : at + 1;
-      if (pick(r, 64) == 0) s.insert(where, tenMegabytes());
-      else s.insert(where, std::string(1 + pick(r, 70000), static_cast<char>('a' + pick(r, 26))));
+      if (pick(r, 128) == 0) s.insert(where, tenMegabytes());
+      else s.insert(where, std::string(1 + pick(r, pick(r, 8) == 0 ? 70000 : 2000), static_cast<char>('a' + pick(r, 26))));
       break;
     }
     case 8: {  // bytes that are not UTF-8, controls

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <map>
@@ -100,6 +101,38 @@ TEST(Cli, FkGivesThePublishedPuma560Flange) {
   EXPECT_EQ(j["T"][0].size(), 4u);
   EXPECT_NEAR(j["T"][0][3].get<double>(), 0.4521, 1e-12);  // row-major: translation in the last column
   EXPECT_EQ(j["rpy"].size(), 3u);
+}
+
+// A robot file whose bytes are not UTF-8 (a corrupted copy, a file saved in Latin-1): --json
+// still prints JSON, a refusal names the file, and the program never aborts.
+TEST(Cli, JsonOutputSurvivesBytesThatAreNotUtf8) {
+  std::ifstream in(std::string(WB_RESOURCE_DIR) + "/robots/rv2f.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string good = ss.str();
+  const std::string dir = testing::TempDir() + "wb_utf8_" + std::to_string(getpid());
+  std::filesystem::create_directories(dir);
+  struct Case {
+    std::string name, text;
+    int code;
+  };
+  std::string badKey = good, badName = good;
+  badKey.insert(badKey.find("\"joints\"") + 1, "\x80");                  // refused: an unknown key, quoted
+  badName.replace(badName.find("\"J1\""), 4, "\"J\xe9\"");            // refused: a Latin-1 joint name
+  std::string notJson = good;
+  notJson.insert(notJson.find("\"name\""), "\xff\xfe");                 // refused: not JSON at all
+  for (const Case& c : {Case{"bad-key.json", badKey, 2}, Case{"latin1-name.json", badName, 2}, Case{"not-json.json", notJson, 2}}) {
+    const std::string path = dir + "/" + c.name;
+    std::ofstream(path, std::ios::binary) << c.text;
+    const CliRun r = cli("fk --robot " + path + " --q 0,0,0,0,0,0 --json");
+    EXPECT_EQ(r.code, c.code) << c.name << ": " << r.err;
+    const json j = parse(r);
+    if (c.code == 2) {
+      ASSERT_TRUE(j.contains("error")) << r.out;
+      EXPECT_NE(j["error"].get<std::string>().find(c.name), std::string::npos) << j["error"];
+    }
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Cli, FkFlangeAndToolDifferForTheRv2f) {
