@@ -30,6 +30,9 @@ case "$mode" in
     cmake --build build-asan -j "$jobs"
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
     export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizers/lsan.supp
+    # OpenCV's GStreamer video backend probes devices through plugins it unloads again, whose
+    # leaks LeakSanitizer cannot attribute; the camera tests open files through FFmpeg.
+    export OPENCV_VIDEOIO_PRIORITY_GSTREAMER=0
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
     "${norandom[@]}" ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE package
     ;;
@@ -45,7 +48,7 @@ case "$mode" in
     done
     ;;
   *)
-    sed -n '3,10p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '3,11p' "$0" | sed 's/^# \{0,1\}//'
     [ "$mode" = -h ] || [ "$mode" = --help ] && exit 0
     exit 2
     ;;

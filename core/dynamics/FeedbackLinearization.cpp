@@ -36,7 +36,9 @@ void outputBiasAcceleration(const model::RobotModel& m, OutputMap h, const Eigen
 }
 
 FeedbackLinearization::FeedbackLinearization(const model::RobotModel& m, OutputMap h, double kp, double kd)
-    : m_(m), h_(h), kp_(kp), kd_(kd), ws_(m) {
+    // The solver is sized here, not assigned later: Eigen's sized LDLT leaves its status
+    // unset, and moving one copies that indeterminate value (UBSan reports it).
+    : m_(m), h_(h), kp_(kp), kd_(kd), ws_(m), solver_(h == OutputMap::Joints ? m.dof() : 3) {
   if (!(kp > 0) || !(kd > 0))
     throw std::invalid_argument("feedback linearisation: Kp and Kd must be positive (got " + std::to_string(kp) + ", " +
                                 std::to_string(kd) + ") for y'' + Kd y' + Kp y = 0 to be stable");
@@ -47,7 +49,6 @@ FeedbackLinearization::FeedbackLinearization(const model::RobotModel& m, OutputM
   qddStar_.resize(m.dof());
   J_.resize(p, m.dof());
   JJt_.resize(p, p);
-  solver_ = Eigen::LDLT<Eigen::MatrixXd>(p);
 }
 
 void FeedbackLinearization::torque(const Eigen::Ref<const Eigen::VectorXd>& q, const Eigen::Ref<const Eigen::VectorXd>& qd,

@@ -86,7 +86,7 @@ LoadedData loadCsv(const std::string& path, const std::string& time, const std::
     // A wild time value (a gap of years in 3.5 ms data) would resample into more samples
     // than memory holds: refused, naming the sizes, far above any honest resampling.
     const double samples = std::floor((t.back() - t.front()) / dt) + 1;
-    const double most = std::max(1e7, 100.0 * static_cast<double>(t.size()));
+    const double most = std::max(2e6, 20.0 * static_cast<double>(t.size()));
     if (!(samples <= most))
       throw DataError(path + ": the time column spans " + std::to_string(t.back() - t.front()) + " s at a step of " +
                       std::to_string(dt) + " s: resampling would make " + std::to_string(samples) + " samples from " +

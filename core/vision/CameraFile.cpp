@@ -21,6 +21,15 @@ namespace {
 cv::Mat matrix(const cv::FileStorage& fs, const std::string& path, const char* field) {
   const cv::FileNode n = fs[field];
   if (n.empty()) fail(path, field, "is missing");
+  // OpenCV allocates rows x cols before it reads the data: an absurd size is refused first.
+  if (!n.isMap() || !n["rows"].isInt() || !n["cols"].isInt())
+    fail(path, field, "is not a matrix (want an opencv-matrix with whole-number rows and cols, dt, data)");
+  {
+    const long long rows = static_cast<int>(n["rows"]), cols = static_cast<int>(n["cols"]);
+    if (rows < 1 || cols < 1 || rows * cols > 64)
+      fail(path, field,
+           "is " + std::to_string(rows) + "x" + std::to_string(cols) + "; a camera file's matrices hold at most 64 values");
+  }
   cv::Mat m;
   try {
     n >> m;
