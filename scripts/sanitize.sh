@@ -7,7 +7,7 @@
 #                                   2*10^4) cases each
 #   bash scripts/sanitize.sh tsan   ThreadSanitizer: the tests that run real threads (engine,
 #                                   lock-free buffers, sample drain, camera workers and fusion,
-#                                   encoder monitor, the MELFA link against melfa-sim)
+#                                   encoder monitor)
 # Both build without the GUI (WB_BUILD_GUI=OFF) in build-asan/ or build-tsan/.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -37,10 +37,13 @@ case "$mode" in
     "${norandom[@]}" ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE package
     ;;
   tsan)
-    tests=(test_latest_value test_threads test_engine test_record test_encoder_live test_camera_sources test_melfa_loopback)
+    # test_melfa_loopback is left out: it holds real-time deadlines against melfa-sim that
+    # ThreadSanitizer's slowdown on two cores cannot meet (its threads are the engine's, which
+    # test_threads and test_engine cover).
+    tests=(test_latest_value test_threads test_engine test_record test_encoder_live test_camera_sources)
     configure build-tsan thread
-    cmake --build build-tsan -j "$jobs" --target "${tests[@]}" melfa-sim
-    export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+    cmake --build build-tsan -j "$jobs" --target "${tests[@]}"
+    export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/sanitizers/tsan.supp
     for t in "${tests[@]}"; do
       exe=$(find build-tsan/tests -type f -name "$t" -perm -u+x | head -n 1)
       echo "sanitize.sh: ThreadSanitizer: $t"

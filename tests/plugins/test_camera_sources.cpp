@@ -11,6 +11,7 @@
 #include <condition_variable>
 #include <filesystem>
 #include <fstream>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <thread>
 
@@ -25,6 +26,12 @@ using namespace wb;
 namespace fs = std::filesystem;
 
 namespace {
+
+#if defined(__SANITIZE_THREAD__)
+// OpenCV's parallel loops run on TBB, which ThreadSanitizer cannot see synchronise: with
+// OpenCV single-threaded, the threads left are ours (camera workers, fusion), all checked.
+const int kOpenCvSequential = (cv::setNumThreads(0), 0);
+#endif
 
 struct TempDir {
   fs::path path;
