@@ -34,7 +34,7 @@ const char* const kParts[] = {"gui", "gl", "engine", "cameras", "fusion", "drain
 }  // namespace
 
 Soak::Soak(MainWindow& window, SoakOptions o, QObject* parent) : QObject(parent), w_(window), o_(std::move(o)) {
-  if (o_.warmup < 0) o_.warmup = std::min(300.0, o_.seconds / 4);
+  if (o_.warmup < 0) o_.warmup = std::min(300.0, o_.seconds / 2);
   if (o_.bareSeconds < 0) o_.bareSeconds = std::min(30.0, std::max(5.0, o_.seconds / 20));
   timer_.setInterval(250);
   connect(&timer_, &QTimer::timeout, this, &Soak::tick);
@@ -62,7 +62,11 @@ bool Soak::start(QString& error) {
   w_.raisePanel(QStringLiteral("jitter"));
   w_.raisePanel(QStringLiteral("servo"));
   connect(e, &coreqt::EngineController::samplesArrived, this, [this](const std::vector<engine::CycleSample>& batch) {
-    for (const auto& s : batch) wake_.add(s.wakeLatencyNs);
+    const bool beside = bare_ && !bareDone_.load();
+    for (const auto& s : batch) {
+      wake_.add(s.wakeLatencyNs);
+      if (beside) wakeBeside_.add(s.wakeLatencyNs);
+    }
   });
   QTextStream(&csv_) << "t_s,rss_mb,cpu_cores,gui_cores,gl_cores,engine_cores,cameras_cores,fusion_cores,drain_cores,other_cores,"
                         "frames_per_s,cycles,samples_dropped,gui_samples_dropped,motions_finished,moving\n";
@@ -82,7 +86,7 @@ bool Soak::start(QString& error) {
 
 void Soak::tick() {
   const double t = elapsed();
-  if (bare_) {
+  if (finishing_) {
     if (bareDone_.load()) finish();
     return;
   }
@@ -97,13 +101,13 @@ void Soak::tick() {
     writeRow(t);
     nextRow_ += o_.every;
   }
+  if (!bare_ && t >= o_.seconds - o_.bareSeconds) startBareLoop();
   if (t >= o_.seconds) {
     cycles_ = st.cycles;
     dropped_ = st.samplesDropped;
     motions_ = st.motionsFinished;
-    e->stopRecording();
-    w_.disconnectEngine();
-    startBareLoop();
+    finishing_ = true;  // the engine runs on until the bare loop is done, so both saw the same load
+    if (bareDone_.load()) finish();
   }
 }
 
@@ -145,7 +149,7 @@ void Soak::writeRow(double t) {
 }
 
 void Soak::startBareLoop() {
-  std::printf("workbench: soak: the engine ran %.0f s; measuring a bare loop for %.0f s\n", elapsed(), o_.bareSeconds);
+  std::printf("workbench: soak: at %.0f s, a bare loop for %.0f s beside the engine\n", elapsed(), o_.bareSeconds);
   std::fflush(stdout);
   bare_ = std::make_unique<std::thread>([this] {
     util::nameThisThread("wb-bare-loop");
@@ -157,8 +161,10 @@ void Soak::startBareLoop() {
 void Soak::finish() {
   timer_.stop();
   bare_->join();
+  w_.engine()->stopRecording();
+  w_.disconnectEngine();
   const double growth = baselineRss_ < 0 ? 0 : lastRss_ - baselineRss_;
-  const double enginePct = wake_.quantile(0.99), barePct = bareStats_.quantile(0.99);
+  const double enginePct = wakeBeside_.quantile(0.99), barePct = bareStats_.quantile(0.99);
   const int n = std::max(1, measuredRows_);
   QJsonObject s;
   s[QStringLiteral("seconds")] = o_.seconds;
@@ -171,7 +177,8 @@ void Soak::finish() {
   s[QStringLiteral("cycles")] = static_cast<double>(cycles_);
   s[QStringLiteral("samples_dropped")] = static_cast<double>(dropped_);
   s[QStringLiteral("motions_finished")] = static_cast<double>(motions_);
-  s[QStringLiteral("wake_p99_ms")] = enginePct * 1e3;
+  s[QStringLiteral("wake_p99_ms")] = enginePct * 1e3;  // while the bare loop ran beside it
+  s[QStringLiteral("wake_p99_whole_run_ms")] = wake_.quantile(0.99) * 1e3;
   s[QStringLiteral("bare_wake_p99_ms")] = barePct * 1e3;
   s[QStringLiteral("wake_p99_ratio")] = barePct > 0 ? enginePct / barePct : 0;
   s[QStringLiteral("cpu_cores_mean")] = cpuSum_ / n;

@@ -3,8 +3,9 @@
 // The soak: the workbench left running as an operator leaves it (the engine following a
 // looping trajectory, the cameras on, the jitter and servo plots shown, a recording on),
 // sampled every few seconds into a CSV: resident memory, CPU of the process and of each
-// part (by thread), samples dropped, frames drawn. At the end a bare clock_nanosleep loop
-// at the engine's period is measured in the same run, and a summary (JSON beside the CSV,
+// part (by thread), samples dropped, frames drawn. Over the last seconds a bare
+// clock_nanosleep loop at the engine's period runs beside the engine, under the same load,
+// and the two wake latencies are compared; a summary (JSON beside the CSV,
 // and on stdout) gives the figures and whether the bounds held: memory growth after the
 // warm-up and samples dropped. `workbench --soak SECONDS`; see --help.
 #include <QElapsedTimer>
@@ -27,8 +28,8 @@ class MainWindow;
 struct SoakOptions {
   double seconds = 3600;      ///< how long the engine runs
   double every = 10;          ///< s between rows
-  double warmup = -1;         ///< s before the memory baseline; < 0: min(300, seconds / 4)
-  double bareSeconds = -1;    ///< s of the bare loop at the end; < 0: min(30, max(5, seconds / 20))
+  double warmup = -1;         ///< s before the memory baseline; < 0: min(300, seconds / 2)
+  double bareSeconds = -1;    ///< s of the bare loop, beside the engine at the end; < 0: min(30, max(5, seconds / 20))
   bool moving = true;         ///< loop the Trajectory panel's trajectory (false: the arm at rest)
   double maxRssGrowthMb = 5;  ///< bound on the resident memory's growth after the warm-up
   QString csv = QStringLiteral("soak.csv");
@@ -55,7 +56,7 @@ class Soak : public QObject {
   QElapsedTimer clock_;
   QFile csv_;
   QString recording_;
-  engine::TimingStats wake_;
+  engine::TimingStats wake_, wakeBeside_;  // all cycles; the cycles while the bare loop ran
   double nextRow_ = 0, lastT_ = 0, lastCpu_ = 0, lastEngineCpu_ = 0;
   std::map<std::string, double> lastThreads_;
   std::uint64_t lastFrames_ = 0;
@@ -63,7 +64,7 @@ class Soak : public QObject {
   int rows_ = 0, measuredRows_ = 0;
   std::uint64_t cycles_ = 0, dropped_ = 0, motions_ = 0, runs_ = 0;
   QString stop_;
-  bool engineDone_ = false;
+  bool finishing_ = false;
   double period_ = 0;
   std::unique_ptr<std::thread> bare_;
   std::atomic<bool> bareDone_{false};
