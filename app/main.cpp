@@ -59,13 +59,16 @@ struct Options {
       QStringLiteral("soak"),
       QStringLiteral("Run a soak for this many seconds: the engine follows the Trajectory panel's path in a loop with the "
                      "cameras, plots and a recording on; memory, CPU by part, drops and frames go to --soak-csv every "
-                     "--soak-every s, then a bare-loop comparison and a summary (exit 1 if memory grew by 5 MB or more after "
+                     "--soak-every s, then a bare-loop comparison and a summary (exit 1 if memory grew by --soak-max-growth-mb or more after "
                      "the warm-up, or samples were dropped)."),
       QStringLiteral("s")};
   QCommandLineOption soakCsvOpt{QStringLiteral("soak-csv"), QStringLiteral("Where the soak writes its rows (default soak.csv)."),
                                 QStringLiteral("file"), QStringLiteral("soak.csv")};
   QCommandLineOption soakEveryOpt{QStringLiteral("soak-every"), QStringLiteral("Seconds between soak rows (default 10)."),
                                   QStringLiteral("s"), QStringLiteral("10")};
+  QCommandLineOption soakGrowthOpt{QStringLiteral("soak-max-growth-mb"),
+                                   QStringLiteral("The soak's bound on memory growth after the warm-up, in MB (default 5)."),
+                                   QStringLiteral("MB"), QStringLiteral("5")};
   QCommandLineOption soakRestOpt{QStringLiteral("soak-rest"), QStringLiteral("Soak with the arm at rest (no trajectory).")};
   QCommandLineOption verboseOpt{QStringLiteral("verbose"),
                                 QStringLiteral(
@@ -79,7 +82,7 @@ struct Options {
     cli.addVersionOption();
     cli.addOptions(
         {robotOpt, shotOpt, jointsOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt, livenessOpt, soakOpt,
-         soakCsvOpt, soakEveryOpt, soakRestOpt, verboseOpt});
+         soakCsvOpt, soakEveryOpt, soakGrowthOpt, soakRestOpt, verboseOpt});
   }
 };
 
@@ -219,6 +222,13 @@ int main(int argc, char** argv) {
     if (!okE || !(soak.every >= 1 && soak.every <= soak.seconds)) {
       std::fprintf(stderr, "workbench: --soak-every: '%s' is not between 1 s and the soak's duration\n",
                    qPrintable(cli.value(o.soakEveryOpt)));
+      return 2;
+    }
+    bool okG = false;
+    soak.maxRssGrowthMb = cli.value(o.soakGrowthOpt).toDouble(&okG);
+    if (!okG || !(soak.maxRssGrowthMb > 0 && soak.maxRssGrowthMb <= 100000)) {
+      std::fprintf(stderr, "workbench: --soak-max-growth-mb: '%s' is not a size in MB above 0\n",
+                   qPrintable(cli.value(o.soakGrowthOpt)));
       return 2;
     }
     soak.csv = cli.value(o.soakCsvOpt);
