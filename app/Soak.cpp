@@ -95,7 +95,6 @@ void Soak::tick() {
   if (e->stopped() && stop_.isEmpty()) stop_ = QString::fromLatin1(engine::stopReasonName(st.stop));
   if (o_.moving && e->connected() && !e->moving() && !e->stopped()) {
     w_.runTrajectory();  // again: a move back to the start, then the path
-    ++runs_;
   }
   if (t >= nextRow_) {
     writeRow(t);

@@ -62,7 +62,7 @@ class Soak : public QObject {
   std::uint64_t lastFrames_ = 0;
   double baselineRss_ = -1, maxRss_ = 0, lastRss_ = 0, cpuSum_ = 0, engineCpuSum_ = 0, framesSum_ = 0;
   int rows_ = 0, measuredRows_ = 0;
-  std::uint64_t cycles_ = 0, dropped_ = 0, motions_ = 0, runs_ = 0;
+  std::uint64_t cycles_ = 0, dropped_ = 0, motions_ = 0;
   QString stop_;
   bool finishing_ = false;
   double period_ = 0;
