@@ -295,6 +295,12 @@ void MainWindow::wirePanels() {
   });
 
   armSource_ = new coreqt::ArmStateSource(armState_, 60.0, this);
+  // Joint values need not arrive faster than the 3D view draws them (15 Hz on a software
+  // renderer): the joint and jog panels repaint at the same rate.
+  connect(armView_, &widgets::ArmView::frameRateKnown, this, [this](double hz) {
+    armSource_->setRate(hz);
+    if (liveSource_) liveSource_->setRate(hz);
+  });
   connect(armSource_, &coreqt::ArmStateSource::armStateChanged, this, &MainWindow::showArmState);
   connect(jointPanel_, &widgets::JointPanel::jointsChanged, this, [this](const QVector<double>& q) {
     if (engine_->connected()) moveTo(q);  // the real (or simulated) arm moves there
@@ -441,7 +447,7 @@ bool MainWindow::connectEngine(const QString& spec, double period, QString* why)
     if (why) *why = error;
     return false;
   }
-  liveSource_ = new coreqt::ArmStateSource(*engine_->armState(), 60.0, this);
+  liveSource_ = new coreqt::ArmStateSource(*engine_->armState(), 1000.0 / armView_->minFrameMs(), this);
   connect(liveSource_, &coreqt::ArmStateSource::armStateChanged, this, &MainWindow::showLiveState);
   jogPanel_->setConnected(true, engine_->linkName());
   showStopped(QString(), false);

@@ -41,7 +41,13 @@ Soak::Soak(MainWindow& window, SoakOptions o, QObject* parent) : QObject(parent)
 }
 
 Soak::~Soak() {
-  if (bare_ && bare_->joinable()) bare_->join();
+  if (!bare_) return;
+  {
+    std::lock_guard<std::mutex> lock(bareMutex_);
+    bareCancel_ = true;
+  }
+  bareWake_.notify_one();
+  if (bare_->joinable()) bare_->join();
 }
 
 bool Soak::start(QString& error) {
@@ -62,11 +68,20 @@ bool Soak::start(QString& error) {
   w_.raisePanel(QStringLiteral("jitter"));
   w_.raisePanel(QStringLiteral("servo"));
   connect(e, &coreqt::EngineController::samplesArrived, this, [this](const std::vector<engine::CycleSample>& batch) {
-    const bool beside = bare_ && !bareDone_.load();
+    const bool beside = bareStarted_.load() && !bareDone_.load();
     for (const auto& s : batch) {
       wake_.add(s.wakeLatencyNs);
       if (beside) wakeBeside_.add(s.wakeLatencyNs);
     }
+  });
+  bare_ = std::make_unique<std::thread>([this] {
+    util::nameThisThread("wb-bare-loop");
+    std::unique_lock<std::mutex> lock(bareMutex_);
+    bareWake_.wait(lock, [this] { return bareGo_ || bareCancel_; });
+    if (bareCancel_) return;
+    lock.unlock();
+    bareStats_ = engine::measureBareLoop(period_, o_.bareSeconds, true);
+    bareDone_ = true;
   });
   QTextStream(&csv_) << "t_s,rss_mb,cpu_cores,gui_cores,gl_cores,engine_cores,cameras_cores,fusion_cores,drain_cores,other_cores,"
                         "frames_per_s,cycles,samples_dropped,gui_samples_dropped,motions_finished,moving\n";
@@ -100,7 +115,7 @@ void Soak::tick() {
     writeRow(t);
     nextRow_ += o_.every;
   }
-  if (!bare_ && t >= o_.seconds - o_.bareSeconds) startBareLoop();
+  if (!bareStarted_.load() && t >= o_.seconds - o_.bareSeconds) startBareLoop();
   if (t >= o_.seconds) {
     cycles_ = st.cycles;
     dropped_ = st.samplesDropped;
@@ -150,11 +165,12 @@ void Soak::writeRow(double t) {
 void Soak::startBareLoop() {
   std::printf("workbench: soak: at %.0f s, a bare loop for %.0f s beside the engine\n", elapsed(), o_.bareSeconds);
   std::fflush(stdout);
-  bare_ = std::make_unique<std::thread>([this] {
-    util::nameThisThread("wb-bare-loop");
-    bareStats_ = engine::measureBareLoop(period_, o_.bareSeconds, true);
-    bareDone_ = true;
-  });
+  bareStarted_ = true;
+  {
+    std::lock_guard<std::mutex> lock(bareMutex_);
+    bareGo_ = true;
+  }
+  bareWake_.notify_one();
 }
 
 void Soak::finish() {

@@ -14,8 +14,10 @@
 #include <QString>
 #include <QTimer>
 #include <atomic>
+#include <condition_variable>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -66,8 +68,14 @@ class Soak : public QObject {
   QString stop_;
   bool finishing_ = false;
   double period_ = 0;
+  // The bare loop's thread is made at the start and waits for its turn: the engine locks all
+  // memory (mlockall), so a thread made later would add its whole stack (8 MB) to the
+  // resident size and read as growth.
   std::unique_ptr<std::thread> bare_;
-  std::atomic<bool> bareDone_{false};
+  std::mutex bareMutex_;
+  std::condition_variable bareWake_;
+  bool bareGo_ = false, bareCancel_ = false;
+  std::atomic<bool> bareStarted_{false}, bareDone_{false};
   engine::TimingStats bareStats_;
 };
 

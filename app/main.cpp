@@ -5,7 +5,7 @@
 #include <QSettings>
 #include <QSurfaceFormat>
 #include <QTimer>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <vtkOpenGLRenderWindow.h>
 #include <cstdio>
 #include <memory>
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
   // VTK's widget needs its OpenGL format set before the application exists.
   // The 3D view draws without multisampling (ArmView): its surface asks for none either.
   vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
   // Qt's own dialogs, not the platform's: the E-STOP guard puts its button above them.
   QApplication::setAttribute(Qt::AA_DontUseNativeDialogs);
   // Scale with the screen (150 %, 200 %): sizes in the code are device-independent pixels.
@@ -240,8 +240,7 @@ int main(int argc, char** argv) {
   if (cli.isSet(o.shotOpt)) {
     const QString file = cli.value(o.shotOpt);
     QTimer::singleShot(1500, &window, [&window, file] {
-      window.armView()->grabView();  // make sure the 3D view has rendered
-      const bool ok = window.grab().save(file);
+      const bool ok = window.armView()->grabWithView(&window).save(file);
       std::fprintf(ok ? stdout : stderr, ok ? "workbench: saved %s\n" : "workbench: cannot write %s\n", qPrintable(file));
       QApplication::exit(ok ? 0 : 2);
     });

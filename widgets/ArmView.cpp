@@ -2,12 +2,16 @@
 #include "ArmView.hpp"
 
 #include <QLabel>
-#include <QResizeEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QPainter>
 #include <QTimer>
 #include <cmath>
 #include <QToolButton>
+#include <QHBoxLayout>
 #include <QVBoxLayout>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
+#include <QVTKOpenGLWindow.h>
 #include <vtkActor.h>
 #include <vtkAxesActor.h>
 #include <vtkCamera.h>
@@ -24,6 +28,7 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkTransform.h>
 #include <vtkTubeFilter.h>
 
@@ -97,7 +102,42 @@ void setChainPoints(const kinematics::KinematicsWorkspace& ws, int n, vtkPoints*
 ArmView::ArmView(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  vtk_ = new QVTKOpenGLNativeWidget(this);
+  layout->setSpacing(0);
+
+  // The labels sit beside the 3D image, not over it: the image is a native OpenGL window
+  // (below), which would cover any widget placed on top of it.
+  auto* bar = new QWidget(this);
+  bar->setObjectName(QStringLiteral("armViewBar"));
+  auto* barLayout = new QHBoxLayout(bar);
+  barLayout->setContentsMargins(4, 2, 4, 2);
+  auto* reset = new QToolButton(bar);
+  reset->setText(tr("Reset view"));
+  reset->setToolTip(tr("Frame the whole arm again (mouse: left orbit, middle pan, right/wheel zoom)"));
+  reset->setObjectName(QStringLiteral("resetView"));
+  connect(reset, &QToolButton::clicked, this, &ArmView::resetView);
+  barLayout->addWidget(reset);
+  barLayout->addStretch(1);
+  ghostLabel_ = new QLabel(tr("PREVIEW — the arm does not move"), bar);
+  ghostLabel_->setObjectName(QStringLiteral("previewLabel"));
+  ghostLabel_->setStyleSheet(
+      QStringLiteral("background: rgb(30, 90, 160); color: white; font-weight: bold; padding: 2px 10px"));
+  ghostLabel_->hide();
+  barLayout->addWidget(ghostLabel_);
+  layout->addWidget(bar);
+
+  stopLabel_ = new QLabel(this);
+  stopLabel_->setObjectName(QStringLiteral("stopBanner"));
+  stopLabel_->setAlignment(Qt::AlignCenter);
+  stopLabel_->setWordWrap(true);
+  stopLabel_->setStyleSheet(
+      QStringLiteral("background: rgb(198, 40, 40); color: white; font-weight: bold; font-size: 15px; padding: 6px"));
+  stopLabel_->hide();
+  layout->addWidget(stopLabel_);
+
+  // A native OpenGL window in a container rather than an OpenGL widget: with an OpenGL
+  // widget in it, Qt composes the whole main window through OpenGL on every repaint of any
+  // plot or label, which on a software renderer costs most of a core with the arm at rest.
+  vtk_ = new QVTKOpenGLStereoWidget(this);
   vtk_->setObjectName(QStringLiteral("armView3d"));
   window_ = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
   // No multisampling: with a software OpenGL renderer (most lab PCs under a VM, CI) an 8x
@@ -109,32 +149,22 @@ ArmView::ArmView(QWidget* parent) : QWidget(parent) {
   renderer_->SetBackground(0.16, 0.18, 0.22);
   renderer_->SetBackground2(0.42, 0.46, 0.52);
   renderer_->UseFXAAOn();
+  // The plain sequence of passes: translucent shapes (obstacles, the preview arm) blended in
+  // order instead of VTK's default order-independent pass, whose extra buffers and copies
+  // cost a software renderer a fifth of a core while the arm moves; the few shapes here
+  // rarely overlap.
+  renderer_->SetPass(vtkSmartPointer<vtkRenderStepsPass>::New());
   window_->AddRenderer(renderer_);
   auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
   window_->GetInteractor()->SetInteractorStyle(style);
   layout->addWidget(vtk_, 1);
-
-  auto* reset = new QToolButton(this);
-  reset->setText(tr("Reset view"));
-  reset->setToolTip(tr("Frame the whole arm again (mouse: left orbit, middle pan, right/wheel zoom)"));
-  reset->setObjectName(QStringLiteral("resetView"));
-  reset->move(6, 6);
-  reset->raise();
-  connect(reset, &QToolButton::clicked, this, &ArmView::resetView);
-
-  ghostLabel_ = new QLabel(tr("PREVIEW — the arm does not move"), this);
-  ghostLabel_->setObjectName(QStringLiteral("previewLabel"));
-  ghostLabel_->setStyleSheet(
-      QStringLiteral("background: rgba(30, 90, 160, 200); color: white; font-weight: bold; padding: 4px 10px"));
-  ghostLabel_->adjustSize();
-  ghostLabel_->hide();
-  stopLabel_ = new QLabel(this);
-  stopLabel_->setObjectName(QStringLiteral("stopBanner"));
-  stopLabel_->setAlignment(Qt::AlignCenter);
-  stopLabel_->setWordWrap(true);
-  stopLabel_->setStyleSheet(
-      QStringLiteral("background: rgba(198, 40, 40, 230); color: white; font-weight: bold; font-size: 15px; padding: 6px"));
-  stopLabel_->hide();
+  settle_.setSingleShot(true);
+  settle_.setInterval(kSettleMs);
+  connect(&settle_, &QTimer::timeout, this, [this] {
+    if (renderer_->GetUseFXAA()) return;
+    renderer_->UseFXAAOn();
+    renderNow();
+  });
   setAutoFillBackground(true);
   setMinimumSize(240, 180);
 }
@@ -155,7 +185,7 @@ void ArmView::setRobot(const model::RobotModel& m) {
 void ArmView::setJointValues(const QVector<double>& q) {
   if (!model_ || q.size() != model_->dof()) return;
   for (int i = 0; i < q.size(); ++i) q_[i] = q[i];
-  updatePose();
+  posePending_ = true;  // put into the scene when the frame is drawn
   render();
 }
 
@@ -353,9 +383,7 @@ void ArmView::setGhost(const QVector<double>& q) {
   for (int i = 0; i < q.size(); ++i) ghostQ_[i] = q[i];
   updateGhost();
   ghostActor_->SetVisibility(true);
-  ghostLabel_->move(width() - ghostLabel_->width() - 8, 8);
   ghostLabel_->show();
-  ghostLabel_->raise();
   render();
 }
 
@@ -375,23 +403,10 @@ void ArmView::setStopBanner(const QString& text) {
   pal.setColor(QPalette::Window, text.isEmpty() ? palette().color(QPalette::Base) : QColor(198, 40, 40));
   setPalette(pal);
   layout()->setContentsMargins(text.isEmpty() ? QMargins() : QMargins(5, 5, 5, 5));
-  if (text.isEmpty()) {
-    stopLabel_->hide();
-    return;
-  }
-  stopLabel_->setGeometry(width() / 6, 40, width() * 2 / 3, stopLabel_->heightForWidth(width() * 2 / 3));
-  stopLabel_->show();
-  stopLabel_->raise();
+  stopLabel_->setVisible(!text.isEmpty());
 }
 
 QString ArmView::stopBanner() const { return stopLabel_->isHidden() ? QString() : stopLabel_->text(); }
-
-void ArmView::resizeEvent(QResizeEvent* e) {
-  QWidget::resizeEvent(e);
-  ghostLabel_->move(width() - ghostLabel_->width() - 8, 8);
-  if (!stopLabel_->isHidden())
-    stopLabel_->setGeometry(width() / 6, 40, width() * 2 / 3, stopLabel_->heightForWidth(width() * 2 / 3));
-}
 
 void ArmView::addVisualActors() {
   visualActors_.clear();
@@ -461,6 +476,7 @@ void ArmView::addVisualActors() {
 bool ArmView::stickFigureShown() const { return chainActor_ && chainActor_->GetVisibility(); }
 
 void ArmView::updatePose() {
+  posePending_ = false;
   if (!model_) return;
   kinematics::forwardKinematics(*model_, q_, *ws_);
   const int n = model_->dof();
@@ -537,23 +553,53 @@ void ArmView::resetView() {
 void ArmView::render() {
   if (renderQueued_) return;
   renderQueued_ = true;
-  const qint64 since = lastFrame_.isValid() ? lastFrame_.elapsed() : kMinFrameMs;
-  QTimer::singleShot(since >= kMinFrameMs ? 0 : static_cast<int>(kMinFrameMs - since), this, [this] {
-    if (renderQueued_) renderNow();
+  const int minMs = minFrameMs();
+  const qint64 since = lastFrame_.isValid() ? lastFrame_.elapsed() : minMs;
+  QTimer::singleShot(since >= minMs ? 0 : static_cast<int>(minMs - since), this, [this] {
+    if (!renderQueued_) return;
+    // A software renderer spends two thirds of a frame on the smoothing pass: frames in a
+    // stream go without it, and the one that stays on screen gets it.
+    if (softwareGl_ == 1) {
+      renderer_->UseFXAAOff();
+      settle_.start();
+    }
+    renderNow();
   });
 }
+
+int ArmView::minFrameMs() const { return softwareGl_ == 1 ? kMinFrameMsSoftware : kMinFrameMs; }
 
 void ArmView::renderNow() {
   renderQueued_ = false;
   lastFrame_.start();
   ++frames_;
+  if (posePending_) updatePose();
   if (window_) window_->Render();
-  vtk_->update();
+  QVTKOpenGLWindow* gl = vtk_->embeddedOpenGLWindow();
+  gl->update();
+  if (softwareGl_ < 0 && gl->isValid() && gl->context()) {
+    gl->makeCurrent();
+    const auto* name = reinterpret_cast<const char*>(gl->context()->functions()->glGetString(GL_RENDERER));
+    const QString renderer = QString::fromLatin1(name ? name : "");
+    softwareGl_ = renderer.contains(QLatin1String("llvmpipe"), Qt::CaseInsensitive) ||
+                  renderer.contains(QLatin1String("softpipe"), Qt::CaseInsensitive) ||
+                  renderer.contains(QLatin1String("swrast"), Qt::CaseInsensitive);
+    emit frameRateKnown(1000.0 / minFrameMs());
+  }
 }
 
 QImage ArmView::grabView() {
   renderNow();
   return vtk_->grabFramebuffer();
+}
+
+QImage ArmView::grabWithView(QWidget* top) {
+  QImage shot = top->grab().toImage();
+  if (!vtk_->isVisible() || !top->isAncestorOf(vtk_)) return shot;
+  const QImage view = grabView();
+  QPainter p(&shot);
+  p.drawImage(QRect(vtk_->mapTo(top, QPoint(0, 0)), vtk_->size()), view);
+  return shot;
 }
 
 }  // namespace wb::widgets

@@ -3,6 +3,7 @@
 #include <QElapsedTimer>
 #include <cstdint>
 #include <QImage>
+#include <QTimer>
 #include <QVector>
 #include <QVector3D>
 #include <QVector4D>
@@ -16,8 +17,7 @@
 #include "trajectory/Study.hpp"
 
 class QLabel;
-class QResizeEvent;
-class QVTKOpenGLNativeWidget;
+class QVTKOpenGLStereoWidget;
 class vtkActor;
 class vtkAxesActor;
 class vtkGenericOpenGLRenderWindow;
@@ -64,24 +64,38 @@ class ArmView : public QWidget {
   QString stopBanner() const;
   /// The rendered 3D image (renders first).
   QImage grabView();
-  QVTKOpenGLNativeWidget* vtkWidget() const { return vtk_; }
+  QVTKOpenGLStereoWidget* vtkWidget() const { return vtk_; }
+  /// The main window `top` as an image with the 3D view in it (a plain grab() leaves the
+  /// native OpenGL window out).
+  QImage grabWithView(QWidget* top);
   /// Frames drawn so far (the soak's frame rate).
   std::uint64_t frames() const { return frames_; }
+  /// ms: the shortest time between two frames (longer on a software OpenGL renderer).
+  int minFrameMs() const;
+  /// Whether OpenGL renders in software (known after the first frame).
+  bool softwareRenderer() const { return softwareGl_ == 1; }
 
  public slots:
   void resetView();
 
- protected:
-  void resizeEvent(QResizeEvent* e) override;
+ signals:
+  /// Frames per second the view draws at most, once the renderer is known (the live joint
+  /// values need not arrive faster).
+  void frameRateKnown(double hz);
 
  private:
   void rebuildScene();
   void updatePose();
   /// Ask for a frame: every change within one event-loop pass draws once, at most every
-  /// kMinFrameMs (software OpenGL makes each frame costly; nothing changed, nothing drawn).
+  /// minFrameMs() (software OpenGL makes each frame costly; nothing changed, nothing drawn).
   void render();
   void renderNow();
-  static constexpr int kMinFrameMs = 16;
+  static constexpr int kMinFrameMs = 16;          // a graphics card: the screen's rate
+  static constexpr int kMinFrameMsSoftware = 66;  // a software renderer: 15 frames/s
+  static constexpr int kSettleMs = 250;           // no frame for this long: one smoothed frame
+  int softwareGl_ = -1;                           // unknown until the first frame
+  bool posePending_ = false;                      // joint values not yet put into the scene
+  QTimer settle_;
   /// m: camera estimates that moved less than this are not redrawn.
   static constexpr float kUnseenMove = 1e-3f;
   bool renderQueued_ = false;
@@ -99,7 +113,7 @@ class ArmView : public QWidget {
   void addGhostActor();
   void updateGhost();
   Eigen::VectorXd q_;
-  QVTKOpenGLNativeWidget* vtk_ = nullptr;
+  QVTKOpenGLStereoWidget* vtk_ = nullptr;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkPoints> chainPoints_;

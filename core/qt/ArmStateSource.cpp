@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "ArmStateSource.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace wb::coreqt {
 
 ArmStateSource::ArmStateSource(concurrency::LatestValue<engine::ArmState>& buffer, double hz, QObject* parent)
     : QObject(parent), buffer_(buffer) {
-  timer_.setInterval(static_cast<int>(std::lround(1000.0 / hz)));
+  setRate(hz);
   connect(&timer_, &QTimer::timeout, this, &ArmStateSource::poll);
   timer_.start();
 }
@@ -21,6 +22,10 @@ void ArmStateSource::poll() {
   emitted_.resize(last_.dof);
   for (int i = 0; i < last_.dof; ++i) emitted_[i] = last_.q[i];
   emit armStateChanged(emitted_);
+}
+
+void ArmStateSource::setRate(double hz) {
+  timer_.setInterval(static_cast<int>(std::lround(1000.0 / std::clamp(hz, 1.0, 1000.0))));
 }
 
 void ArmStateSource::refresh() {

@@ -24,6 +24,9 @@ class ArmStateSource : public QObject {
   /// rad or m: a change this small is not drawn (far below what any display shows).
   static constexpr double kUnchanged = 1e-7;
   const engine::ArmState& last() const { return last_; }
+  /// At most `hz` emissions per second from now on (the 3D view's frame rate, say).
+  void setRate(double hz);
+  double rate() const { return 1000.0 / timer_.interval(); }
 
  signals:
   void armStateChanged(const QVector<double>& q);

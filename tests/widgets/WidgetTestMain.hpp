@@ -6,7 +6,7 @@
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <cstdio>
 #include <cstdlib>
 
@@ -19,7 +19,7 @@
     }                                                                            \
     QTemporaryDir config;                                                        \
     qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());                     \
-    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());   \
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());   \
     QApplication app(argc, argv);                                                \
     QApplication::setOrganizationName(QStringLiteral("TrackingWorkbenchTests")); \
     QApplication::setApplicationName(QStringLiteral(#TestClass));                \

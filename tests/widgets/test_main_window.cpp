@@ -22,7 +22,7 @@
 #include "JointPanel.hpp"
 #include "JogPanel.hpp"
 #include "MainWindow.hpp"
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include "PoseText.hpp"
 #include "WidgetTestMain.hpp"
 #include "kinematics/ForwardKinematics.hpp"
@@ -158,7 +158,7 @@ class TestMainWindow : public QObject {
       for (int x = 0; x < a.width(); x += 2) changed += a.pixel(x, y) != b.pixel(x, y);
     QVERIFY2(changed > 300, "the meshes follow the joints");
     const QByteArray shots = qgetenv("WB_SCREENSHOT_DIR");
-    if (!shots.isEmpty()) w.grab().save(QString::fromLocal8Bit(shots) + QStringLiteral("/urdf-arm.png"));
+    if (!shots.isEmpty()) w.armView()->grabWithView(&w).save(QString::fromLocal8Bit(shots) + QStringLiteral("/urdf-arm.png"));
     // Back to a robot without visuals: the stick figure again.
     QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
     QCOMPARE(w.armView()->visualCount(), 0);

@@ -304,7 +304,7 @@ class TestOperatorSafety : public QObject {
       QTRY_VERIFY(w.stopStateButton()->isVisible());
       QTest::qWait(300);
       w.armView()->grabView();
-      w.grab().save(QString::fromLocal8Bit(shots) + QStringLiteral("/stopped.png"));
+      w.armView()->grabWithView(&w).save(QString::fromLocal8Bit(shots) + QStringLiteral("/stopped.png"));
     }
   }
 
