@@ -567,6 +567,8 @@ void ArmView::render() {
   });
 }
 
+bool ArmView::smoothed() const { return renderer_->GetUseFXAA(); }
+
 int ArmView::minFrameMs() const { return softwareGl_ == 1 ? kMinFrameMsSoftware : kMinFrameMs; }
 
 void ArmView::renderNow() {

@@ -74,6 +74,8 @@ class ArmView : public QWidget {
   int minFrameMs() const;
   /// Whether OpenGL renders in software (known after the first frame).
   bool softwareRenderer() const { return softwareGl_ == 1; }
+  /// Whether the next frame is drawn with edge smoothing (FXAA).
+  bool smoothed() const;
 
  public slots:
   void resetView();

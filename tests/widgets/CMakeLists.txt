@@ -23,6 +23,7 @@ wb_widget_test(test_servo_io_panels xcb)
 wb_widget_test(test_encoder_panel xcb)
 wb_widget_test(test_operator_safety xcb)
 wb_widget_test(test_worker_and_engine offscreen)
+wb_widget_test(test_arm_view xcb)
 target_compile_definitions(test_main_window PRIVATE WB_VERSION="${PROJECT_VERSION}")
 # High DPI: the window and its text at a device pixel ratio of 2.
 add_test(NAME test_main_window_hidpi COMMAND test_main_window atDevicePixelRatio2TheWindowFitsAndTextFits)
