@@ -71,7 +71,7 @@ class ArmViewTest : public QObject {
 
   void aStreamIsDrawnAtMostAtTheFrameRateAndSmoothedWhenItStops() {
     const int minMs = view_->minFrameMs();
-    if (view_->softwareRenderer() && !qEnvironmentVariableIsSet("WB_BREAK")) QCOMPARE(minMs, 66);
+    if (view_->softwareRenderer()) QCOMPARE(minMs, 66);
     else QCOMPARE(minMs, 16);
     const std::uint64_t before = view_->frames();
     QTimer feed;
