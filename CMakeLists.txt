@@ -18,6 +18,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# Line tables only (-g1) in the default build: stack traces and a debugger's backtrace keep
+# file and line, and the Eigen-heavy files compile in half the time of a full -g (measured:
+# 22 s against 43 s for the largest test). A build tree whose flags were set by hand keeps them.
+foreach(lang C CXX)
+  if(CMAKE_${lang}_FLAGS_RELWITHDEBINFO STREQUAL "-O2 -g -DNDEBUG")
+    set(CMAKE_${lang}_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING "Flags for RelWithDebInfo builds" FORCE)
+  endif()
+endforeach()
+
 find_program(WB_CCACHE ccache)
 if(WB_CCACHE)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${WB_CCACHE})
