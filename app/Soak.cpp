@@ -84,7 +84,7 @@ bool Soak::start(QString& error) {
     bareDone_ = true;
   });
   QTextStream(&csv_) << "t_s,rss_mb,cpu_cores,gui_cores,gl_cores,engine_cores,cameras_cores,fusion_cores,drain_cores,other_cores,"
-                        "frames_per_s,cycles,samples_dropped,gui_samples_dropped,motions_finished,moving\n";
+                        "frames_per_s,cycles,samples_dropped,gui_samples_dropped,motions_finished,moving_share\n";
   csv_.flush();
   lastCpu_ = util::processCpuSeconds();
   lastThreads_ = util::threadCpuSecondsByName();
@@ -138,11 +138,17 @@ void Soak::writeRow(double t) {
   const double rss = static_cast<double>(util::residentBytes()) / (1024.0 * 1024.0);
   const engine::EngineStatus& st = w_.engine()->lastStatus();
   const double cores = (cpu - lastCpu_) / dt, framesPerS = static_cast<double>(frames - lastFrames_) / dt;
+  // The share of the interval's cycles that moved the arm (an instant's "moving" would alias
+  // with the looping trajectory's period).
+  const double movingShare = st.cycles > lastCycles_ ? static_cast<double>(st.movingCycles - lastMovingCycles_) /
+                                                           static_cast<double>(st.cycles - lastCycles_)
+                                                     : 0.0;
   QTextStream out(&csv_);
   out << QString::number(t, 'f', 1) << ',' << QString::number(rss, 'f', 2) << ',' << QString::number(cores, 'f', 3);
   for (const char* p : kParts) out << ',' << QString::number(parts[p] / dt, 'f', 3);
   out << ',' << QString::number(framesPerS, 'f', 1) << ',' << st.cycles << ',' << st.samplesDropped << ','
-      << w_.engine()->guiSamplesDropped() << ',' << st.motionsFinished << ',' << (w_.engine()->moving() ? 1 : 0) << '\n';
+      << w_.engine()->guiSamplesDropped() << ',' << st.motionsFinished << ','
+      << QString::number(movingShare, 'f', 3) << '\n';
   out.flush();
   csv_.flush();
   if (t >= o_.warmup) {
@@ -151,6 +157,7 @@ void Soak::writeRow(double t) {
     cpuSum_ += cores;
     engineCpuSum_ += std::max(0.0, engineCpu - lastEngineCpu_) / dt;
     framesSum_ += framesPerS;
+    movingSum_ += movingShare;
     ++measuredRows_;
   }
   lastRss_ = rss;
@@ -160,6 +167,8 @@ void Soak::writeRow(double t) {
   lastEngineCpu_ = engineCpu;
   lastThreads_ = threads;
   lastFrames_ = frames;
+  lastCycles_ = st.cycles;
+  lastMovingCycles_ = st.movingCycles;
 }
 
 void Soak::startBareLoop() {
@@ -200,21 +209,27 @@ void Soak::finish() {
   s[QStringLiteral("engine_cores_mean")] = engineCpuSum_ / n;
   s[QStringLiteral("frames_per_s_mean")] = framesSum_ / n;
   s[QStringLiteral("moving")] = o_.moving;
+  s[QStringLiteral("moving_share_mean")] = movingSum_ / n;
   s[QStringLiteral("stop")] = stop_;
   const bool memoryOk = growth < o_.maxRssGrowthMb, dropsOk = dropped_ == 0, ranOk = stop_.isEmpty() && rows_ > 0;
+  // A soak that should move and did not has measured the wrong thing.
+  const bool movedOk = !o_.moving || measuredRows_ == 0 || movingSum_ / n > kMinMovingShare;
   s[QStringLiteral("memory_ok")] = memoryOk;
   s[QStringLiteral("drops_ok")] = dropsOk;
   s[QStringLiteral("engine_ok")] = ranOk;
+  s[QStringLiteral("moved_ok")] = movedOk;
   const QString summary = QFileInfo(o_.csv).absolutePath() + QLatin1Char('/') + QFileInfo(o_.csv).completeBaseName() +
                           QStringLiteral(".summary.json");
   QFile f(summary);
   if (f.open(QIODevice::WriteOnly | QIODevice::Truncate)) f.write(QJsonDocument(s).toJson());
   std::printf("%s", QJsonDocument(s).toJson().constData());
-  std::printf("workbench: soak %s: memory growth %.2f MB after %.0f s (bound %.1f), %llu samples dropped%s\n",
-              memoryOk && dropsOk && ranOk ? "passed" : "FAILED", growth, o_.warmup, o_.maxRssGrowthMb,
-              static_cast<unsigned long long>(dropped_), ranOk ? "" : qPrintable(QStringLiteral(", the engine stopped: ") + stop_));
+  const bool ok = memoryOk && dropsOk && ranOk && movedOk;
+  std::printf("workbench: soak %s: memory growth %.2f MB after %.0f s (bound %.1f), %llu samples dropped%s%s\n",
+              ok ? "passed" : "FAILED", growth, o_.warmup, o_.maxRssGrowthMb, static_cast<unsigned long long>(dropped_),
+              ranOk ? "" : qPrintable(QStringLiteral(", the engine stopped: ") + stop_),
+              movedOk ? "" : ", the arm hardly moved");
   std::fflush(stdout);
-  QApplication::exit(memoryOk && dropsOk && ranOk ? 0 : 1);
+  QApplication::exit(ok ? 0 : 1);
 }
 
 }  // namespace wb::app

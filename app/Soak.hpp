@@ -67,6 +67,9 @@ class Soak : public QObject {
   std::uint64_t cycles_ = 0, dropped_ = 0, motions_ = 0;
   QString stop_;
   bool finishing_ = false;
+  double movingSum_ = 0;
+  static constexpr double kMinMovingShare = 0.05;
+  std::uint64_t lastCycles_ = 0, lastMovingCycles_ = 0;
   double period_ = 0;
   // The bare loop's thread is made at the start and waits for its turn: the engine locks all
   // memory (mlockall), so a thread made later would add its whole stack (8 MB) to the

@@ -304,6 +304,7 @@ void Engine::cycle(std::int64_t scheduled, std::int64_t woke) noexcept {
     s.flags |= safety_.apply(desired_, cmd_);
   }
   moving_ = stop_ == StopReason::None && (cmd_ - cmdPrev_).cwiseAbs().maxCoeff() > 0;
+  if (moving_) ++movingCycles_;
   cmdPrev_ = cmd_;
   // 6. send (also when stopped: the controller expects an exchange every period)
   if (!lost_) {
@@ -365,6 +366,7 @@ void Engine::publish(const CycleSample& s) noexcept {
   st.overruns = overruns_;
   st.samplesDropped = dropped_;
   st.motionsFinished = motionsFinished_;
+  st.movingCycles = movingCycles_;
   st.commandsIgnored = ignored_;
   st.implausible = implausible_;
   st.ioWritesRefused = ioRefused_;

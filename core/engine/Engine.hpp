@@ -132,6 +132,7 @@ class Engine {
   bool prevOk_ = false;
   int missed_ = 0;
   std::uint64_t cycles_ = 0, overruns_ = 0, dropped_ = 0, motionsFinished_ = 0, ignored_ = 0, implausible_ = 0, ioRefused_ = 0;
+  std::uint64_t movingCycles_ = 0;
   bool overrunPending_ = false, taskDone_ = false;
   StopReason stop_ = StopReason::None;
   bool lost_ = false, opened_ = false;

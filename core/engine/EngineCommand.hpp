@@ -92,6 +92,7 @@ struct EngineStatus {
   std::uint64_t overruns = 0;
   std::uint64_t samplesDropped = 0;   ///< samples the ring could not take (the reader fell behind)
   std::uint64_t motionsFinished = 0;  ///< controllers (e.g. trajectories) that ran to their end
+  std::uint64_t movingCycles = 0;     ///< cycles whose command differed from the one before
   std::uint64_t commandsIgnored = 0;  ///< motion commands refused while stopped
   std::uint64_t implausible = 0;      ///< feedback packets dropped as physically impossible
   std::uint64_t ioWritesRefused = 0;  ///< output writes the link would not take (one still unconfirmed)

@@ -67,7 +67,9 @@ std::uint16_t SafetyFilter::apply(const Eigen::VectorXd& desired, Eigen::VectorX
   std::uint16_t flags = 0;
   const int n = static_cast<int>(last_.size());
   for (int i = 0; i < n; ++i) {
-    const double vStep = lim_.velocity[i] * dt_;
+    // A hair under the limit: the controller checks the same limit on the targets it gets
+    // as 32-bit floats, whose rounding would otherwise put a full-speed step just over it.
+    const double vStep = lim_.velocity[i] * dt_ * (1 - kVelocityMargin);
     const double aStep = lim_.acceleration[i] * dt_ * dt_;
     double d = desired[i] - last_[i];
     if (!std::isfinite(d)) {  // NaN or inf from the controller: aim to hold

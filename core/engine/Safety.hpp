@@ -27,6 +27,8 @@ struct SafetyLimits {
 
 class SafetyFilter {
  public:
+  /// Share of each velocity limit kept free (room for the transport's float rounding).
+  static constexpr double kVelocityMargin = 1e-4;
   SafetyFilter(SafetyLimits limits, double period);
   const SafetyLimits& limits() const { return lim_; }
   double period() const { return dt_; }

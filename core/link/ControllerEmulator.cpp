@@ -2,6 +2,7 @@
 #include "link/ControllerEmulator.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "dynamics/MassMatrix.hpp"
@@ -101,6 +102,14 @@ bool ControllerEmulator::setAxisResponse(const AxisResponse& r, std::string& err
   return true;
 }
 
+namespace {
+// Targets arrive as 32-bit floats: two of them near |v| differ from the doubles they were
+// made from by up to one float step each, so a step at the speed limit may read that much over.
+double floatRounding(double v) noexcept {
+  return 2.0 * std::numeric_limits<float>::epsilon() * std::max(1.0, std::abs(v));
+}
+}  // namespace
+
 std::uint16_t ControllerEmulator::setTarget(const Joints& target) noexcept {
   const int n = m_.dof();
   std::uint16_t status = kTargetAccepted;
@@ -109,7 +118,8 @@ std::uint16_t ControllerEmulator::setTarget(const Joints& target) noexcept {
     const double v = target[static_cast<std::size_t>(i)];
     if (!std::isfinite(v)) status = kTargetNonFinite;
     else if (v < l.min - 1e-9 || v > l.max + 1e-9) status = kTargetOutsideLimits;
-    else if (l.velocity > 0 && std::abs(v - target_[i]) > l.velocity * dt_ * (1 + 1e-6) + 1e-9) status = kTargetStepTooLarge;
+    else if (l.velocity > 0 && std::abs(v - target_[i]) > l.velocity * dt_ * (1 + 1e-6) + floatRounding(v))
+      status = kTargetStepTooLarge;
   }
   if (status != kTargetAccepted) {
     ++rejected_;

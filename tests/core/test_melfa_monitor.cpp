@@ -262,3 +262,26 @@ TEST(EngineMonitor, SamplesCarryTheSlotsAndAConfirmedWrite) {
 }
 
 }  // namespace
+
+// The emulator refuses a step beyond velocity x period, but not one that reads over the
+// limit only through the 32-bit floats the targets travel in.
+TEST(EmulatedController, AFullSpeedStreamInFloatsIsTakenAndAFasterOneIsNot) {
+  const auto& m = rv2f();
+  const double dt = 3.5e-3;
+  for (const double share : {1.0, 1.01}) {
+    ControllerEmulator emu(m, dt);
+    Eigen::VectorXd q = m.readyPose();
+    emu.reset(q);
+    int refused = 0;
+    double exact = q[2];
+    for (int k = 1; k <= 2000; ++k) {
+      exact -= share * m.joints[2].limits.velocity * dt * ((k / 20) % 2 == 0 ? 1 : -1);
+      Joints target{};
+      for (int i = 0; i < 6; ++i) target[static_cast<std::size_t>(i)] = static_cast<float>(i == 2 ? exact : q[i]);
+      if (emu.setTarget(target) != kTargetAccepted) ++refused;
+      emu.advance();
+    }
+    if (share == 1.0) EXPECT_EQ(refused, 0);
+    else EXPECT_GT(refused, 0);
+  }
+}

@@ -115,3 +115,33 @@ TEST(Safety, NonFiniteOutputIsHeldAndFlagged) {
   out[2] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(f.feedbackOutsideLimits(out), 2);
 }
+
+// Found by the hour-long soak against melfa-sim: at full speed a step of exactly
+// velocity x period, sent as 32-bit floats, read up to a float step over the limit and the
+// controller refused it (and every target after it). The filter keeps a margin wider than
+// that rounding, so even a controller that checks without any tolerance takes every step.
+TEST(Safety, FullSpeedStepsStayUnderTheLimitAfterFloatRounding) {
+  const auto m = model::loadRobot("rv2f");
+  const double dt = 3.5e-3;
+  engine::SafetyFilter f(engine::SafetyLimits::fromModel(m), dt);
+  const int n = m.dof();
+  Eigen::VectorXd q = m.homeConfiguration(), cmd(n);
+  f.reset(q);
+  Eigen::VectorXd desired = q;
+  std::vector<float> previous(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) previous[static_cast<std::size_t>(i)] = static_cast<float>(q[i]);
+  int fullSpeedSteps = 0;
+  for (int k = 0; k < 4000; ++k) {
+    // Far ahead, alternating direction every 1000 cycles: velocity-clamped most of the time.
+    for (int i = 0; i < n; ++i) desired[i] = (k / 1000) % 2 == 0 ? m.joints[i].limits.max : m.joints[i].limits.min;
+    const auto flags = f.apply(desired, cmd);
+    if (flags & engine::kClampVelocity) ++fullSpeedSteps;
+    for (int i = 0; i < n; ++i) {
+      const float sent = static_cast<float>(cmd[i]);
+      const double step = std::abs(static_cast<double>(sent) - static_cast<double>(previous[static_cast<std::size_t>(i)]));
+      ASSERT_LE(step, m.joints[i].limits.velocity * dt) << "joint " << i << " cycle " << k;
+      previous[static_cast<std::size_t>(i)] = sent;
+    }
+  }
+  EXPECT_GT(fullSpeedSteps, 1000);  // the check ran where it matters
+}

@@ -90,7 +90,7 @@ set_tests_properties(workbench_version_without_display PROPERTIES LABELS "widget
 # or more in the second minute (on a fresh machine the heap still settles then: 8 MB was
 # measured; the hour-long run, --soak 3600, holds the 5 MB bound). Serial: alone on the machine.
 add_test(NAME workbench_soak_short
-  COMMAND workbench --soak 120 --soak-every 10 --soak-max-growth-mb 20 --soak-csv ${CMAKE_CURRENT_BINARY_DIR}/soak-short.csv)
+  COMMAND workbench --soak 120 --soak-every 10 --soak-csv ${CMAKE_CURRENT_BINARY_DIR}/soak-short.csv)
 set_tests_properties(workbench_soak_short PROPERTIES LABELS "widgets;xcb;soak" RUN_SERIAL TRUE TIMEOUT 420
   PASS_REGULAR_EXPRESSION "workbench: soak passed"
   ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/soak-config")

@@ -26,7 +26,7 @@ for _ in $(seq 600); do
   sleep 0.1
 done
 [ "${rows:-0}" -gt 1500 ] || fail "the recording did not grow (rows: ${rows:-0})"
-grep -q ",1$" "$work/killed.csv" || fail "the soak never saw the arm moving"
+awk -F, 'NR > 1 && $NF > 0 { moved = 1 } END { exit !moved }' "$work/killed.csv" || fail "the soak never saw the arm moving"
 kill -9 $wbpid
 wait $wbpid 2>/dev/null
 
