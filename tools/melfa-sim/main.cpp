@@ -10,6 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include <sched.h>
+#include <sys/mman.h>
+
 #include "FaultInjector.hpp"
 #include "link/ControllerEmulator.hpp"
 #include "link/MelfaPacket.hpp"
@@ -65,7 +68,9 @@ period.
 Faults (applied to replies, seeded by --seed): --loss, --burst-loss, --delay-ms,
 --jitter-ms, --corrupt (wrong size, bad Command, bad type, NaN, or a joint jumping by >= 1
 rad), --duplicate, --reorder, --stop-after. On SIGINT/SIGTERM it prints its counters (JSON
-with --json) and exits 0. On start it prints "melfa-sim: listening on ADDRESS:PORT".)";
+with --json) and exits 0. On start it prints "melfa-sim: listening on ADDRESS:PORT"; it runs
+with real-time scheduling (SCHED_FIFO) and locked memory where permitted, as a controller
+answers every period however busy the PC is, and says ", real-time" on that line then.)";
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -139,8 +144,15 @@ int main(int argc, char** argv) {
   melfasim::FaultInjector faults(f);
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
+  // A controller answers every period whatever else the PC runs: real-time scheduling and
+  // locked memory when permitted (as root), so a busy desktop cannot hold the replies back
+  // past the workbench's watchdog (as a normal process it once answered nothing for 100 ms).
+  sched_param rt{};
+  rt.sched_priority = 70;
+  const bool realtime = sched_setscheduler(0, SCHED_FIFO, &rt) == 0;
+  if (realtime) mlockall(MCL_CURRENT | MCL_FUTURE);
   std::cout << "melfa-sim: listening on " << sock.localAddress().toString() << " (robot " << robot->name << ", period "
-            << periodMs << " ms)" << std::endl;
+            << periodMs << " ms" << (realtime ? ", real-time" : "") << ")" << std::endl;
 
   Counters c;
   std::deque<Pending> out;             // replies waiting for their send time
@@ -165,7 +177,9 @@ int main(int argc, char** argv) {
     if (!out.empty()) wait = std::max(0.0, out.front().at - now);
     link::UdpAddress from;
     const long n = sock.receiveFrom(buf, sizeof buf, from, static_cast<std::int64_t>(std::min(wait, 0.01) * 1e9));
-    if (havePeer && out.empty() && nowS() - lastRequestAt > watchdogMs * 1e-3) {
+    // Silence is judged only when nothing arrived: a request that has just come in after a
+    // long wait (this process kept off the CPU) is an answer, not silence.
+    if (n <= 0 && havePeer && out.empty() && nowS() - lastRequestAt > watchdogMs * 1e-3) {
       // The PC went away without END (killed, unplugged): no new target, the arm holds.
       ++c.silences;
       std::cerr << "melfa-sim: watchdog: no request from " << peer.toString() << " for " << watchdogMs
