@@ -4,7 +4,9 @@
 #include <QLabel>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QCoreApplication>
 #include <QPainter>
+#include <QScreen>
 #include <QTimer>
 #include <cmath>
 #include <QToolButton>
@@ -595,10 +597,22 @@ QImage ArmView::grabView() {
   return vtk_->grabFramebuffer();
 }
 
+bool ArmView::viewReady() const {
+  const QVTKOpenGLWindow* gl = vtk_->embeddedOpenGLWindow();
+  return gl && gl->isExposed() && gl->isValid() && frames_ > 0;
+}
+
 QImage ArmView::grabWithView(QWidget* top) {
   QImage shot = top->grab().toImage();
   if (!vtk_->isVisible() || !top->isAncestorOf(vtk_)) return shot;
-  const QImage view = grabView();
+  // What the screen shows of the native window (its framebuffer read back is not always
+  // kept after the swap); the framebuffer when the screen cannot be read.
+  renderNow();
+  QCoreApplication::processEvents();
+  QVTKOpenGLWindow* gl = vtk_->embeddedOpenGLWindow();
+  QImage view;
+  if (QScreen* screen = gl->screen()) view = screen->grabWindow(gl->winId()).toImage();
+  if (view.isNull() || view.size() != vtk_->size() * gl->devicePixelRatio()) view = vtk_->grabFramebuffer();
   QPainter p(&shot);
   p.drawImage(QRect(vtk_->mapTo(top, QPoint(0, 0)), vtk_->size()), view);
   return shot;

@@ -68,6 +68,9 @@ class ArmView : public QWidget {
   /// The main window `top` as an image with the 3D view in it (a plain grab() leaves the
   /// native OpenGL window out).
   QImage grabWithView(QWidget* top);
+  /// Whether the 3D image is on screen and has been drawn (a screenshot before that would
+  /// show an empty view: the native window appears a moment after the main window).
+  bool viewReady() const;
   /// Frames drawn so far (the soak's frame rate).
   std::uint64_t frames() const { return frames_; }
   /// ms: the shortest time between two frames (longer on a software OpenGL renderer).
