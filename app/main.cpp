@@ -243,13 +243,12 @@ int main(int argc, char** argv) {
     // After the window has settled (1.5 s), once the 3D view is on screen and drawn; on a
     // busy machine the view's native window can take longer to appear (at most 20 s).
     auto* poll = new QTimer(&window);
-    auto* waited = new QElapsedTimer;
+    auto waited = std::make_shared<QElapsedTimer>();
     waited->start();
     QObject::connect(poll, &QTimer::timeout, &window, [&window, file, poll, waited] {
       if (waited->elapsed() < 1500) return;
       if (!window.armView()->viewReady() && waited->elapsed() < 20000) return;
       poll->stop();
-      delete waited;
       const bool ok = window.armView()->grabWithView(&window).save(file);
       std::fprintf(ok ? stdout : stderr, ok ? "workbench: saved %s\n" : "workbench: cannot write %s\n", qPrintable(file));
       QApplication::exit(ok ? 0 : 2);
