@@ -68,7 +68,7 @@ bool Soak::start(QString& error) {
   w_.raisePanel(QStringLiteral("jitter"));
   w_.raisePanel(QStringLiteral("servo"));
   connect(e, &coreqt::EngineController::samplesArrived, this, [this](const std::vector<engine::CycleSample>& batch) {
-    const bool beside = bareStarted_.load() && !bareDone_.load();
+    const bool beside = bareGo_ && !bareDone_.load();
     for (const auto& s : batch) {
       wake_.add(s.wakeLatencyNs);
       if (beside) wakeBeside_.add(s.wakeLatencyNs);
@@ -115,7 +115,7 @@ void Soak::tick() {
     writeRow(t);
     nextRow_ += o_.every;
   }
-  if (!bareStarted_.load() && t >= o_.seconds - o_.bareSeconds) startBareLoop();
+  if (!bareGo_ && t >= o_.seconds - o_.bareSeconds) startBareLoop();
   if (t >= o_.seconds) {
     cycles_ = st.cycles;
     dropped_ = st.samplesDropped;
@@ -174,7 +174,6 @@ void Soak::writeRow(double t) {
 void Soak::startBareLoop() {
   std::printf("workbench: soak: at %.0f s, a bare loop for %.0f s beside the engine\n", elapsed(), o_.bareSeconds);
   std::fflush(stdout);
-  bareStarted_ = true;
   {
     std::lock_guard<std::mutex> lock(bareMutex_);
     bareGo_ = true;

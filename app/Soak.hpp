@@ -77,8 +77,8 @@ class Soak : public QObject {
   std::unique_ptr<std::thread> bare_;
   std::mutex bareMutex_;
   std::condition_variable bareWake_;
-  bool bareGo_ = false, bareCancel_ = false;
-  std::atomic<bool> bareStarted_{false}, bareDone_{false};
+  bool bareGo_ = false, bareCancel_ = false;  // written by the window's thread, under the mutex
+  std::atomic<bool> bareDone_{false};
   engine::TimingStats bareStats_;
 };
 

@@ -594,7 +594,16 @@ void ArmView::renderNow() {
 
 QImage ArmView::grabView() {
   renderNow();
-  return vtk_->grabFramebuffer();
+  QCoreApplication::processEvents();
+  // What the screen shows of the native window: its framebuffer, read back after the swap,
+  // is not always kept (a first window with --panel came out empty). The framebuffer when
+  // the window is not on screen.
+  QVTKOpenGLWindow* gl = vtk_->embeddedOpenGLWindow();
+  QImage view;
+  if (gl->isExposed())
+    if (QScreen* screen = gl->screen()) view = screen->grabWindow(gl->winId()).toImage();
+  if (view.isNull() || view.size() != vtk_->size() * gl->devicePixelRatio()) view = vtk_->grabFramebuffer();
+  return view;
 }
 
 bool ArmView::viewReady() const {
@@ -605,14 +614,7 @@ bool ArmView::viewReady() const {
 QImage ArmView::grabWithView(QWidget* top) {
   QImage shot = top->grab().toImage();
   if (!vtk_->isVisible() || !top->isAncestorOf(vtk_)) return shot;
-  // What the screen shows of the native window (its framebuffer read back is not always
-  // kept after the swap); the framebuffer when the screen cannot be read.
-  renderNow();
-  QCoreApplication::processEvents();
-  QVTKOpenGLWindow* gl = vtk_->embeddedOpenGLWindow();
-  QImage view;
-  if (QScreen* screen = gl->screen()) view = screen->grabWindow(gl->winId()).toImage();
-  if (view.isNull() || view.size() != vtk_->size() * gl->devicePixelRatio()) view = vtk_->grabFramebuffer();
+  const QImage view = grabView();
   QPainter p(&shot);
   p.drawImage(QRect(vtk_->mapTo(top, QPoint(0, 0)), vtk_->size()), view);
   return shot;

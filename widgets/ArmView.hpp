@@ -62,7 +62,7 @@ class ArmView : public QWidget {
   /// A banner over the view and a red frame around it while the engine is stopped; empty hides.
   void setStopBanner(const QString& text);
   QString stopBanner() const;
-  /// The rendered 3D image (renders first).
+  /// The rendered 3D image (renders first; read from the screen while the view is on it).
   QImage grabView();
   QVTKOpenGLStereoWidget* vtkWidget() const { return vtk_; }
   /// The main window `top` as an image with the 3D view in it (a plain grab() leaves the

@@ -26,7 +26,6 @@ class ArmStateSource : public QObject {
   const engine::ArmState& last() const { return last_; }
   /// At most `hz` emissions per second from now on (the 3D view's frame rate, say).
   void setRate(double hz);
-  double rate() const { return 1000.0 / timer_.interval(); }
 
  signals:
   void armStateChanged(const QVector<double>& q);
