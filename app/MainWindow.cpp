@@ -31,6 +31,7 @@
 #include "JogPanel.hpp"
 #include "ProgramBridge.hpp"
 #include "ProgramPanel.hpp"
+#include "SessionKeeper.hpp"
 #include "engine/MoveTo.hpp"
 #include "engine/TrajectoryRun.hpp"
 #include "ArmView.hpp"
@@ -86,13 +87,17 @@ constexpr DockSpec kDocks[] = {
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-  setWindowTitle(tr("Tracking Workbench"));
+  setWindowTitle(tr("Tracking Workbench"));  // updateTitle() once a robot is loaded
   armView_ = new widgets::ArmView(this);
   setCentralWidget(armView_);
   buildDocks();
   vision_ = new VisionBridge(cameraPanel_, armView_, this);
   engine_ = new coreqt::EngineController(this);
   programs_ = new ProgramBridge(this, programPanel_, armView_, engine_);
+  sessions_ = new SessionKeeper(this);
+  defaults_.explorer = explorerPanel_->setup();
+  defaults_.identification = identPanel_->setup();
+  defaults_.cameras = captureSession().cameras;
   buildMenus();
   buildToolbar();
   wireEngine();
@@ -147,6 +152,8 @@ QStringList MainWindow::dockNames() const {
 
 void MainWindow::buildMenus() {
   auto* fileMenu = menuBar()->addMenu(tr("&File"));
+  sessions_->addMenuActions(fileMenu);
+  fileMenu->addSeparator();
   QAction* open = fileMenu->addAction(tr("&Open robot file..."), this, &MainWindow::openRobotFile);
   open->setShortcut(QKeySequence::Open);
   fileMenu->addSeparator();
@@ -558,7 +565,7 @@ void MainWindow::toggleRecording(bool on) {
   statusBar()->showMessage(tr("Recording to %1 (and %1.json)").arg(path), 5000);
 }
 
-bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
+bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet, QString* why) {
   try {
     auto m = std::make_unique<model::RobotModel>(model::loadRobot(nameOrPath.toStdString()));
     if (m->dof() > model::kMaxJoints)
@@ -576,6 +583,7 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
                                 .arg(robot_ ? QString::fromStdString(robot_->displayName) : tr("no robot"),
                                      QString::fromStdString(e.what())));
     statusBar()->showMessage(tr("Robot not loaded: %1").arg(QString::fromStdString(e.what())), 10000);
+    if (why) *why = QString::fromStdString(e.what());
     return false;
   }
   armView_->setRobot(*robot_);
@@ -593,7 +601,7 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet) {
   const QString spec = fromFile ? QFileInfo(nameOrPath).absoluteFilePath() : nameOrPath;
   identPanel_->setRobot(spec, robot_->dof());
   engine_->setSimAxes({});  // identified axes belong to the robot they were identified on
-  setWindowTitle(tr("Tracking Workbench - %1").arg(QString::fromStdString(robot_->displayName)));
+  updateTitle();
   QSettings().setValue(QStringLiteral("robot/last"), spec);
   refreshRobotSelector();
   publishJoints(jointPanel_->jointValues());
@@ -696,6 +704,10 @@ void MainWindow::showEvent(QShowEvent* e) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+  if (!sessions_->maybeKeep(tr("quitting"))) {
+    e->ignore();
+    return;
+  }
   if (engine_->moving()) {
     const auto answer = QMessageBox::question(this, tr("Quit while the arm moves?"),
                                               tr("The engine is commanding motion. Quitting stops the arm first."),
@@ -707,6 +719,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     engine_->eStop();
   }
   saveLayout();
+  sessions_->endCleanly();
   QMainWindow::closeEvent(e);
 }
 

@@ -8,6 +8,7 @@
 #include "engine/EngineCommand.hpp"
 #include "concurrency/LatestValue.hpp"
 #include "model/RobotModel.hpp"
+#include "session/Session.hpp"
 
 class QAction;
 class QComboBox;
@@ -42,6 +43,7 @@ namespace wb::app {
 
 class VisionBridge;
 class ProgramBridge;
+class SessionKeeper;
 
 /// The workbench window: the 3D arm view in the centre, panels in docks (one table builds
 /// them and the View menu), a robot selector, the E-STOP that nothing blocks (StopGuard), the
@@ -55,8 +57,8 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   /// Switch to a shipped robot or a robot file. On failure: an error dialog (unless quiet),
-  /// the current robot stays, and false.
-  bool loadRobot(const QString& nameOrPath, bool quiet = false);
+  /// the current robot stays, `why` says why, and false.
+  bool loadRobot(const QString& nameOrPath, bool quiet = false, QString* why = nullptr);
   const model::RobotModel* robot() const { return robot_.get(); }
 
   widgets::ArmView* armView() const { return armView_; }
@@ -73,6 +75,15 @@ class MainWindow : public QMainWindow {
   widgets::EncoderPanel* encoderPanel() const { return encoderPanel_; }
   widgets::ProgramPanel* programPanel() const { return programPanel_; }
   ProgramBridge* programs() const { return programs_; }
+  SessionKeeper* sessions() const { return sessions_; }
+  /// What a person set up, for a session file.
+  session::Session captureSession() const;
+  /// Set the window up as the session says; a section it leaves out goes to what the window
+  /// starts with. Returns what could not be applied (each part named, left at its default).
+  /// The arm is never moved by it: a pose is applied only while no link is connected.
+  QStringList applySession(const session::Session& s);
+  /// The title: the session's file (marked while unsaved), the workbench and the robot.
+  void updateTitle();
   /// The simulated robot's axis (from 1) answers as this identified model (JSON); the
   /// simulated link reconnects. False and the reason in the status bar when it does not fit.
   bool applyIdentifiedAxis(int axis, const QString& modelJson);
@@ -166,6 +177,8 @@ class MainWindow : public QMainWindow {
   VisionBridge* vision_ = nullptr;
   widgets::ProgramPanel* programPanel_ = nullptr;
   ProgramBridge* programs_ = nullptr;
+  SessionKeeper* sessions_ = nullptr;
+  session::Session defaults_;  // the sections a session may leave out, as the window starts
   bool reconnectSim_ = false;
   QVector<double> simStart_;
   widgets::StopGuard* stopGuard_ = nullptr;

@@ -106,6 +106,24 @@ void VisionBridge::stop() {
   if (view_) view_->setFusedObstacles({});
 }
 
+bool VisionBridge::restore(const QVector<widgets::CameraChoice>& choices, const QVector<QVector4D>& obstacles,
+                           QString& error) {
+  QStringList names;
+  for (const auto& c : rigCameras_) names << QString::fromStdString(c.name);
+  QVector<widgets::CameraChoice> shown = choices;
+  while (shown.size() < names.size()) shown.push_back({QStringLiteral("synthetic"), QString(), QStringLiteral("320x240@50")});
+  shown.resize(names.size());
+  QStringList problems;
+  if (choices.size() > names.size())
+    problems << tr("the session names %1 cameras, the rig has %2: the first %2 are used").arg(choices.size()).arg(names.size());
+  panel_->setCameras(names, shown);
+  if (!panel_->placeObstacles(obstacles)) problems << tr("the synthetic obstacles were not placed (see the Cameras panel)");
+  QString why;
+  if (running() && !start(shown, why)) problems << why;
+  error = problems.join(QStringLiteral("; "));
+  return problems.isEmpty();
+}
+
 bool VisionBridge::start(const QVector<widgets::CameraChoice>& requested, QString& error) {
   if (!robot_) {
     error = tr("no robot loaded");

@@ -44,6 +44,13 @@ class VisionBridge : public QObject {
   bool running() const;
   void setPose(const QVector<double>& q);
   void setSyntheticObstacles(const QVector<QVector4D>& spheres);
+  QVector<QVector4D> syntheticObstacles() const { return synthetic_; }
+  /// The sources chosen in the panel (what the next start uses).
+  QVector<widgets::CameraChoice> choices() const { return panel_->choices(); }
+  /// A session's cameras: the panel shows the sources, the obstacles are placed, and cameras
+  /// that run restart with the sources. False and why when that is refused (what ran keeps
+  /// running, as a start from the panel would).
+  bool restore(const QVector<widgets::CameraChoice>& choices, const QVector<QVector4D>& obstacles, QString& error);
   /// The fused obstacles for the engine's NMPC; null when the cameras are not running.
   std::shared_ptr<world::ObstacleFeed> feed() const;
   /// Read the rig now (tests; the timer does this at 15 Hz).

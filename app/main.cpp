@@ -15,6 +15,7 @@
 #include "JointPanel.hpp"
 #include "MainWindow.hpp"
 #include "ProgramPanel.hpp"
+#include "SessionKeeper.hpp"
 #include "Soak.hpp"
 #include "qt/EngineController.hpp"
 #include "qt/Logging.hpp"
@@ -34,6 +35,9 @@ struct Options {
                                QStringLiteral("q")};
   QCommandLineOption programOpt{QStringLiteral("program"),
                                 QStringLiteral("Open a robot program (.wbprog.json) in the Program panel."), QStringLiteral("file")};
+  QCommandLineOption sessionOpt{QStringLiteral("session"),
+                                QStringLiteral("Open a session file (.wbsession): the robot, pose, panels and layout it keeps."),
+                                QStringLiteral("file")};
   QCommandLineOption resetOpt{QStringLiteral("reset-layout"), QStringLiteral("Forget the saved window layout.")};
   QCommandLineOption panelOpt{
       QStringLiteral("panel"),
@@ -85,7 +89,7 @@ struct Options {
     cli.addHelpOption();
     cli.addVersionOption();
     cli.addOptions(
-        {robotOpt, shotOpt, jointsOpt, programOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt, livenessOpt, soakOpt,
+        {robotOpt, sessionOpt, shotOpt, jointsOpt, programOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt, livenessOpt, soakOpt,
          soakCsvOpt, soakEveryOpt, soakGrowthOpt, soakRestOpt, verboseOpt});
   }
 };
@@ -102,6 +106,30 @@ bool asksForHelpOrVersion(int argc, char** argv) {
     if (a == "-h" || a == "--help" || a == "--help-all" || a == "-?" || a == "-v" || a == "--version") return true;
   }
   return false;
+}
+
+// Qt's application object takes "-session ID" / "--session ID" for the X11 session manager
+// and removes it from the arguments before any parser sees them: the workbench's own
+// --session FILE is taken out of argv first. False when the file is missing.
+bool takeSessionArgument(int& argc, char** argv, QString& file) {
+  for (int i = 1; i < argc; ++i) {
+    const QByteArray a(argv[i]);
+    int used = 0;
+    if (a == "--session" || a == "-session") {
+      if (i + 1 >= argc) return false;
+      file = QString::fromLocal8Bit(argv[i + 1]);
+      used = 2;
+    } else if (a.startsWith("--session=")) {
+      file = QString::fromLocal8Bit(a.mid(10));
+      used = 1;
+    }
+    if (used == 0) continue;
+    for (int k = i; k + used < argc; ++k) argv[k] = argv[k + used];
+    argc -= used;
+    argv[argc] = nullptr;
+    return !file.isEmpty();
+  }
+  return true;
 }
 
 }  // namespace
@@ -124,6 +152,11 @@ int main(int argc, char** argv) {
   // Scale with the screen (150 %, 200 %): sizes in the code are device-independent pixels.
   QApplication::setAttribute(Qt::AA_EnableHighDpiScaling);
   QApplication::setAttribute(Qt::AA_UseHighDpiPixmaps);
+  QString sessionFile;
+  if (!takeSessionArgument(argc, argv, sessionFile)) {
+    std::fprintf(stderr, "workbench: --session: the session file is missing (--session FILE)\n");
+    return 2;
+  }
   QApplication app(argc, argv);
   nameTheApplication();
 
@@ -143,6 +176,15 @@ int main(int argc, char** argv) {
       if (cli.isSet(o.shotOpt)) return 2;
     }
     if (!window.loadRobot(QStringLiteral("rv2f"))) return 2;
+  }
+  if (!sessionFile.isEmpty()) {
+    QStringList problems;
+    QString error;
+    if (!window.sessions()->open(sessionFile, true, &problems, &error)) {
+      std::fprintf(stderr, "workbench: --session: %s\n", qPrintable(error));
+      return 2;
+    }
+    for (const QString& p : problems) std::fprintf(stderr, "workbench: --session: left at its default: %s\n", qPrintable(p));
   }
   if (cli.isSet(o.jointsOpt)) {
     QVector<double> q;
@@ -247,7 +289,14 @@ int main(int argc, char** argv) {
     soak.moving = !cli.isSet(o.soakRestOpt);
   }
   QObject::connect(&app, &QApplication::aboutToQuit, &window, &wb::app::MainWindow::saveLayout);
+  QObject::connect(&app, &QApplication::aboutToQuit, window.sessions(), &wb::app::SessionKeeper::endCleanly);
+  // What the command line set up is the session's starting point, not a change.
+  window.sessions()->markSaved();
   window.show();
+  // A run before this one did not end cleanly and kept unsaved work: offer it back, unless
+  // this run is scripted or opens a session of its own (the copy then waits for the next start).
+  if (window.sessions()->hasCrashCopy() && !cli.isSet(o.shotOpt) && !cli.isSet(o.soakOpt) && sessionFile.isEmpty())
+    QTimer::singleShot(0, &window, [&window] { window.sessions()->offerRestore(true); });
 
   if (cli.isSet(o.shotOpt)) {
     const QString file = cli.value(o.shotOpt);

@@ -4,13 +4,13 @@
 # app/CameraPlugins.cpp):
 #   P/bin/{workbench,workbench-cli,melfa-sim}
 #   P/lib/<arch>/tracking-workbench/plugins/libwb_camera_*.so
-#   P/share/tracking-workbench/{robots,presets,cameras,io}
+#   P/share/tracking-workbench/{robots,presets,cameras,io,programs,sessions}
 #   P/share/applications, P/share/icons/hicolor, P/share/metainfo, P/share/man/man1
 #   P/share/doc/tracking-workbench (README, docs, LICENSE, THIRD-PARTY, screenshots)
 include(GNUInstallDirs)
 
 install(TARGETS workbench-cli melfa-sim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY resources/robots resources/presets resources/cameras resources/io
+install(DIRECTORY resources/robots resources/presets resources/cameras resources/io resources/programs resources/sessions
         DESTINATION ${CMAKE_INSTALL_DATADIR}/tracking-workbench)
 install(FILES README.md LICENSE THIRD-PARTY.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)

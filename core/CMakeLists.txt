@@ -71,6 +71,8 @@ wb_core_library(program program/Program.cpp program/ProgramFile.cpp program/Time
   program/SettleEstimate.cpp program/Planner.cpp program/ProgramRun.cpp
   program/MelfaBasic.cpp)
 target_link_libraries(wb_program PUBLIC wb_engine PRIVATE nlohmann_json::nlohmann_json)
+wb_core_library(session session/SessionFile.cpp)  # what a person set up, kept in a file
+target_link_libraries(wb_session PUBLIC wb_trajectory PRIVATE nlohmann_json::nlohmann_json)
 wb_core_library(encoder encoder/EncoderFrame.cpp encoder/StreamParser.cpp encoder/Capture.cpp encoder/SerialPort.cpp
   encoder/EncoderMonitor.cpp)
 target_link_libraries(wb_encoder PUBLIC wb_model wb_concurrency)
@@ -99,7 +101,7 @@ target_link_libraries(wb_vision PUBLIC wb_kinematics wb_world ${OpenCV_LIBS} PRI
 
 # wb_core: everything but vision, for the programs and tests that use much of it.
 add_library(wb_core INTERFACE)
-target_link_libraries(wb_core INTERFACE wb_study wb_record wb_ident wb_encoder wb_program)
+target_link_libraries(wb_core INTERFACE wb_study wb_record wb_ident wb_encoder wb_program wb_session)
 
 # ---- the layers, checked on every build
 # The folders a library may include from: itself and what it links, transitively.

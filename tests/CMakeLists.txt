@@ -23,7 +23,7 @@ target_link_libraries(fuzz_formats PRIVATE wb_core wb_ident wb_encoder wb_vision
 target_compile_definitions(fuzz_formats PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
 wb_warnings(fuzz_formats)
 foreach(format robot urdf camera-yaml camera-json preset joint-path ident-csv encoder-capture io-names scene axis-model program
-               recording recording-sidecar)
+               recording recording-sidecar session)
   add_test(NAME fuzz_${format} COMMAND fuzz_formats ${format} ${WB_FUZZ_CASES} 1)
   set_tests_properties(fuzz_${format} PROPERTIES LABELS fuzz TIMEOUT 1500)
 endforeach()

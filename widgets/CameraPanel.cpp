@@ -342,6 +342,22 @@ bool CameraPanel::parseSpheres(const QString& text, QVector<QVector4D>& out, QSt
   return true;
 }
 
+QString CameraPanel::sphereText(const QVector<QVector4D>& spheres) {
+  QStringList parts;
+  for (const auto& v : spheres)
+    parts << QStringLiteral("%1, %2, %3, %4").arg(v.x()).arg(v.y()).arg(v.z()).arg(v.w());
+  return parts.join(QStringLiteral("; "));
+}
+
+bool CameraPanel::placeObstacles(const QVector<QVector4D>& spheres) {
+  obstacles_->setText(sphereText(spheres));
+  QVector<QVector4D> check;
+  QString error;
+  const bool ok = parseSpheres(obstacles_->text(), check, error);
+  applyObstacles();
+  return ok;
+}
+
 void CameraPanel::applyObstacles() {
   QVector<QVector4D> s;
   QString error;

@@ -37,6 +37,11 @@ class CameraPanel : public QWidget {
 
   /// "x,y,z,r; x,y,z,r" (m) -> spheres; false and a sentence naming the entry when malformed.
   static bool parseSpheres(const QString& text, QVector<QVector4D>& out, QString& error);
+  /// The text parseSpheres reads back (a session's obstacles shown in the field).
+  static QString sphereText(const QVector<QVector4D>& spheres);
+  /// Show these obstacles in the field and place them (syntheticObstaclesChanged); false and
+  /// the reason in the panel when parseSpheres refuses them.
+  bool placeObstacles(const QVector<QVector4D>& spheres);
 
   bool showObjects() const;
   bool showMask() const;

@@ -231,6 +231,39 @@ void ControllerExplorerPanel::addSphere(double x, double y, double z, double rad
   publishSpheres();
 }
 
+session::ExplorerSetup ControllerExplorerPanel::setup() const {
+  session::ExplorerSetup s;
+  s.controller = controller_->currentText().toStdString();
+  s.horizon = horizon_->currentData().toString().toStdString();
+  s.bandwidth = bandwidth_->value();
+  s.periodMs = periodMs_->value();
+  for (const auto& sp : spheres()) s.spheres.push_back({sp.centre.x(), sp.centre.y(), sp.centre.z(), sp.radius});
+  return s;
+}
+
+QStringList ControllerExplorerPanel::applySetup(const session::ExplorerSetup& s) {
+  QStringList problems;
+  const QString c = QString::fromStdString(s.controller);
+  if (controller_->findText(c) >= 0) controller_->setCurrentText(c);
+  else problems << tr("the controller '%1' is not one the explorer knows").arg(c);
+  const int h = horizon_->findData(QString::fromStdString(s.horizon));
+  if (h >= 0) horizon_->setCurrentIndex(h);
+  else if (!s.horizon.empty()) problems << tr("the NMPC horizon '%1' is not 20ms or 90ms").arg(QString::fromStdString(s.horizon));
+  auto setIn = [&](QDoubleSpinBox* box, double v, const QString& what, const QString& unit) {
+    if (v >= box->minimum() && v <= box->maximum()) box->setValue(v);
+    else problems << tr("the %1 %2 %3 is outside %4–%5 %3").arg(what).arg(v).arg(unit).arg(box->minimum()).arg(box->maximum());
+  };
+  setIn(bandwidth_, s.bandwidth, tr("bandwidth"), QStringLiteral("rad/s"));
+  setIn(periodMs_, s.periodMs, tr("period"), QStringLiteral("ms"));
+  {
+    const QSignalBlocker quiet(spheres_);
+    spheres_->setRowCount(0);
+  }
+  for (const auto& sp : s.spheres) addSphere(sp.x, sp.y, sp.z, sp.r);
+  publishSpheres();
+  return problems;
+}
+
 void ControllerExplorerPanel::publishSpheres() {
   QString err;
   const auto list = spheres(&err);

@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 
+#include "session/Session.hpp"
 #include "study/ControllerRun.hpp"
 
 class QComboBox;
@@ -45,6 +46,11 @@ class ControllerExplorerPanel : public QWidget {
   void setPeriodMs(double ms);
   void setHorizon(const QString& preset);  ///< "20ms" or "90ms"
   void addSphere(double x, double y, double z, double radius);
+  /// The controller, its parameters and the spheres, for a session.
+  session::ExplorerSetup setup() const;
+  /// Set them from a session; what does not fit (an unknown controller, a value outside a
+  /// box's range) is named in the list returned and left as it was.
+  QStringList applySetup(const session::ExplorerSetup& s);
   /// The spheres typed in the table; on a bad cell, empty with `error` naming row and field.
   std::vector<nmpc::Sphere> spheres(QString* error = nullptr) const;
 

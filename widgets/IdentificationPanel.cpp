@@ -292,6 +292,117 @@ void IdentificationPanel::setOrders(int na, int nb, int nc, int nd, int nf, int 
 }
 void IdentificationPanel::setEpochs(int epochs) { epochs_->setValue(epochs); }
 
+session::IdentSetup IdentificationPanel::setup() const {
+  session::IdentSetup s;
+  s.source = source_->currentIndex() == 1 ? "file" : "excitation";
+  s.axis = axis_->value();
+  s.signal = signal_->currentText().toStdString();
+  s.amplitude = amplitude_->value();
+  s.duration = duration_->value();
+  s.periodMs = periodMs_->value();
+  s.split = split_->value();
+  s.dataFile = file_->text().trimmed().isEmpty() ? std::string() : QFileInfo(file_->text().trimmed()).absoluteFilePath().toStdString();
+  s.validationFile = validationFile_->text().trimmed().isEmpty()
+                         ? std::string()
+                         : QFileInfo(validationFile_->text().trimmed()).absoluteFilePath().toStdString();
+  s.timeColumn = timeCol_->currentText().toStdString();
+  s.inputColumn = inCol_->currentText().toStdString();
+  s.outputColumn = outCol_->currentText().toStdString();
+  s.structure = structure_->currentText().toStdString();
+  s.orders = {na_->value(), nb_->value(), nc_->value(), nd_->value(), nf_->value(), nk_->value()};
+  s.epochs = epochs_->value();
+  s.hidden = hidden_->text().toStdString();
+  for (int r = 0; r < models_->rowCount(); ++r) {
+    session::IdentSetup::Model m;
+    for (int c = 0; c < models_->columnCount(); ++c)
+      m.cells.push_back(models_->item(r, c) ? models_->item(r, c)->text().toStdString() : std::string());
+    if (r == modelRow_ && model_) m.json = ident::toJson(*model_).dump();
+    s.models.push_back(std::move(m));
+  }
+  s.current = model_ ? modelRow_ : -1;
+  return s;
+}
+
+QStringList IdentificationPanel::applySetup(const session::IdentSetup& s) {
+  if (busy()) return {tr("a fit is running: the identification was not restored")};
+  QStringList problems;
+  auto spin = [&](QSpinBox* box, int v, const QString& what) {
+    if (v >= box->minimum() && v <= box->maximum()) box->setValue(v);
+    else problems << tr("%1 %2 is outside %3–%4").arg(what).arg(v).arg(box->minimum()).arg(box->maximum());
+  };
+  auto dspin = [&](QDoubleSpinBox* box, double v, const QString& what) {
+    if (v >= box->minimum() && v <= box->maximum()) box->setValue(v);
+    else problems << tr("%1 %2 is outside %3–%4").arg(what).arg(v).arg(box->minimum()).arg(box->maximum());
+  };
+  source_->setCurrentIndex(s.source == "file" ? 1 : 0);
+  spin(axis_, s.axis, tr("the axis"));
+  if (!s.signal.empty()) {
+    if (signal_->findText(QString::fromStdString(s.signal)) >= 0) signal_->setCurrentText(QString::fromStdString(s.signal));
+    else problems << tr("the signal '%1' is not one of prbs, square, step, chirp").arg(QString::fromStdString(s.signal));
+  }
+  if (s.amplitude != 0) dspin(amplitude_, s.amplitude, tr("the amplitude [rad]"));
+  if (s.duration != 0) dspin(duration_, s.duration, tr("the duration [s]"));
+  if (s.periodMs != 0) dspin(periodMs_, s.periodMs, tr("the period [ms]"));
+  if (s.split != 0) dspin(split_, s.split, tr("the training share"));
+  file_->setText(QString::fromStdString(s.dataFile));
+  validationFile_->setText(QString::fromStdString(s.validationFile));
+  const QStringList cols = s.dataFile.empty() ? QStringList() : csvHeader(QString::fromStdString(s.dataFile));
+  const std::string* chosen[] = {&s.timeColumn, &s.inputColumn, &s.outputColumn};
+  QComboBox* boxes[] = {timeCol_, inCol_, outCol_};
+  for (int k = 0; k < 3; ++k) {
+    boxes[k]->clear();
+    boxes[k]->addItems(cols);
+    boxes[k]->setCurrentText(QString::fromStdString(*chosen[k]));
+  }
+  structure_->setCurrentText(QString::fromStdString(s.structure));
+  spin(na_, s.orders[0], QStringLiteral("na"));
+  spin(nb_, s.orders[1], QStringLiteral("nb"));
+  spin(nc_, s.orders[2], QStringLiteral("nc"));
+  spin(nd_, s.orders[3], QStringLiteral("nd"));
+  spin(nf_, s.orders[4], QStringLiteral("nf"));
+  spin(nk_, s.orders[5], QStringLiteral("nk"));
+  if (s.epochs > 0) spin(epochs_, s.epochs, tr("the epochs"));
+  if (!s.hidden.empty()) hidden_->setText(QString::fromStdString(s.hidden));
+
+  // The data again, then the rows and the current model on it.
+  bool haveData = false;
+  if (s.source == "file" && !s.dataFile.empty()) {
+    haveData = loadFiles(file_->text(), validationFile_->text(), timeCol_->currentText(), inCol_->currentText(),
+                         outCol_->currentText());
+    if (!haveData) problems << message_->text();
+  } else if (s.source == "excitation" && s.current >= 0) {
+    haveData = runExcitation();
+    if (!haveData) problems << message_->text();
+  }
+  models_->setRowCount(0);
+  for (const auto& m : s.models) {
+    const int r = models_->rowCount();
+    models_->insertRow(r);
+    for (int c = 0; c < static_cast<int>(m.cells.size()) && c < models_->columnCount(); ++c)
+      models_->setItem(r, c, new QTableWidgetItem(QString::fromStdString(m.cells[static_cast<std::size_t>(c)])));
+  }
+  model_.reset();
+  modelRow_ = -1;
+  eval_ = ident::Evaluation{};
+  if (s.current >= 0 && static_cast<std::size_t>(s.current) < s.models.size() && !s.models[s.current].json.empty()) {
+    try {
+      model_ = ident::fittedModelFromJson(nlohmann::json::parse(s.models[s.current].json));
+      modelRow_ = s.current;
+      if (haveData) eval_ = ident::evaluate(*model_, data_);
+      message_->setText(haveData ? tr("Restored the model %1 on %2.").arg(QString::fromStdString(s.structure), dataLabel_)
+                                 : tr("Restored the model %1 (its data is not loaded).").arg(QString::fromStdString(s.structure)));
+    } catch (const std::exception& e) {
+      model_.reset();
+      modelRow_ = -1;
+      problems << tr("the current model was not restored: %1").arg(QString::fromStdString(e.what()));
+    }
+  }
+  save_->setEnabled(model_.has_value());
+  apply_->setEnabled(model_ && model_->poly);
+  redraw();
+  return problems;
+}
+
 void IdentificationPanel::updateOrderFields() {
   const QString s = structure_->currentText();
   na_->setEnabled(s == QLatin1String("arx") || s == QLatin1String("armax"));
@@ -335,6 +446,7 @@ bool IdentificationPanel::runExcitation() {
     return false;
   }
   model_.reset();
+  modelRow_ = -1;
   redraw();
   return true;
 }
@@ -363,6 +475,7 @@ bool IdentificationPanel::loadFiles(const QString& data, const QString& validati
     return false;
   }
   model_.reset();
+  modelRow_ = -1;
   redraw();
   return true;
 }
@@ -435,6 +548,7 @@ void IdentificationPanel::finish(const QString& error) {
                       (cancelled ? tr(" (cancelled: the best epoch so far)") : QString()));
     progress_->setValue(100);
     addModelRow();
+    modelRow_ = models_->rowCount() - 1;
     ok = true;
   }
   save_->setEnabled(model_.has_value());

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "ident/Workflow.hpp"
+#include "session/Session.hpp"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -59,6 +60,12 @@ class IdentificationPanel : public QWidget {
   void setStructure(const QString& name);  ///< arx, armax, oe, bj, nn
   void setOrders(int na, int nb, int nc, int nd, int nf, int nk);
   void setEpochs(int epochs);
+  /// The data's source and files, the structure and orders, the models fitted, for a session.
+  session::IdentSetup setup() const;
+  /// Set them from a session: the data is loaded again (the files read, or the excitation
+  /// run again when a model was fitted on it), the table's rows come back and the current
+  /// model is evaluated on the data. What does not fit is named in the list returned.
+  QStringList applySetup(const session::IdentSetup& s);
   QTableWidget* modelTable() const { return models_; }
   QTableWidget* scanTable() const { return scan_; }
   QLabel* message() const { return message_; }
@@ -93,6 +100,7 @@ class IdentificationPanel : public QWidget {
   ident::PreparedData data_;
   QString dataLabel_;
   std::optional<ident::FittedModel> model_, pending_;  // the current one and the one a fit makes
+  int modelRow_ = -1;                                  // model_'s row in the Models table
   ident::Evaluation eval_;                             // the current model's
 };
 

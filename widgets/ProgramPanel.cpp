@@ -99,13 +99,7 @@ ProgramPanel::ProgramPanel(QWidget* parent) : QWidget(parent) {
   });
   undoB->setShortcut(QKeySequence::Undo);
   redoB->setShortcut(QKeySequence::Redo);
-  connect(newProg, &QPushButton::clicked, this, [this] {
-    program::Program p;
-    p.robot = model_ ? model_->name : program_.robot;
-    if (running()) return edit(tr("New program"), p);  // refused, and says why
-    edit(tr("New program"), p);
-    path_.clear();
-  });
+  connect(newProg, &QPushButton::clicked, this, [this] { (void)newProgram(); });
   connect(open, &QPushButton::clicked, this, [this] {
     const QString f = openFileName(this, QStringLiteral("program"), tr("Open program"), tr("Programs (*.wbprog.json *.json)"));
     QString err;
@@ -349,6 +343,18 @@ bool ProgramPanel::saveFile(const QString& path, QString& error) {
 }
 
 bool ProgramPanel::modified() const { return !undo_->isClean(); }
+
+bool ProgramPanel::newProgram() {
+  program::Program p;
+  p.robot = model_ ? model_->name : program_.robot;
+  if (running()) {
+    edit(tr("New program"), p);  // refused, and says why
+    return false;
+  }
+  edit(tr("New program"), p);
+  path_.clear();
+  return true;
+}
 
 void ProgramPanel::edit(const QString& what, const program::Program& after) {
   if (running()) {  // a drag may already have moved a row: show the program as it is

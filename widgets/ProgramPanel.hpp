@@ -47,6 +47,8 @@ class ProgramPanel : public QWidget {
   bool saveFile(const QString& path, QString& error);
   QString fileName() const { return path_; }
   bool modified() const;
+  /// An empty program for the robot (what New does); false while a program runs.
+  bool newProgram();
   /// The check's plan (from the program's first point); never null after setRobot.
   std::shared_ptr<const program::Plan> plan() const { return plan_; }
 

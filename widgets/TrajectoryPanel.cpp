@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "TrajectoryPanel.hpp"
 
+#include <cmath>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -200,6 +202,78 @@ void TrajectoryPanel::applyPreset(int index) {
     message_->setText(
         tr("<span style='color:#c00'>Preset not loaded: %1</span>").arg(QString::fromStdString(e.what()).toHtmlEscaped()));
   }
+}
+
+session::TrajectorySetup TrajectoryPanel::setup() const {
+  session::TrajectorySetup s;
+  s.path = spec();
+  s.knots = knots_->value();
+  s.placement = placement_->currentText().toStdString();
+  for (trajectory::Method m : trajectory::allMethods())
+    if (methods_.value(static_cast<int>(m))->isChecked()) s.methods.push_back(trajectory::methodName(m));
+  return s;
+}
+
+bool TrajectoryPanel::applySetup(const session::TrajectorySetup& s, QString& error) {
+  {
+    loading_ = true;
+    const QSignalBlocker b1(type_), b2(knots_), b3(placement_);
+    type_->setCurrentText(QString::fromStdString(s.path.type));
+    showFieldsFor(type_->currentText());
+    auto set3 = [&](const char* vec, const Eigen::Vector3d& v) {
+      for (int k = 0; k < 3; ++k) {
+        QDoubleSpinBox* f = fields_.value(QStringLiteral("%1.%2").arg(vec, kAxes[k]));
+        const QSignalBlocker b(f);
+        f->setValue(v[k]);
+      }
+    };
+    set3("start", s.path.start), set3("end", s.path.end), set3("centre", s.path.centre);
+    set3("u", s.path.u), set3("v", s.path.v);
+    for (auto [key, val] : {std::pair<const char*, double>{"a", s.path.a},
+                            {"b", s.path.b},
+                            {"pitch", s.path.pitch},
+                            {"duration", s.path.duration}}) {
+      QDoubleSpinBox* f = fields_.value(QString::fromLatin1(key));
+      const QSignalBlocker b(f);
+      f->setValue(val);
+    }
+    knots_->setValue(s.knots);
+    placement_->setCurrentText(QString::fromStdString(s.placement));
+    for (trajectory::Method m : trajectory::allMethods()) {
+      QCheckBox* box = methods_.value(static_cast<int>(m));
+      const QSignalBlocker b(box);
+      box->setChecked(std::find(s.methods.begin(), s.methods.end(), trajectory::methodName(m)) != s.methods.end());
+    }
+    loading_ = false;
+  }
+  recompute();
+  // A value outside a field's range is clamped by the field: say so rather than show another path.
+  // (The fields show three decimals: a finer value is rounded, not refused.)
+  const trajectory::PathSpec shown = spec();
+  auto near = [](double a, double b) { return std::abs(a - b) <= 6e-4; };
+  auto near3 = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    return near(a.x(), b.x()) && near(a.y(), b.y()) && near(a.z(), b.z());
+  };
+  const bool relevant3 = s.path.type == "line" ? near3(shown.start, s.path.start) && near3(shown.end, s.path.end)
+                                               : near3(shown.centre, s.path.centre) &&
+                                                     (s.path.type != "ellipse" || (near3(shown.u, s.path.u) && near3(shown.v, s.path.v)));
+  const bool relevant = s.path.type == "line" || (near(shown.a, s.path.a) && near(shown.b, s.path.b) &&
+                                                  (s.path.type != "helix" || near(shown.pitch, s.path.pitch)));
+  if (!relevant3 || !relevant || !near(shown.duration, s.path.duration)) {
+    error = tr("a value of the path is outside what the fields take (±5 m, ±100 s): the nearest is shown");
+    return false;
+  }
+  error = errorText();
+  return !hasError();
+}
+
+void TrajectoryPanel::reset() {
+  for (QCheckBox* box : methods_) {
+    const QSignalBlocker b(box);
+    box->setChecked(true);
+  }
+  if (preset_->count() > 0) applyPreset(0);
+  else recompute();
 }
 
 trajectory::PathSpec TrajectoryPanel::spec() const {

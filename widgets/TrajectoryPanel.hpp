@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "model/RobotModel.hpp"
+#include "session/Session.hpp"
 #include "trajectory/Study.hpp"
 
 class QCheckBox;
@@ -38,6 +39,14 @@ class TrajectoryPanel : public QWidget {
   /// The approximation the panel animates (the one the jog panel's Run follows), or null.
   std::shared_ptr<const trajectory::JointTrajectory> currentTrajectory() const;
   QString currentMethodName() const;
+
+  /// The panel's inputs, for a session.
+  session::TrajectorySetup setup() const;
+  /// Set every input from a session and recompute; false and `error` when it does not
+  /// compute (the fields then hold it, as typed values would, and the message says why).
+  bool applySetup(const session::TrajectorySetup& s, QString& error);
+  /// As a robot starts: its first preset, every method shown.
+  void reset();
 
   QComboBox* pathType() const { return type_; }
   QComboBox* presetBox() const { return preset_; }

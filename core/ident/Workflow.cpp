@@ -153,6 +153,23 @@ nlohmann::json toJson(const FittedModel& m) {
   return j;
 }
 
+FittedModel fittedModelFromJson(const nlohmann::json& j) {
+  if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
+    throw std::runtime_error("model: expected an object with a 'type'");
+  FittedModel m;
+  m.structure = j["type"].get<std::string>();
+  if (m.structure == "nn") m.neural = neuralModelFromJson(j);
+  else m.poly = polyModelFromJson(j);
+  auto num = [&](const char* k) {
+    if (!j.contains(k)) return 0.0;
+    if (!j[k].is_number() || !std::isfinite(j[k].get<double>())) throw std::runtime_error(std::string("model: '") + k + "' must be a number");
+    return j[k].get<double>();
+  };
+  m.u0 = num("u0");
+  m.y0 = num("y0");
+  return m;
+}
+
 void saveModel(const FittedModel& m, const std::string& path) {
   std::ofstream f(path);
   if (!(f << toJson(m).dump(2) << "\n")) throw DataError(path + ": cannot be written");

@@ -86,6 +86,9 @@ struct Evaluation {
 
 /// The model's JSON, its operating point included for both kinds.
 [[nodiscard]] nlohmann::json toJson(const FittedModel& m);
+/// A model back from toJson (a session keeps its models so); throws std::runtime_error or
+/// std::invalid_argument naming what is wrong.
+[[nodiscard]] FittedModel fittedModelFromJson(const nlohmann::json& j);
 /// Write toJson(m) to `path`; throws DataError "PATH: cannot be written".
 void saveModel(const FittedModel& m, const std::string& path);
 

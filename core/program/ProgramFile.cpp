@@ -109,34 +109,11 @@ Step readStep(const Reader& r, const Names& prog) {
   return s;
 }
 
-// Duplicated keys: the parser keeps the last silently, so the callback watches each object.
-json parseRefusingDuplicates(const std::string& text, const std::string& origin) {
-  std::vector<std::set<std::string>> open;
-  std::string duplicate;
-  auto cb = [&](int depth, json::parse_event_t ev, json& parsed) {
-    (void)depth;
-    if (ev == json::parse_event_t::object_start) open.emplace_back();
-    else if (ev == json::parse_event_t::object_end && !open.empty()) open.pop_back();
-    else if (ev == json::parse_event_t::key && !open.empty() && duplicate.empty() &&
-             !open.back().insert(parsed.get<std::string>()).second)
-      duplicate = parsed.get<std::string>();
-    return true;
-  };
-  json doc;
-  try {
-    doc = json::parse(text, cb);
-  } catch (const json::exception& e) {
-    throw ProgramError(origin, "", std::string("not valid JSON: ") + e.what());
-  }
-  if (!duplicate.empty()) throw ProgramError(origin, "", "the key \"" + duplicate + "\" appears twice in one object");
-  return doc;
-}
-
 }  // namespace
 
 Program parseProgram(const std::string& text, const std::string& origin) {
   if (text.size() > kMaxText) throw ProgramError(origin, "", "larger than 64 MB: not a program file");
-  const json doc = parseRefusingDuplicates(text, origin);
+  const json doc = util::parseRefusingDuplicates<ProgramError, json>(text, origin);
   const Reader root(doc, "", origin);
   if (!doc.is_object()) root.fail(std::string("expected an object, got ") + doc.type_name());
   root.allowOnly({"format", "robot", "points", "steps"});

@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <initializer_list>
+#include <set>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -96,5 +98,29 @@ class JsonReader {
   std::string path_;
   const std::string& file_;
 };
+
+/// Parse `text`, refusing a key that appears twice in one object (the parser would keep the
+/// last silently). Throws ErrorT(origin, "", reason) for invalid JSON and for a duplicate.
+template <class ErrorT, class Json = nlohmann::json>
+Json parseRefusingDuplicates(const std::string& text, const std::string& origin) {
+  std::vector<std::set<std::string>> open;
+  std::string duplicate;
+  auto cb = [&](int /*depth*/, typename Json::parse_event_t ev, Json& parsed) {
+    if (ev == Json::parse_event_t::object_start) open.emplace_back();
+    else if (ev == Json::parse_event_t::object_end && !open.empty()) open.pop_back();
+    else if (ev == Json::parse_event_t::key && !open.empty() && duplicate.empty() &&
+             !open.back().insert(parsed.template get<std::string>()).second)
+      duplicate = parsed.template get<std::string>();
+    return true;
+  };
+  Json doc;
+  try {
+    doc = Json::parse(text, cb);
+  } catch (const typename Json::exception& e) {
+    throw ErrorT(origin, "", std::string("not valid JSON: ") + e.what());
+  }
+  if (!duplicate.empty()) throw ErrorT(origin, "", "the key \"" + duplicate + "\" appears twice in one object");
+  return doc;
+}
 
 }  // namespace wb::util

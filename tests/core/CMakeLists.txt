@@ -43,6 +43,7 @@ target_link_libraries(test_ident_workflow PRIVATE wb_ident)
 wb_core_test(test_core_pieces)
 wb_core_test(test_program)
 wb_core_test(test_program_run)
+wb_core_test(test_session)
 target_link_libraries(test_latest_value PRIVATE Threads::Threads)
 # Real threads on the hand-overs (also the ThreadSanitizer leg's own test).
 wb_core_test(test_threads)

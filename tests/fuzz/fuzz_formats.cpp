@@ -34,6 +34,7 @@
 #include "model/RobotLoader.hpp"
 #include "program/Planner.hpp"
 #include "program/ProgramFile.hpp"
+#include "session/SessionFile.hpp"
 #include "record/CsvRecorder.hpp"
 #include "record/Recording.hpp"
 #include "record/RecordingCut.hpp"
@@ -58,6 +59,8 @@ std::string readText(const fs::path& p) {
   s << f.rdbuf();
   return s.str();
 }
+
+struct ProblemUnnamed {};
 
 struct Format {
   std::string name, extension;
@@ -340,6 +343,39 @@ std::vector<Format> formats(const fs::path& dir) {
                    const std::string csv = p.substr(0, p.size() - 5);  // the sidecar is <csv>.json
                    std::ofstream(csv, std::ios::binary | std::ios::trunc) << csvText;
                    use(csv);
+                 }});
+  }
+  {
+    // A session naming shipped files by absolute path (the case file lives in a temporary
+    // folder); every part is there, so mutations reach every section's reader.
+    const std::string res = WB_RESOURCE_DIR;
+    const std::string seed = R"({"format": "wb-session/1", "saved_by": "fuzz",
+ "robot": {"file": ")" + res + R"(/robots/rv2f.json"}, "joints_rad": [0, 0.2, 1.4, 0, 0.7, 0],
+ "trajectory": {"path": {"type": "helix", "centre": [0.3, 0, 0.3], "a": 0.05, "b": 0.05, "pitch": 0.02, "duration": 4},
+                "knots": 11, "placement": "time", "methods": ["spline3", "ptp5"]},
+ "program": ")" + res + R"(/programs/rv2f-pick-and-place.wbprog.json",
+ "cameras": {"sources": [{"kind": "synthetic", "location": "", "mode": "320x240@50"},
+                         {"kind": "file", "location": ")" + res + R"(/robots/rv2f.json", "mode": "320x240@30"}],
+             "synthetic_obstacles": [[0.35, 0.25, 0.06, 0.05]]},
+ "explorer": {"controller": "computed-torque-pd", "horizon": "20ms", "bandwidth_rad_s": 30, "period_ms": 1,
+              "spheres": [[0.4, 0.1, 0.3, 0.05]]},
+ "identification": {"source": "file", "axis": 2, "signal": "prbs", "amplitude": 0.1, "duration_s": 10, "period_ms": 3.5,
+                    "split": 0.7, "data_file": ")" + res + R"(/robots/rv2f.json", "time_column": "t", "input_column": "u",
+                    "output_column": "y", "structure": "armax", "orders": [2, 2, 1, 1, 1, 1], "epochs": 10, "hidden": "8",
+                    "models": [{"cells": ["arx", "91.2"], "model": {"type": "arx", "A": [1, -0.5], "B": [0, 0.5]}}],
+                    "current": 0},
+ "layout": "AAAA/wAAAAD9AAAAAg=="})";
+    f.push_back({"session", ".wbsession", {seed}, [](const std::string& p) {
+                   const session::LoadedSession s = session::loadSession(p);
+                   // A part left out must say which file and why, as a refusal does.
+                   for (const auto& pr : s.problems)
+                     if (pr.find(p) == std::string::npos || pr.size() < p.size() + 4 || !util::isPrintable(pr)) {
+                       std::cerr << "a problem that does not name the file or a reason: " << util::printable(pr, 300) << "\n";
+                       throw ProblemUnnamed{};  // not a std::exception: the case fails and is kept
+                     }
+                   std::string error;
+                   if (!session::saveSession(s.session, p + ".again", error)) throw std::runtime_error(p + ": " + error);
+                   (void)session::loadSession(p + ".again");  // what was accepted is written and read back
                  }});
   }
   return f;

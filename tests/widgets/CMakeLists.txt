@@ -25,6 +25,8 @@ wb_widget_test(test_operator_safety xcb)
 wb_widget_test(test_worker_and_engine offscreen)
 wb_widget_test(test_arm_view xcb)
 wb_widget_test(test_program_panel xcb)
+wb_widget_test(test_session_window xcb)
+target_compile_definitions(test_session_window PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
 target_compile_definitions(test_program_panel PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
 target_compile_definitions(test_main_window PRIVATE WB_VERSION="${PROJECT_VERSION}")
 # High DPI: the window and its text at a device pixel ratio of 2.
@@ -41,7 +43,7 @@ add_test(NAME test_units COMMAND test_units)
 set_tests_properties(test_units PROPERTIES LABELS "widgets;offscreen" SKIP_RETURN_CODE 77
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;WB_TEST_PLATFORM=offscreen" TIMEOUT 60)
 # Widget tests that open the window load the camera plugin modules.
-foreach(t test_main_window test_operator_safety test_jog_panel test_program_panel test_camera_panel test_identification_panel test_servo_io_panels test_encoder_panel)
+foreach(t test_main_window test_operator_safety test_jog_panel test_program_panel test_session_window test_camera_panel test_identification_panel test_servo_io_panels test_encoder_panel)
   add_dependencies(${t} camera_synthetic camera_file camera_v4l2)
 endforeach()
 target_compile_definitions(test_jog_panel PRIVATE WB_MELFA_SIM="$<TARGET_FILE:melfa-sim>")
@@ -64,6 +66,20 @@ set_tests_properties(workbench_rejects_bad_robot_argument PROPERTIES LABELS "wid
   PASS_REGULAR_EXPRESSION "cannot load robot '/nonexistent/robot.json'"
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config" TIMEOUT 60)
 
+# A session file from the command line: the shipped example opens (its program, trajectory,
+# explorer and camera setup); a session that is not there is refused before the window opens.
+add_test(NAME workbench_opens_a_session
+  COMMAND workbench --session ${PROJECT_SOURCE_DIR}/resources/sessions/rv2f-pick-and-place.wbsession --panel program
+          --screenshot ${CMAKE_CURRENT_BINARY_DIR}/session.png)
+set_tests_properties(workbench_opens_a_session PROPERTIES LABELS "widgets;xcb" PASS_REGULAR_EXPRESSION "saved .*session.png"
+  FAIL_REGULAR_EXPRESSION "left at its default"
+  ENVIRONMENT "QT_QPA_PLATFORM=xcb;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config-session;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data-session" TIMEOUT 60)
+add_test(NAME workbench_rejects_a_missing_session
+  COMMAND workbench --session /nonexistent/work.wbsession --screenshot ${CMAKE_CURRENT_BINARY_DIR}/never.png)
+set_tests_properties(workbench_rejects_a_missing_session PROPERTIES LABELS "widgets;offscreen"
+  PASS_REGULAR_EXPRESSION "--session: Nothing was changed.*/nonexistent/work.wbsession: cannot open the file"
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/config-session;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/data-session" TIMEOUT 60)
+
 # The first window on 1920x1080 and 1366x768 X screens with fresh settings, and a restart.
 add_test(NAME workbench_first_window
   COMMAND ${CMAKE_COMMAND} -DWORKBENCH=$<TARGET_FILE:workbench> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/first-window
@@ -81,7 +97,7 @@ set_tests_properties(workbench_verbose_logs PROPERTIES LABELS "widgets;xcb"
 add_test(NAME workbench_help_without_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=QT_QPA_PLATFORM
   $<TARGET_FILE:workbench> --help)
 set_tests_properties(workbench_help_without_display PROPERTIES LABELS "widgets;offscreen" TIMEOUT 30
-  PASS_REGULAR_EXPRESSION "--liveness-ms <ms>.*--verbose")
+  PASS_REGULAR_EXPRESSION "--session <file>.*--liveness-ms <ms>.*--verbose")
 add_test(NAME workbench_version_without_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=QT_QPA_PLATFORM
   $<TARGET_FILE:workbench> --version)
 set_tests_properties(workbench_version_without_display PROPERTIES LABELS "widgets;offscreen" TIMEOUT 30

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// main() for widget tests: isolated settings, VTK's surface format, and a clean skip (exit 77)
+// main() for widget tests: isolated settings and data (autosave copies), VTK's surface format, and a clean skip (exit 77)
 // when a test that needs an X server runs without one.
 #include <QApplication>
 #include <QSurfaceFormat>
@@ -19,6 +19,7 @@
     }                                                                            \
     QTemporaryDir config;                                                        \
     qputenv("XDG_CONFIG_HOME", config.path().toLocal8Bit());                     \
+    qputenv("XDG_DATA_HOME", config.path().toLocal8Bit());                       \
     QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());   \
     QApplication app(argc, argv);                                                \
     QApplication::setOrganizationName(QStringLiteral("TrackingWorkbenchTests")); \

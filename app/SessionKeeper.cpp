@@ -1,0 +1,301 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "SessionKeeper.hpp"
+
+#include <QAction>
+#include <QDateTime>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+
+#include "FileDialogs.hpp"
+#include "MainWindow.hpp"
+#include "qt/EngineController.hpp"
+#include "session/SessionFile.hpp"
+
+namespace wb::app {
+
+namespace {
+constexpr int kRecent = 8;
+const QString kRecentKey = QStringLiteral("session/recent");
+const QString kAutosaveOfKey = QStringLiteral("session/autosave_of");
+std::string savedBy() { return std::string("Tracking Workbench ") + WB_VERSION; }
+}  // namespace
+
+SessionKeeper::SessionKeeper(MainWindow* window) : QObject(window), window_(window) {
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation);
+  QDir().mkpath(dir);
+  setAutosavePath(dir + QStringLiteral("/autosave.wbsession"));
+  poll_.setInterval(1000);
+  connect(&poll_, &QTimer::timeout, this, &SessionKeeper::refresh);
+  poll_.start();
+  autosave_.setInterval(60000);
+  connect(&autosave_, &QTimer::timeout, this, &SessionKeeper::autosaveNow);
+  autosave_.start();
+}
+
+SessionKeeper::~SessionKeeper() = default;
+
+void SessionKeeper::setAutosavePath(const QString& file) {
+  lock_.reset();
+  autosavePath_ = file;
+  auto lock = std::make_unique<QLockFile>(file + QStringLiteral(".lock"));
+  lock->setStaleLockTime(0);  // stale only when the run that holds it is gone
+  crashCopy_ = false;
+  if (!lock->tryLock(0)) return;  // another workbench owns the copy: this one keeps none
+  lock_ = std::move(lock);
+  crashCopy_ = QFileInfo::exists(file);
+}
+
+void SessionKeeper::addMenuActions(QMenu* file) {
+  QAction* n = file->addAction(tr("&New session"), this, [this] {
+    if (maybeKeep(tr("starting a new session"))) newSession();
+  });
+  n->setShortcut(QKeySequence::New);
+  QAction* o = file->addAction(tr("&Open session..."), this, [this] {
+    if (!maybeKeep(tr("opening another session"))) return;
+    const QString p = widgets::openFileName(window_, QStringLiteral("session"), tr("Open session"),
+                                            tr("Sessions (*.wbsession);;All files (*)"));
+    if (!p.isEmpty()) open(p);
+  });
+  o->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  recentMenu_ = file->addMenu(tr("Open &recent session"));
+  refreshRecentMenu();
+  QAction* s = file->addAction(tr("&Save session"), this, [this] { save(); });
+  s->setShortcut(QKeySequence::Save);
+  QAction* sa = file->addAction(tr("Save session &as..."), this, [this] {
+    const QString p = widgets::saveFileName(window_, QStringLiteral("session"), tr("Save session as"),
+                                            path_.isEmpty() ? QStringLiteral("work.wbsession") : QFileInfo(path_).fileName(),
+                                            tr("Sessions (*.wbsession)"));
+    if (!p.isEmpty()) saveAs(p);
+  });
+  sa->setShortcut(QKeySequence::SaveAs);
+}
+
+std::string SessionKeeper::snapshot() const {
+  session::Session s = window_->captureSession();
+  s.layout.clear();  // moving a dock is not work to lose
+  if (window_->engine()->connected()) s.joints.clear();  // the arm moves them, not the user
+  return session::sessionToJson(s, {});
+}
+
+void SessionKeeper::markSaved() {
+  saved_ = snapshot();
+  modified_ = false;
+  refreshTitle();
+}
+
+bool SessionKeeper::modified() const { return modified_; }
+
+void SessionKeeper::refresh() {
+  if (!window_->robot()) return;
+  if (saved_.empty()) {  // the first look: what the window started with is not a change
+    markSaved();
+    return;
+  }
+  const bool m = snapshot() != saved_;
+  if (m == modified_) return;
+  modified_ = m;
+  refreshTitle();
+}
+
+void SessionKeeper::refreshTitle() {
+  window_->updateTitle();
+  emit titleChanged();
+}
+
+bool SessionKeeper::open(const QString& path, bool quiet, QStringList* problemsOut, QString* errorOut) {
+  auto refuse = [&](const QString& title, const QString& why) {
+    if (errorOut) *errorOut = why;
+    if (!quiet) QMessageBox::warning(window_, title, why);
+    window_->statusBar()->showMessage(tr("Session not opened: %1").arg(why), 10000);
+    return false;
+  };
+  if (window_->engine()->moving())
+    return refuse(tr("Session not opened"), tr("The arm is moving: stop it before opening a session."));
+  session::LoadedSession loaded;
+  try {
+    loaded = session::loadSession(QFileInfo(path).absoluteFilePath().toStdString());
+  } catch (const std::exception& e) {
+    return refuse(tr("Session not opened"), tr("Nothing was changed.\n\n%1").arg(QString::fromStdString(e.what())));
+  }
+  QStringList problems;
+  for (const auto& p : loaded.problems) problems << QString::fromStdString(p);
+  problems += window_->applySession(loaded.session);
+  path_ = QFileInfo(path).absoluteFilePath();
+  remember(path_);
+  markSaved();
+  if (problemsOut) *problemsOut = problems;
+  if (!problems.isEmpty() && !quiet)
+    QMessageBox::warning(window_, tr("Session opened in part"),
+                         tr("Opened %1. These parts were left at their defaults:\n\n• %2")
+                             .arg(QFileInfo(path).fileName(), problems.join(QStringLiteral("\n• "))));
+  window_->statusBar()->showMessage(problems.isEmpty() ? tr("Opened session %1").arg(path_)
+                                                       : tr("Opened session %1 (%2 part(s) at their defaults)")
+                                                             .arg(path_)
+                                                             .arg(problems.size()),
+                                    8000);
+  return true;
+}
+
+bool SessionKeeper::save(QString* error) {
+  if (path_.isEmpty()) {
+    const QString p = widgets::saveFileName(window_, QStringLiteral("session"), tr("Save session"),
+                                            QStringLiteral("work.wbsession"), tr("Sessions (*.wbsession)"));
+    if (p.isEmpty()) {
+      if (error) *error = tr("no file chosen");
+      return false;
+    }
+    return saveAs(p, error);
+  }
+  return saveAs(path_, error);
+}
+
+bool SessionKeeper::saveAs(const QString& pathIn, QString* errorOut) {
+  QString path = QFileInfo(pathIn).absoluteFilePath();
+  if (!path.endsWith(QLatin1String(".wbsession"))) path += QStringLiteral(".wbsession");
+  std::string error;
+  if (!session::saveSession(window_->captureSession(), path.toStdString(), error, savedBy())) {
+    const QString why = QString::fromStdString(error);
+    if (errorOut) *errorOut = why;
+    window_->statusBar()->showMessage(tr("Session not saved: %1").arg(why), 10000);
+    QMessageBox::warning(window_, tr("Session not saved"), why);
+    return false;
+  }
+  path_ = path;
+  remember(path_);
+  markSaved();
+  if (lock_ && !crashCopy_) QFile::remove(autosavePath_);  // nothing unsaved is left to keep
+  autosaved_.clear();
+  window_->statusBar()->showMessage(tr("Saved session %1").arg(path_), 5000);
+  return true;
+}
+
+bool SessionKeeper::newSession() {
+  if (window_->engine()->moving()) {
+    window_->statusBar()->showMessage(tr("No new session: the arm is moving; stop it first"), 10000);
+    return false;
+  }
+  session::Session fresh;
+  fresh.robot.name = "rv2f";
+  const QStringList problems = window_->applySession(fresh);
+  path_.clear();
+  markSaved();
+  window_->statusBar()->showMessage(problems.isEmpty() ? tr("New session")
+                                                       : tr("New session: %1").arg(problems.join(QStringLiteral("; "))),
+                                    5000);
+  return true;
+}
+
+bool SessionKeeper::maybeKeep(const QString& doing) {
+  refresh();
+  if (!modified_) return true;
+  QMessageBox box(QMessageBox::Question, tr("Unsaved changes"),
+                  tr("The session %1 has changes that are not saved. Save them before %2?")
+                      .arg(path_.isEmpty() ? tr("(new)") : QFileInfo(path_).fileName(), doing),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, window_);
+  box.setDefaultButton(QMessageBox::Save);
+  const int answer = box.exec();
+  if (answer == QMessageBox::Save) return save();
+  return answer == QMessageBox::Discard;
+}
+
+void SessionKeeper::autosaveNow() {
+  if (!lock_ || crashCopy_) return;  // not ours, or a copy the next start must still offer
+  refresh();
+  if (!modified_) {
+    if (!autosaved_.empty()) QFile::remove(autosavePath_);
+    autosaved_.clear();
+    return;
+  }
+  const std::string snap = snapshot();
+  if (snap == autosaved_) return;
+  std::string error;
+  if (!session::saveSession(window_->captureSession(), autosavePath_.toStdString(), error, savedBy())) {
+    window_->statusBar()->showMessage(tr("Autosave failed: %1").arg(QString::fromStdString(error)), 10000);
+    return;
+  }
+  QSettings().setValue(kAutosaveOfKey, path_);
+  autosaved_ = snap;
+}
+
+bool SessionKeeper::hasCrashCopy() const { return crashCopy_; }
+
+bool SessionKeeper::offerRestore(bool ask) {
+  if (!crashCopy_) return false;
+  if (ask) {
+    const QDateTime when = QFileInfo(autosavePath_).lastModified();
+    QMessageBox box(QMessageBox::Question, tr("Restore unsaved work?"),
+                    tr("The workbench did not end normally last time. It kept your unsaved work at %1.\n\nRestore it?")
+                        .arg(when.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss"))),
+                    QMessageBox::NoButton, window_);
+    QPushButton* restore = box.addButton(tr("Restore"), QMessageBox::AcceptRole);
+    box.addButton(tr("Discard"), QMessageBox::DestructiveRole);
+    box.setDefaultButton(restore);
+    box.exec();
+    if (box.clickedButton() != restore) {
+      QFile::remove(autosavePath_);
+      crashCopy_ = false;
+      return false;
+    }
+  }
+  crashCopy_ = false;
+  QStringList problems;
+  QString error;
+  const QString belongsTo = QSettings().value(kAutosaveOfKey).toString();
+  if (!open(autosavePath_, !ask, &problems, &error)) {
+    path_.clear();
+    return false;
+  }
+  // The copy is not the session's file: it opens as unsaved work of the session it belongs to.
+  path_ = belongsTo;
+  saved_ = "{}";
+  modified_ = true;
+  refreshTitle();
+  window_->statusBar()->showMessage(tr("Restored the unsaved work kept at the last run"), 8000);
+  return true;
+}
+
+void SessionKeeper::endCleanly() {
+  if (lock_ && !crashCopy_) QFile::remove(autosavePath_);
+  if (lock_) lock_->unlock();
+  lock_.reset();
+}
+
+QStringList SessionKeeper::recentFiles() const { return QSettings().value(kRecentKey).toStringList(); }
+
+void SessionKeeper::remember(const QString& path) {
+  if (path == autosavePath_) return;
+  QStringList recent = recentFiles();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > kRecent) recent.removeLast();
+  QSettings().setValue(kRecentKey, recent);
+  refreshRecentMenu();
+}
+
+void SessionKeeper::refreshRecentMenu() {
+  if (!recentMenu_) return;
+  recentMenu_->clear();
+  const QStringList recent = recentFiles();
+  for (const QString& p : recent)
+    recentMenu_->addAction(QFileInfo(p).fileName() + QStringLiteral("  (") + QFileInfo(p).absolutePath() + QStringLiteral(")"),
+                           this, [this, p] {
+                             if (maybeKeep(tr("opening another session"))) open(p);
+                           });
+  if (recent.isEmpty()) recentMenu_->addAction(tr("(none yet)"))->setEnabled(false);
+  else {
+    recentMenu_->addSeparator();
+    recentMenu_->addAction(tr("Clear the list"), this, [this] {
+      QSettings().remove(kRecentKey);
+      refreshRecentMenu();
+    });
+  }
+}
+
+}  // namespace wb::app

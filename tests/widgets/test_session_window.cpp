@@ -1,0 +1,278 @@
+// SPDX-License-Identifier: Apache-2.0
+// Sessions through the real window: what is set up in the panels is saved and opens the same
+// in another window; the title names the file and marks unsaved changes; a missing file is
+// named and the rest opens; a newer format changes nothing; quitting with unsaved changes
+// asks; the autosave copy left by a run that did not end is offered back and restores the
+// work; a second workbench keeps no copy of its own.
+#include <QApplication>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "CameraPanel.hpp"
+#include "ControllerExplorerPanel.hpp"
+#include "IdentificationPanel.hpp"
+#include "JointPanel.hpp"
+#include "MainWindow.hpp"
+#include "ProgramPanel.hpp"
+#include "SessionKeeper.hpp"
+#include "TrajectoryPanel.hpp"
+#include "VisionBridge.hpp"
+#include "WidgetTestMain.hpp"
+#include "session/SessionFile.hpp"
+
+using wb::app::MainWindow;
+
+namespace {
+void answerNext(QMessageBox::StandardButton button, QString* text = nullptr) {
+  QTimer::singleShot(100, [=] {
+    for (QWidget* w : QApplication::topLevelWidgets())
+      if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible()) {
+        if (text) *text = box->text();
+        box->button(button)->click();
+        return;
+      }
+    answerNext(button, text);
+  });
+}
+
+// A window on the RV-2F, no link: the pose is the user's to set.
+void openWindow(MainWindow& w) {
+  QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  w.sessions()->markSaved();
+}
+
+// Set something up in every panel a session keeps.
+void setUp(MainWindow& w) {
+  w.jointPanel()->setJointValues({0.3, 0.4, 1.2, 0.1, 0.8, -0.2});
+  w.trajectoryPanel()->knotCount()->setValue(15);
+  w.trajectoryPanel()->field(QStringLiteral("duration"))->setValue(6.5);
+  w.trajectoryPanel()->methodBox(wb::trajectory::Method::Ptp3)->setChecked(false);
+  QString error;
+  QVERIFY2(w.programPanel()->openFile(QStringLiteral(WB_RESOURCE_DIR "/programs/rv2f-pick-and-place.wbprog.json"), error),
+           qPrintable(error));
+  w.explorerPanel()->setController(QStringLiteral("pd"));
+  w.explorerPanel()->setBandwidth(42);
+  w.explorerPanel()->addSphere(0.4, 0.1, 0.3, 0.07);
+  QVERIFY(w.cameraPanel()->placeObstacles({QVector4D(0.2f, -0.1f, 0.05f, 0.03f), QVector4D(0.3f, 0.3f, 0.04f, 0.02f)}));
+  w.identificationPanel()->setStructure(QStringLiteral("oe"));
+  w.identificationPanel()->setOrders(2, 3, 1, 1, 2, 1);
+}
+}  // namespace
+
+class TestSession : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;  // (WB_TEST_KEEP=1 keeps it to look at)
+  QString file(const QString& name) const { return dir_.path() + QLatin1Char('/') + name; }
+
+ private slots:
+  void initTestCase() { dir_.setAutoRemove(qgetenv("WB_TEST_KEEP").isEmpty()); }
+  void whatIsSetUpIsSavedAndOpensTheSameInAnotherWindow() {
+    MainWindow a;
+    openWindow(a);
+    if (QTest::currentTestFailed()) return;
+    setUp(a);
+    if (QTest::currentTestFailed()) return;
+    a.sessions()->refresh();
+    QVERIFY(a.sessions()->modified());
+    QVERIFY(a.isWindowModified());
+    QVERIFY2(a.windowTitle().startsWith(QLatin1String("New session[*]")), qPrintable(a.windowTitle()));
+    QString error;
+    QVERIFY2(a.sessions()->saveAs(file(QStringLiteral("work")), &error), qPrintable(error));
+    QCOMPARE(a.sessions()->path(), file(QStringLiteral("work.wbsession")));  // the suffix is added
+    QVERIFY(!a.sessions()->modified());
+    QVERIFY(!a.isWindowModified());
+    QVERIFY(a.windowTitle().startsWith(QLatin1String("work.wbsession[*] - Tracking Workbench - ")));
+    QCOMPARE(a.sessions()->recentFiles().value(0), file(QStringLiteral("work.wbsession")));
+
+    MainWindow b;
+    openWindow(b);
+    if (QTest::currentTestFailed()) return;
+    QStringList problems;
+    QVERIFY2(b.sessions()->open(file(QStringLiteral("work.wbsession")), true, &problems, &error), qPrintable(error));
+    QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
+    QVERIFY(!b.sessions()->modified());
+    const auto sa = a.captureSession(), sb = b.captureSession();
+    QCOMPARE(sb.robot.name, std::string("rv2f"));
+    for (std::size_t i = 0; i < sa.joints.size(); ++i) QCOMPARE(sb.joints[i], sa.joints[i]);
+    QCOMPARE(b.trajectoryPanel()->knotCount()->value(), 15);
+    QCOMPARE(b.trajectoryPanel()->field(QStringLiteral("duration"))->value(), 6.5);
+    QVERIFY(!b.trajectoryPanel()->methodBox(wb::trajectory::Method::Ptp3)->isChecked());
+    QVERIFY(b.trajectoryPanel()->methodBox(wb::trajectory::Method::Spline3)->isChecked());
+    QCOMPARE(b.programPanel()->program().steps.size(), a.programPanel()->program().steps.size());
+    QCOMPARE(sb.program, sa.program);
+    QCOMPARE(sb.explorer->controller, std::string("pd"));
+    QCOMPARE(sb.explorer->bandwidth, 42.0);
+    QCOMPARE(sb.explorer->spheres.size(), std::size_t(1));
+    QCOMPARE(b.vision()->syntheticObstacles().size(), 2);
+    QCOMPARE(sb.identification->structure, std::string("oe"));
+    QCOMPARE(sb.identification->orders, sa.identification->orders);
+    // The same document, byte for byte, apart from the layout (each window's own size).
+    auto noLayout = [](wb::session::Session s) {
+      s.layout.clear();
+      return wb::session::sessionToJson(s, {});
+    };
+    QCOMPARE(QString::fromStdString(noLayout(sb)), QString::fromStdString(noLayout(sa)));
+    QVERIFY(b.windowTitle().startsWith(QLatin1String("work.wbsession[*]")));
+
+    // A change marks it; saving clears the mark.
+    b.trajectoryPanel()->knotCount()->setValue(16);
+    b.sessions()->refresh();
+    QVERIFY(b.isWindowModified());
+    QVERIFY(b.sessions()->save(&error));
+    QVERIFY(!b.isWindowModified());
+  }
+
+  void aMissingFileIsNamedAndTheRestOpens() {
+    MainWindow a;
+    openWindow(a);
+    if (QTest::currentTestFailed()) return;
+    const QString program = file(QStringLiteral("gone.wbprog.json"));
+    QVERIFY(QFile::copy(QStringLiteral(WB_RESOURCE_DIR "/programs/rv2f-pick-and-place.wbprog.json"), program));
+    QString error;
+    QVERIFY(a.programPanel()->openFile(program, error));
+    a.trajectoryPanel()->knotCount()->setValue(9);
+    QVERIFY(a.sessions()->saveAs(file(QStringLiteral("missing.wbsession")), &error));
+    QVERIFY(QFile::remove(program));
+
+    MainWindow b;
+    openWindow(b);
+    if (QTest::currentTestFailed()) return;
+    QStringList problems;
+    QVERIFY(b.sessions()->open(file(QStringLiteral("missing.wbsession")), true, &problems, &error));
+    QCOMPARE(problems.size(), 1);
+    QVERIFY2(problems[0].contains(QStringLiteral("/program: the program '%1' is missing").arg(program)), qPrintable(problems[0]));
+    QCOMPARE(b.trajectoryPanel()->knotCount()->value(), 9);  // the rest is there
+    QVERIFY(b.programPanel()->fileName().isEmpty());
+  }
+
+  void aNewerFormatIsRefusedAndChangesNothing() {
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    w.trajectoryPanel()->knotCount()->setValue(13);
+    QFile f(file(QStringLiteral("newer.wbsession")));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"({"format": "wb-session/7", "robot": {"name": "stanford"}})");
+    f.close();
+    QString error;
+    QVERIFY(!w.sessions()->open(f.fileName(), true, nullptr, &error));
+    QVERIFY2(error.contains(QStringLiteral("\"wb-session/7\" is a format this workbench does not read")), qPrintable(error));
+    QCOMPARE(QString::fromStdString(w.robot()->name), QStringLiteral("rv2f"));
+    QCOMPARE(w.trajectoryPanel()->knotCount()->value(), 13);
+    QVERIFY(w.sessions()->path().isEmpty());
+  }
+
+  void newSessionGoesBackToWhatTheWindowStartsWith() {
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    const std::string fresh = wb::session::sessionToJson([&] {
+      auto s = w.captureSession();
+      s.layout.clear();
+      return s;
+    }(), {});
+    QVERIFY(w.loadRobot(QStringLiteral("stanford")));
+    setUp(w);
+    QVERIFY(w.sessions()->newSession());
+    auto now = w.captureSession();
+    now.layout.clear();
+    const std::string after = wb::session::sessionToJson(now, {});
+    if (after != fresh) {
+      QFile a(file(QStringLiteral("fresh.json"))), b(file(QStringLiteral("after.json")));
+      if (a.open(QIODevice::WriteOnly)) a.write(fresh.c_str());
+      if (b.open(QIODevice::WriteOnly)) b.write(after.c_str());
+    }
+    QCOMPARE(QString::fromStdString(after), QString::fromStdString(fresh));
+    QVERIFY(!w.sessions()->modified());
+  }
+
+  void quittingWithUnsavedChangesAsks() {
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    w.trajectoryPanel()->knotCount()->setValue(21);
+    QString text;
+    answerNext(QMessageBox::Cancel, &text);
+    QVERIFY(!w.close());
+    QVERIFY(w.isVisible());
+    QVERIFY2(text.contains(QStringLiteral("has changes that are not saved")), qPrintable(text));
+    answerNext(QMessageBox::Discard);
+    QVERIFY(w.close());
+  }
+
+  void theCopyOfARunThatDidNotEndIsOfferedAndRestoresTheWork() {
+    const QString copy = file(QStringLiteral("autosave.wbsession"));
+    {
+      MainWindow crashed;
+      openWindow(crashed);
+      if (QTest::currentTestFailed()) return;
+      crashed.sessions()->setAutosavePath(copy);
+      QVERIFY(!crashed.sessions()->hasCrashCopy());
+      crashed.sessions()->autosaveNow();
+      QVERIFY(!QFile::exists(copy));  // nothing unsaved, nothing kept
+      crashed.trajectoryPanel()->knotCount()->setValue(19);
+      crashed.explorerPanel()->setBandwidth(77);
+      crashed.sessions()->autosaveNow();
+      QVERIFY(QFile::exists(copy));
+      // A second workbench meanwhile: the copy is not its own; it keeps none and offers none.
+      MainWindow second;
+      openWindow(second);
+      if (QTest::currentTestFailed()) return;
+      second.sessions()->setAutosavePath(copy);
+      QVERIFY(!second.sessions()->hasCrashCopy());
+      // The run ends without endCleanly() (as a crash would): the window goes, the copy stays.
+      crashed.sessions()->setAutosavePath(file(QStringLiteral("elsewhere.wbsession")));
+    }
+    QVERIFY(QFile::exists(copy));
+    MainWindow next;
+    openWindow(next);
+    if (QTest::currentTestFailed()) return;
+    next.sessions()->setAutosavePath(copy);
+    QVERIFY(next.sessions()->hasCrashCopy());
+    QVERIFY(next.trajectoryPanel()->knotCount()->value() != 19);
+    QVERIFY(next.sessions()->offerRestore(false));
+    QCOMPARE(next.trajectoryPanel()->knotCount()->value(), 19);
+    QCOMPARE(next.explorerPanel()->setup().bandwidth, 77.0);
+    QVERIFY(next.sessions()->modified());  // restored work is unsaved work
+    QVERIFY(next.isWindowModified());
+    next.sessions()->endCleanly();
+    QVERIFY(!QFile::exists(copy));
+  }
+
+  void aDeclinedCopyIsRemoved() {
+    const QString copy = file(QStringLiteral("declined.wbsession"));
+    {
+      QFile f(copy);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(R"({"format": "wb-session/1", "trajectory": {"path": {"type": "line", "start": [0.3, 0, 0.3], "end": [0.3, 0.1, 0.3], "duration": 2}, "knots": 5}})");
+    }
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    w.sessions()->setAutosavePath(copy);
+    QVERIFY(w.sessions()->hasCrashCopy());
+    QTimer::singleShot(100, [] {
+      for (QWidget* top : QApplication::topLevelWidgets())
+        if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible())
+          for (QAbstractButton* b : box->buttons())
+            if (b->text() == QLatin1String("Discard")) {
+              b->click();
+              return;  // the click ends the dialog: the lists walked here are stale
+            }
+    });
+    QVERIFY(!w.sessions()->offerRestore(true));
+    QVERIFY(!QFile::exists(copy));
+    QVERIFY(w.trajectoryPanel()->knotCount()->value() != 5);
+  }
+};
+
+WB_WIDGET_TEST_MAIN(TestSession)
+#include "test_session_window.moc"
