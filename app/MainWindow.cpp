@@ -31,6 +31,7 @@
 #include "JogPanel.hpp"
 #include "ProgramBridge.hpp"
 #include "ProgramPanel.hpp"
+#include "ReplayPanel.hpp"
 #include "SessionKeeper.hpp"
 #include "engine/MoveTo.hpp"
 #include "engine/TrajectoryRun.hpp"
@@ -83,6 +84,7 @@ constexpr DockSpec kDocks[] = {
     {"servo", QT_TRANSLATE_NOOP("MainWindow", "Servo monitor"), Qt::BottomDockWidgetArea},
     {"io", QT_TRANSLATE_NOOP("MainWindow", "I/O"), Qt::BottomDockWidgetArea},
     {"encoders", QT_TRANSLATE_NOOP("MainWindow", "Encoders"), Qt::BottomDockWidgetArea},
+    {"replay", QT_TRANSLATE_NOOP("MainWindow", "Replay"), Qt::BottomDockWidgetArea},
 };
 }  // namespace
 
@@ -118,9 +120,11 @@ void MainWindow::buildDocks() {
   ioPanel_ = new widgets::IoPanel;
   encoderPanel_ = new widgets::EncoderPanel;
   programPanel_ = new widgets::ProgramPanel;
-  QWidget* panels[] = {jointPanel_,  trajectoryPanel_, jogPanel_,   programPanel_, splineErrorPanel_, jitterPanel_,
-                       explorerPanel_, cameraPanel_, identPanel_, servoPanel_,   ioPanel_,          encoderPanel_};
-  static_assert(std::size(kDocks) == 12, "a panel per dock");
+  replayPanel_ = new widgets::ReplayPanel;
+  QWidget* panels[] = {jointPanel_,    trajectoryPanel_, jogPanel_,   programPanel_, splineErrorPanel_,
+                       jitterPanel_,   explorerPanel_,   cameraPanel_, identPanel_,  servoPanel_,
+                       ioPanel_,       encoderPanel_,    replayPanel_};
+  static_assert(std::size(kDocks) == 13, "a panel per dock");
   // The left column runs the full height; the bottom docks share the width right of it.
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   QDockWidget* firstIn[2] = {nullptr, nullptr};
@@ -156,6 +160,13 @@ void MainWindow::buildMenus() {
   fileMenu->addSeparator();
   QAction* open = fileMenu->addAction(tr("&Open robot file..."), this, &MainWindow::openRobotFile);
   open->setShortcut(QKeySequence::Open);
+  fileMenu->addAction(tr("Open &recording..."), this, [this] {
+    const QString p = widgets::openFileName(this, QStringLiteral("recording"), tr("Open recording"),
+                                            tr("Recordings (*.csv);;All files (*)"));
+    if (p.isEmpty()) return;
+    raisePanel(QStringLiteral("replay"));
+    if (!replayPanel_->openFile(p)) statusBar()->showMessage(tr("A recording is still being read"), 5000);
+  });
   fileMenu->addSeparator();
   QAction* quit = fileMenu->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
@@ -286,9 +297,18 @@ void MainWindow::wirePanels() {
   connect(programs_, &ProgramBridge::moveRequested, this, &MainWindow::moveTo);
   connect(programs_, &ProgramBridge::message, this, [this](const QString& m) { statusBar()->showMessage(m, 8000); });
   connect(jogPanel_, &widgets::JogPanel::recordToggled, this, &MainWindow::toggleRecording);
+  connect(replayPanel_, &widgets::ReplayPanel::replayPose, this, &MainWindow::showReplayPose);
+  connect(replayPanel_, &widgets::ReplayPanel::replayEnded, this, &MainWindow::endReplay);
   connect(explorerPanel_, &widgets::ControllerExplorerPanel::runLiveRequested, this, &MainWindow::runNmpcLive);
   connect(identPanel_, &widgets::IdentificationPanel::applyRequested, this, &MainWindow::applyIdentifiedAxis);
   connect(explorerPanel_, &widgets::ControllerExplorerPanel::spheresChanged, armView_, &widgets::ArmView::setObstacles);
+  // Work that took a while goes into the autosave copy at once, not at the next minute.
+  connect(identPanel_, &widgets::IdentificationPanel::fitFinished, this, [this](bool ok) {
+    if (ok) sessions_->autosaveNow();
+  });
+  connect(explorerPanel_, &widgets::ControllerExplorerPanel::runFinished, this, [this](bool ok) {
+    if (ok) sessions_->autosaveNow();
+  });
 
   connect(trajectoryPanel_, &widgets::TrajectoryPanel::studyChanged, this,
           [this](std::shared_ptr<const trajectory::StudyResult> s) {
@@ -586,6 +606,7 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet, QString* why) 
     if (why) *why = QString::fromStdString(e.what());
     return false;
   }
+  endReplay();  // a recording is shown on the robot it was loaded for
   armView_->setRobot(*robot_);
   vision_->setRobot(*robot_);
   jointPanel_->setRobot(*robot_);
@@ -667,7 +688,10 @@ void MainWindow::publishJoints(const QVector<double>& q) {
 
 void MainWindow::showArmState(const QVector<double>& q) {
   if (!robot_ || q.size() != robot_->dof()) return;
-  armView_->setJointValues(q);
+  liveQ_ = q;
+  // Motion ends a replay: while the arm moves the 3D view shows the arm.
+  if (replaying_ && engine_->connected() && engine_->moving()) endReplay();
+  if (!replaying_) armView_->setJointValues(q);
   vision_->setPose(q);
   programPanel_->setLiveJoints(q);
   programs_->setArmJoints(q);
@@ -675,10 +699,43 @@ void MainWindow::showArmState(const QVector<double>& q) {
   poseLabel_->setText(widgets::poseText(kinematics::toolPose(*robot_, qe)));
 }
 
+void MainWindow::showReplayPose(const QVector<double>& measured, const QVector<double>& commanded, const QString& banner) {
+  if (!robot_) return;
+  if (measured.size() != robot_->dof()) {
+    statusBar()->showMessage(tr("The recording has %1 joints, %2 has %3: not shown in the 3D view")
+                                 .arg(measured.size())
+                                 .arg(QString::fromStdString(robot_->displayName))
+                                 .arg(robot_->dof()),
+                             8000);
+    return;
+  }
+  if (engine_->connected() && engine_->moving()) {
+    statusBar()->showMessage(tr("The arm is moving: the 3D view shows the arm, not the recording"), 5000);
+    return;
+  }
+  replaying_ = true;
+  armView_->setReplayBanner(banner);
+  armView_->setJointValues(measured);
+  armView_->setGhost(commanded);
+}
+
+void MainWindow::endReplay() {
+  if (!replaying_) return;
+  replaying_ = false;
+  armView_->setReplayBanner(QString());
+  armView_->clearGhost();
+  if (robot_ && liveQ_.size() == robot_->dof()) armView_->setJointValues(liveQ_);
+}
+
 void MainWindow::raisePanel(const QString& name) {
   if (auto* dock = findChild<QDockWidget*>(QStringLiteral("dock_") + name)) {
     dock->show();
     dock->raise();
+    // The replay's plots need height: the bottom docks take half the window when it comes up.
+    if (name == QLatin1String("replay")) {
+      if (!isVisible()) replayRoom_ = true;  // once shown (showEvent), after the first layout
+      else if (dock->height() < height() / 2) resizeDocks({dock}, {height() / 2}, Qt::Vertical);
+    }
   }
 }
 
@@ -695,11 +752,16 @@ void MainWindow::showEvent(QShowEvent* e) {
   // settled; and on the first start the 3D view gets most of the room.
   QTimer::singleShot(0, this, [this, want, first] {
     if (!isMaximized() && !isFullScreen() && size() != want.size()) resize(want.size());
-    if (!first) return;
-    auto* bottom = findChild<QDockWidget*>(QStringLiteral("dock_spline_errors"));
-    auto* left = findChild<QDockWidget*>(QStringLiteral("dock_joints"));
-    if (bottom) resizeDocks({bottom}, {std::max(220, height() / 3)}, Qt::Vertical);
-    if (left) resizeDocks({left}, {std::clamp(width() / 4, 400, 520)}, Qt::Horizontal);
+    if (first) {
+      auto* bottom = findChild<QDockWidget*>(QStringLiteral("dock_spline_errors"));
+      auto* left = findChild<QDockWidget*>(QStringLiteral("dock_joints"));
+      if (bottom) resizeDocks({bottom}, {std::max(220, height() / 3)}, Qt::Vertical);
+      if (left) resizeDocks({left}, {std::clamp(width() / 4, 400, 520)}, Qt::Horizontal);
+    }
+    if (replayRoom_) {
+      replayRoom_ = false;
+      if (auto* replay = findChild<QDockWidget*>(QStringLiteral("dock_replay"))) resizeDocks({replay}, {height() / 2}, Qt::Vertical);
+    }
   });
 }
 
@@ -727,7 +789,10 @@ QString MainWindow::shortcutsText() {
   return tr(
       "Esc\tE-STOP: stop commanding motion, wherever the focus is (also in dialogs and menus)\n"
       "Ctrl+O\tOpen a robot file (JSON or URDF)\n"
-      "Ctrl+Q\tQuit (asks first while the arm moves)\n"
+      "Ctrl+N\tNew session\n"
+      "Ctrl+Shift+O\tOpen a session\n"
+      "Ctrl+S\tSave the session (Ctrl+Shift+S: save it as)\n"
+      "Ctrl+Q\tQuit (asks first while the arm moves or changes are not saved)\n"
       "F1\tThis list\n\n"
       "3D view: left drag orbits, middle drag pans, right drag or the wheel zooms.\n"
       "Joint sliders on a connected arm: drag the handle and let go to move; a spin box moves "

@@ -33,6 +33,7 @@ class EncoderPanel;
 class ControllerExplorerPanel;
 class JogPanel;
 class ProgramPanel;
+class ReplayPanel;
 class JointPanel;
 class SplineErrorPanel;
 class TrajectoryPanel;
@@ -74,6 +75,11 @@ class MainWindow : public QMainWindow {
   widgets::IoPanel* ioPanel() const { return ioPanel_; }
   widgets::EncoderPanel* encoderPanel() const { return encoderPanel_; }
   widgets::ProgramPanel* programPanel() const { return programPanel_; }
+  widgets::ReplayPanel* replayPanel() const { return replayPanel_; }
+  /// A recording shown in the 3D view (the Replay dock's cursor) instead of the live arm.
+  bool replaying() const { return replaying_; }
+  /// Back to the live arm in the 3D view.
+  void endReplay();
   ProgramBridge* programs() const { return programs_; }
   SessionKeeper* sessions() const { return sessions_; }
   /// What a person set up, for a session file.
@@ -156,6 +162,7 @@ class MainWindow : public QMainWindow {
   void updateRunAvailability();
   void showArmState(const QVector<double>& q);
   void showLiveState(const QVector<double>& q);
+  void showReplayPose(const QVector<double>& measured, const QVector<double>& commanded, const QString& banner);
   void toggleRecording(bool on);
   void moveTo(const QVector<double>& target);
   void refreshRobotSelector();
@@ -176,6 +183,10 @@ class MainWindow : public QMainWindow {
   widgets::EncoderPanel* encoderPanel_ = nullptr;
   VisionBridge* vision_ = nullptr;
   widgets::ProgramPanel* programPanel_ = nullptr;
+  widgets::ReplayPanel* replayPanel_ = nullptr;
+  bool replaying_ = false;
+  bool replayRoom_ = false;  // give the Replay dock half the height once the window is shown
+  QVector<double> liveQ_;  // the arm as it is, shown again when a replay ends
   ProgramBridge* programs_ = nullptr;
   SessionKeeper* sessions_ = nullptr;
   session::Session defaults_;  // the sections a session may leave out, as the window starts

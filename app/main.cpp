@@ -15,6 +15,7 @@
 #include "JointPanel.hpp"
 #include "MainWindow.hpp"
 #include "ProgramPanel.hpp"
+#include "ReplayPanel.hpp"
 #include "SessionKeeper.hpp"
 #include "Soak.hpp"
 #include "qt/EngineController.hpp"
@@ -38,11 +39,14 @@ struct Options {
   QCommandLineOption sessionOpt{QStringLiteral("session"),
                                 QStringLiteral("Open a session file (.wbsession): the robot, pose, panels and layout it keeps."),
                                 QStringLiteral("file")};
+  QCommandLineOption replayOpt{QStringLiteral("replay"),
+                               QStringLiteral("Open a recording (CSV and its .json sidecar) in the Replay dock."),
+                               QStringLiteral("file")};
   QCommandLineOption resetOpt{QStringLiteral("reset-layout"), QStringLiteral("Forget the saved window layout.")};
   QCommandLineOption panelOpt{
       QStringLiteral("panel"),
       QStringLiteral(
-          "Bring docked panels to the front: joints, trajectory, jog, program, spline_errors, jitter, controllers, cameras, identification, servo, io, encoders "
+          "Bring docked panels to the front: joints, trajectory, jog, program, spline_errors, jitter, controllers, cameras, identification, servo, io, encoders, replay "
           "(comma-separated)."),
       QStringLiteral("names")};
   QCommandLineOption linkOpt{QStringLiteral("link"),
@@ -89,7 +93,7 @@ struct Options {
     cli.addHelpOption();
     cli.addVersionOption();
     cli.addOptions(
-        {robotOpt, sessionOpt, shotOpt, jointsOpt, programOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt, livenessOpt, soakOpt,
+        {robotOpt, sessionOpt, shotOpt, jointsOpt, programOpt, replayOpt, resetOpt, panelOpt, linkOpt, periodOpt, sizeOpt, camerasOpt, livenessOpt, soakOpt,
          soakCsvOpt, soakEveryOpt, soakGrowthOpt, soakRestOpt, verboseOpt});
   }
 };
@@ -213,11 +217,22 @@ int main(int argc, char** argv) {
     }
     window.raisePanel(QStringLiteral("program"));
   }
+  if (cli.isSet(o.replayOpt)) {
+    const QString file = cli.value(o.replayOpt);
+    QObject::connect(window.replayPanel(), &wb::widgets::ReplayPanel::opened, &window, [file](bool ok, const QString& error) {
+      if (!ok) {
+        std::fprintf(stderr, "workbench: --replay: %s\n", qPrintable(error));
+        QApplication::exit(2);
+      }
+    });
+    window.replayPanel()->openFile(file);
+    window.raisePanel(QStringLiteral("replay"));
+  }
   if (cli.isSet(o.panelOpt)) {
     const QStringList known{
         QStringLiteral("joints"), QStringLiteral("trajectory"),  QStringLiteral("jog"),     QStringLiteral("program"), QStringLiteral("spline_errors"),
         QStringLiteral("jitter"), QStringLiteral("controllers"), QStringLiteral("cameras"), QStringLiteral("identification"),
-        QStringLiteral("servo"),  QStringLiteral("io"),          QStringLiteral("encoders")};
+        QStringLiteral("servo"),  QStringLiteral("io"),          QStringLiteral("encoders"), QStringLiteral("replay")};
     for (const QString& name : cli.value(o.panelOpt).split(QLatin1Char(','))) {
       if (!known.contains(name)) {
         std::fprintf(stderr, "workbench: --panel: '%s' is not one of %s\n", qPrintable(name),

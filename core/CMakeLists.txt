@@ -64,7 +64,7 @@ wb_core_library(engine engine/Clock.cpp engine/TimingStats.cpp engine/Status.cpp
   engine/TrajectoryRun.cpp)
 target_link_libraries(wb_engine PUBLIC wb_link wb_trajectory wb_concurrency)
 wb_core_library(record record/CsvRecorder.cpp record/SampleDrain.cpp record/Recording.cpp record/RecordingSummary.cpp
-                record/RecordingCut.cpp)
+                record/RecordingCut.cpp record/ReplayIndex.cpp)
 target_link_libraries(wb_record PUBLIC wb_engine PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(wb_record PRIVATE WB_VERSION="${PROJECT_VERSION}")
 wb_core_library(program program/Program.cpp program/ProgramFile.cpp program/TimeScaling.cpp program/PathPiece.cpp

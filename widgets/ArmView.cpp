@@ -165,6 +165,12 @@ ArmView::ArmView(QWidget* parent) : QWidget(parent) {
       QStringLiteral("background: rgb(30, 90, 160); color: white; font-weight: bold; padding: 2px 10px"));
   ghostLabel_->hide();
   barLayout->addWidget(ghostLabel_);
+  replayLabel_ = new QLabel(bar);
+  replayLabel_->setObjectName(QStringLiteral("replayLabel"));
+  replayLabel_->setStyleSheet(
+      QStringLiteral("background: rgb(106, 27, 154); color: white; font-weight: bold; padding: 2px 10px"));
+  replayLabel_->hide();
+  barLayout->addWidget(replayLabel_);
   layout->addWidget(bar);
 
   stopLabel_ = new QLabel(this);
@@ -428,9 +434,19 @@ void ArmView::setGhost(const QVector<double>& q) {
   for (int i = 0; i < q.size(); ++i) ghostQ_[i] = q[i];
   updateGhost();
   ghostActor_->SetVisibility(true);
-  ghostLabel_->show();
+  ghostLabel_->setVisible(replayLabel_->isHidden());  // a replay's label says what the ghost is
   render();
 }
+
+void ArmView::setReplayBanner(const QString& text) {
+  if (text == replayLabel_->text() && replayLabel_->isVisible() == !text.isEmpty()) return;
+  replayLabel_->setText(text);
+  replayLabel_->setVisible(!text.isEmpty());
+  if (!text.isEmpty()) ghostLabel_->hide();
+  else if (ghostShown()) ghostLabel_->show();
+}
+
+QString ArmView::replayBanner() const { return replayLabel_->isHidden() ? QString() : replayLabel_->text(); }
 
 void ArmView::clearGhost() {
   if (!ghostActor_ || !ghostActor_->GetVisibility()) return;

@@ -68,6 +68,10 @@ class ArmView : public QWidget {
   /// A banner over the view and a red frame around it while the engine is stopped; empty hides.
   void setStopBanner(const QString& text);
   QString stopBanner() const;
+  /// A replay's banner above the view (the recording and its time); empty: none. While it
+  /// shows, the arm drawn is the recording's and the ghost its commanded pose.
+  void setReplayBanner(const QString& text);
+  QString replayBanner() const;
   /// The rendered 3D image (renders first; read from the screen while the view is on it).
   QImage grabView();
   QVTKOpenGLStereoWidget* vtkWidget() const { return vtk_; }
@@ -121,6 +125,7 @@ class ArmView : public QWidget {
   vtkSmartPointer<vtkActor> ghostActor_;
   QLabel* ghostLabel_ = nullptr;
   QLabel* stopLabel_ = nullptr;
+  QLabel* replayLabel_ = nullptr;
   void addGhostActor();
   void updateGhost();
   Eigen::VectorXd q_;

@@ -13,6 +13,7 @@ add_library(wb_widgets STATIC
   MethodStyle.hpp
   JogPanel.cpp JogPanel.hpp
   ProgramPanel.cpp ProgramPanel.hpp
+  ReplayPanel.cpp ReplayPanel.hpp
   JitterPanel.cpp JitterPanel.hpp
   PlotExport.cpp PlotExport.hpp
   PlotKit.cpp PlotKit.hpp

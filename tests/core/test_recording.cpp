@@ -18,6 +18,7 @@
 #include "record/Recording.hpp"
 #include "record/RecordingCut.hpp"
 #include "record/RecordingSummary.hpp"
+#include "record/ReplayIndex.hpp"
 
 using namespace wb;
 
@@ -310,4 +311,72 @@ TEST(Recording, ACutThatCannotBeMadeWritesNothing) {
   EXPECT_FALSE(std::ifstream(out).good());
   EXPECT_FALSE(std::ifstream(out + ".json").good());
   EXPECT_EQ(readText(path), before);
+}
+
+TEST(Replay, TheRowAtATimeIsTheLastOneAtOrBeforeIt) {
+  const std::vector<double> t{0.0, 0.5, 1.0, 1.5};
+  EXPECT_EQ(record::rowAt(t, -1.0), 0u);
+  EXPECT_EQ(record::rowAt(t, 0.0), 0u);
+  EXPECT_EQ(record::rowAt(t, 0.49), 0u);
+  EXPECT_EQ(record::rowAt(t, 0.5), 1u);
+  EXPECT_EQ(record::rowAt(t, 1.2), 2u);
+  EXPECT_EQ(record::rowAt(t, 9.0), 3u);
+  EXPECT_EQ(record::rowAt({}, 1.0), 0u);
+}
+
+TEST(Replay, AMillionRowsDrawAsTwoPointsPerColumnAndKeepEverySpike) {
+  const std::size_t n = 1000000;
+  std::vector<double> t(n), y(n);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0, 1e-3);
+  for (std::size_t i = 0; i < n; ++i) t[i] = 3.5e-3 * static_cast<double>(i), y[i] = std::sin(t[i]) + noise(rng);
+  const std::size_t spikeUp = 123457, spikeDown = 876543;  // one cycle each: must survive
+  y[spikeUp] = 5.0;
+  y[spikeDown] = -5.0;
+  std::vector<double> dt, dy;
+  const int columns = 800;
+  record::minMaxPerColumn(t, t.front(), t.back(), columns, [&](std::size_t i) { return y[i]; }, dt, dy);
+  ASSERT_EQ(dt.size(), dy.size());
+  EXPECT_LE(dt.size(), 2u * columns);
+  EXPECT_GE(dt.size(), 2u * (columns - 1));
+  EXPECT_EQ(*std::max_element(dy.begin(), dy.end()), 5.0);
+  EXPECT_EQ(*std::min_element(dy.begin(), dy.end()), -5.0);
+  EXPECT_TRUE(std::is_sorted(dt.begin(), dt.end()));
+  // Each column's pair is the brute-force min and max of the rows in it.
+  const double span = (t.back() - t.front()) / columns;
+  for (int c : {0, 17, 400, columns - 1}) {
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t i = 0; i < n; ++i) {
+      const int col = std::min(columns - 1, static_cast<int>((t[i] - t.front()) / span));
+      if (col == c) lo = std::min(lo, y[i]), hi = std::max(hi, y[i]);
+    }
+    bool found = false;
+    for (std::size_t k = 0; k + 1 < dy.size(); k += 2)
+      if (std::min(dy[k], dy[k + 1]) == lo && std::max(dy[k], dy[k + 1]) == hi) found = true;
+    EXPECT_TRUE(found) << "column " << c;
+  }
+  // A window inside: only its rows; a short one: every row as it is.
+  record::minMaxPerColumn(t, 100.0, 100.0 + 10 * 3.5e-3, columns, [&](std::size_t i) { return y[i]; }, dt, dy);
+  const auto inWindow = std::count_if(t.begin(), t.end(), [](double v) { return v >= 100.0 && v <= 100.0 + 10 * 3.5e-3; });
+  ASSERT_GE(inWindow, 10);
+  ASSERT_EQ(dt.size(), static_cast<std::size_t>(inWindow));
+  for (std::size_t k = 0; k < dt.size(); ++k) {
+    EXPECT_GE(dt[k], 100.0);
+    EXPECT_LE(dt[k], 100.0 + 10 * 3.5e-3 + 1e-12);
+    EXPECT_EQ(dy[k], y[record::rowAt(t, dt[k])]);
+  }
+  record::minMaxPerColumn(t, 5.0, 4.0, columns, [&](std::size_t i) { return y[i]; }, dt, dy);  // backwards: nothing
+  EXPECT_TRUE(dt.empty());
+}
+
+TEST(Replay, StopsAreEventsWithTheSidecarsNames) {
+  const std::string csv = tempPath("stops.csv");
+  Synthetic().write(csv);
+  const record::Recording r = record::loadRecording(csv);
+  const auto events = record::stopEvents(r);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_DOUBLE_EQ(events[0].t, r.column("t_s")->back());
+  EXPECT_EQ(events[0].name, "following_error");  // as the sidecar names the code
+  std::remove(csv.c_str());
+  std::remove((csv + ".json").c_str());
 }

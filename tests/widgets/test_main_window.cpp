@@ -308,10 +308,10 @@ class TestMainWindow : public QObject {
     MainWindow w;
     QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
     const auto docks = w.findChildren<QDockWidget*>();
-    QCOMPARE(docks.size(), 12);
-    QCOMPARE(w.dockNames().size(), 12);
+    QCOMPARE(docks.size(), 13);
+    QCOMPARE(w.dockNames().size(), 13);
     for (QDockWidget* d : docks) QVERIFY2(w.viewMenu()->actions().contains(d->toggleViewAction()), qPrintable(d->objectName()));
-    for (const char* n : {"dock_servo", "dock_io", "dock_encoders", "dock_program"})
+    for (const char* n : {"dock_servo", "dock_io", "dock_encoders", "dock_program", "dock_replay"})
       QVERIFY2(w.dockNames().contains(QLatin1String(n)), n);
     QStringList help;
     for (QAction* a : w.helpMenu()->actions()) help << a->text();

@@ -1,0 +1,296 @@
+// SPDX-License-Identifier: Apache-2.0
+// The Replay dock through the real window: a recording the recorder wrote opens with its
+// summary; its plots are drawn at no more than two points per pixel column; the cursor shows
+// the recorded arm in the 3D view (the ghost its command) until Live view or motion; a span
+// dragged on one plot is the span of all; a step is one cycle; a second recording is laid
+// over it with a table of both's tracking errors; the span exports as a recording; a
+// malformed row is named and the rest loads; a file that is not a recording changes nothing.
+#include <QApplication>
+#include <QFile>
+#include <QLabel>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextStream>
+#include <cmath>
+#include <qwt_plot.h>
+#include <qwt_plot_canvas.h>
+#include <qwt_scale_div.h>
+
+#include "ArmView.hpp"
+#include "MainWindow.hpp"
+#include "ReplayPanel.hpp"
+#include "Units.hpp"
+#include "WidgetTestMain.hpp"
+#include "engine/MoveTo.hpp"
+#include "model/RobotLoader.hpp"
+#include "qt/EngineController.hpp"
+#include "record/CsvRecorder.hpp"
+#include "record/RecordingSummary.hpp"
+
+using wb::app::MainWindow;
+
+namespace {
+constexpr double kPeriod = 3.5e-3;
+
+// `rows` cycles of the RV-2F with a tracking error that grows with `gain`, a stop at the end.
+void writeRecording(const QString& path, int rows, double gain) {
+  const auto m = std::make_shared<const wb::model::RobotModel>(wb::model::loadRobot("rv2f"));
+  wb::record::CsvRecorder rec;
+  std::string err;
+  QVERIFY2(rec.open(path.toStdString(), {"rv2f", "sim", "test", kPeriod, 6, m}, err), err.c_str());
+  for (int c = 0; c < rows; ++c) {
+    wb::engine::CycleSample s;
+    s.cycle = static_cast<std::uint64_t>(c);
+    s.t = c * kPeriod;
+    s.dof = 6;
+    for (int i = 0; i < 6; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      s.qRef[k] = (i == 2 ? 1.4 : 0.2) + 0.3 * std::sin(0.8 * s.t + i);
+      s.q[k] = s.qRef[k] - gain * (i + 1) * std::sin(3.0 * s.t);
+      s.qCmd[k] = s.qRef[k];
+    }
+    s.wakeLatencyNs = 60000 + (c % 97) * 100;
+    s.computeNs = 20000;
+    s.stop = c == rows - 1 ? wb::engine::StopReason::EStop : wb::engine::StopReason::None;
+    rec.write(s);
+  }
+  rec.close("the test ended it");
+}
+
+void openWindow(MainWindow& w) {
+  QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+  w.show();
+  QVERIFY(QTest::qWaitForWindowExposed(&w));
+  w.raisePanel(QStringLiteral("replay"));
+}
+
+bool openAndWait(wb::widgets::ReplayPanel* p, const QString& file, bool compare = false, QString* error = nullptr) {
+  QSignalSpy spy(p, &wb::widgets::ReplayPanel::opened);
+  if (!p->openFile(file, compare)) return false;
+  if (!spy.wait(20000)) return false;
+  if (error) *error = spy.at(0).at(1).toString();
+  return spy.at(0).at(0).toBool();
+}
+}  // namespace
+
+class TestReplay : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  QString file(const QString& n) const { return dir_.path() + QLatin1Char('/') + n; }
+
+ private slots:
+  void initTestCase() {
+    writeRecording(file(QStringLiteral("a.csv")), 20000, 2e-3);
+    writeRecording(file(QStringLiteral("b.csv")), 12000, 1e-3);
+  }
+
+  void aRecordingOpensWithItsSummaryAndPlotsDrawnPerPixelColumn() {
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    auto* p = w.replayPanel();
+    QString error;
+    QVERIFY2(openAndWait(p, file(QStringLiteral("a.csv")), false, &error), qPrintable(error));
+    QCOMPARE(p->recording()->rows(), std::size_t(20000));
+    QVERIFY2(p->summaryText().contains(QStringLiteral("20000 cycles, 0 dropped, stopped: ")), qPrintable(p->summaryText()));
+    // The tracking error per joint: max 2 mrad times the joint's number, RMS that over √2.
+    QTableWidget* t = p->comparisonTable();
+    QCOMPARE(t->rowCount(), 6);
+    QVERIFY(t->isColumnHidden(3));  // no second recording
+    for (int j = 0; j < 6; ++j) {
+      QCOMPARE(t->item(j, 1)->text(), wb::widgets::fixed(2.0 * (j + 1), 3));
+      QVERIFY(std::abs(t->item(j, 2)->text().toDouble() - 2.0 * (j + 1) / std::sqrt(2.0)) < 2e-3 * (j + 1));
+    }
+    // Joint 1 and its reference, its error, x y z and two timing curves: each at most two
+    // points per pixel column, far fewer than the 20 000 rows.
+    for (int k = 0; k < 4; ++k) {
+      const int width = p->plots()[k]->canvas()->width();  // named in the message
+      const int curves = std::array<int, 4>{2, 1, 3, 2}[static_cast<std::size_t>(k)];
+      // (A resize redraws within 60 ms: the layout may still settle.)
+      QTRY_VERIFY2(p->pointsDrawn(k) > 0 && p->pointsDrawn(k) <= curves * 2 * std::max(100, p->plots()[k]->canvas()->width()),
+               qPrintable(QStringLiteral("plot %1: %2 points, canvas %3 px").arg(k).arg(p->pointsDrawn(k)).arg(width)));
+    }
+    const auto div = p->plots()[0]->axisScaleDiv(QwtPlot::xBottom);
+    QCOMPARE(div.lowerBound(), 0.0);
+    QCOMPARE(div.upperBound(), 19999 * kPeriod);
+  }
+
+  void theCursorShowsTheRecordedArmUntilLiveViewOrMotion() {
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    QVERIFY(w.connectEngine(QStringLiteral("sim")));
+    auto* p = w.replayPanel();
+    QVERIFY(openAndWait(p, file(QStringLiteral("a.csv"))));
+    p->setTime(p->recording()->column("t_s")->at(8000));
+    QVERIFY(w.replaying());
+    QVERIFY2(w.armView()->replayBanner().contains(QStringLiteral("REPLAY a.csv — t = 28.000 s")),
+             qPrintable(w.armView()->replayBanner()));
+    QVERIFY(w.armView()->ghostShown());
+    // A step is one cycle.
+    const double before = p->time();
+    p->stepCycles(1);
+    QVERIFY(std::abs(p->time() - before - kPeriod) < 1e-9);
+    p->stepCycles(-3);
+    QVERIFY(std::abs(p->time() - before + 2 * kPeriod) < 1e-9);
+    // Live view: the arm as it is again.
+    QTest::mouseClick(p->findChild<QPushButton*>(QStringLiteral("replayLive")), Qt::LeftButton);
+    QVERIFY(!w.replaying());
+    QVERIFY(w.armView()->replayBanner().isEmpty());
+    QVERIFY(!w.armView()->ghostShown());
+    // Back in replay, then the arm moves: the 3D view shows the arm at once.
+    p->setTime(10.0);
+    QVERIFY(w.replaying());
+    Eigen::VectorXd target = w.robot()->readyPose();
+    target[0] += 1.0;  // slowly: it still moves when the cursor is tried again below
+    w.engine()->post(wb::engine::EngineCommand::run(std::make_shared<wb::engine::MoveTo>(*w.robot(), target, 0.1)));
+    QTRY_VERIFY_WITH_TIMEOUT(!w.replaying(), 5000);
+    QVERIFY(w.armView()->replayBanner().isEmpty());
+    p->setTime(20.0);  // and while it moves the cursor does not take the view
+    QVERIFY(!w.replaying());
+    w.engine()->eStop();
+  }
+
+  void aSpanDraggedOnOnePlotIsTheSpanOfAll() {
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    auto* p = w.replayPanel();
+    QVERIFY(openAndWait(p, file(QStringLiteral("a.csv"))));
+    // Drag across the middle third of the error plot's canvas.
+    QWidget* canvas = p->plots()[1]->canvas();
+    const int y = canvas->height() / 2, x0 = canvas->width() / 3, x1 = 2 * canvas->width() / 3;
+    QTest::mousePress(canvas, Qt::LeftButton, Qt::NoModifier, QPoint(x0, y));
+    for (int x = x0; x <= x1; x += 10) {
+      QMouseEvent move(QEvent::MouseMove, QPoint(x, y), Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(canvas, &move);
+    }
+    QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, QPoint(x1, y));
+    const double whole = 19999 * kPeriod;
+    QVERIFY2(p->spanStart() > 0.25 * whole && p->spanStart() < 0.42 * whole, qPrintable(QString::number(p->spanStart())));
+    QVERIFY2(p->spanEnd() > 0.58 * whole && p->spanEnd() < 0.75 * whole, qPrintable(QString::number(p->spanEnd())));
+    for (QwtPlot* plot : p->plots()) {
+      QCOMPARE(plot->axisScaleDiv(QwtPlot::xBottom).lowerBound(), p->spanStart());
+      QCOMPARE(plot->axisScaleDiv(QwtPlot::xBottom).upperBound(), p->spanEnd());
+    }
+    // The span exports as a recording of its own.
+    QString error;
+    QVERIFY2(p->exportSpan(file(QStringLiteral("span.csv")), error), qPrintable(error));
+    const auto cut = wb::record::loadRecording(file(QStringLiteral("span.csv")).toStdString());
+    const auto& t = *p->recording()->column("t_s");
+    const auto inSpan = std::count_if(t.begin(), t.end(), [&](double v) { return v >= p->spanStart() && v <= p->spanEnd(); });
+    QCOMPARE(static_cast<long>(cut.rows()), static_cast<long>(inSpan));
+    QVERIFY(cut.info.hasSidecar);
+    QVERIFY(p->exportPlots(file(QStringLiteral("replay.svg"))));
+    QVERIFY(QFile(file(QStringLiteral("replay.svg"))).size() > 1000);
+    p->setSpan(p->startTime(), p->endTime());
+    QCOMPARE(p->plots()[2]->axisScaleDiv(QwtPlot::xBottom).upperBound(), whole);
+  }
+
+  void aSecondRecordingIsLaidOverWithBothTrackingErrors() {
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    auto* p = w.replayPanel();
+    QVERIFY(!p->openFile(file(QStringLiteral("b.csv")), true));  // nothing to compare with yet
+    QVERIFY(openAndWait(p, file(QStringLiteral("a.csv"))));
+    QVERIFY(openAndWait(p, file(QStringLiteral("b.csv")), true));
+    QTableWidget* t = p->comparisonTable();
+    QVERIFY(t->isVisible());
+    QCOMPARE(t->rowCount(), 6);
+    const auto sb = wb::record::summarize(*p->comparison());
+    for (int j = 0; j < 6; ++j) {
+      QCOMPARE(t->item(j, 1)->text().toDouble(), std::round(2e-3 * (j + 1) * 1e6) / 1e3);  // max, first: 2 mrad per joint index
+      QCOMPARE(t->item(j, 3)->text().toDouble(), std::round(sb.maxTrackingError[static_cast<std::size_t>(j)] * 1e6) / 1e3);
+    }
+    // Aligned at the first stop: each ends on its stop, so the second is shifted by the difference.
+    p->setAlignment(true, 0.0);
+    QCOMPARE(p->comparisonShift(), (19999 - 11999) * kPeriod);
+    p->setAlignment(false, 1.5);
+    QCOMPARE(p->comparisonShift(), 1.5);
+    p->setJoint(0);  // all joints: the first's and the second's
+    QTRY_VERIFY(p->pointsDrawn(1) > 0);
+    QVERIFY(!t->isColumnHidden(3));
+    p->closeComparison();
+    QVERIFY(t->isColumnHidden(3));
+    QVERIFY(!p->comparison());
+  }
+
+  void aMalformedRowIsNamedAndTheRestLoads() {
+    QFile in(file(QStringLiteral("b.csv")));
+    QVERIFY(in.open(QIODevice::ReadOnly));
+    QStringList lines = QString::fromUtf8(in.readAll()).split(QLatin1Char('\n'));
+    lines[6] = lines[6].replace(QLatin1Char(','), QStringLiteral(",x"), Qt::CaseSensitive).left(40);
+    QFile out(file(QStringLiteral("bad.csv")));
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(lines.join(QLatin1Char('\n')).toUtf8());
+    out.close();
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    auto* p = w.replayPanel();
+    QVERIFY(openAndWait(p, file(QStringLiteral("bad.csv"))));
+    QVERIFY2(p->message().contains(QStringLiteral("1 malformed row(s) left out, the first: %1: line 7").arg(file(QStringLiteral("bad.csv")))),
+             qPrintable(p->message()));
+    QCOMPARE(p->recording()->rows(), std::size_t(11999));
+  }
+
+  void aFileThatIsNotARecordingChangesNothing() {
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    auto* p = w.replayPanel();
+    QVERIFY(openAndWait(p, file(QStringLiteral("a.csv"))));
+    QFile f(file(QStringLiteral("notes.csv")));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("a,b\n1,2\n");
+    f.close();
+    QString error;
+    QVERIFY(!openAndWait(p, f.fileName(), false, &error));
+    QVERIFY2(error.contains(f.fileName() + QStringLiteral(": no t_s column")), qPrintable(error));
+    QVERIFY2(p->message().startsWith(QStringLiteral("Not opened: ")), qPrintable(p->message()));
+    QCOMPARE(p->recording()->rows(), std::size_t(20000));  // the open one stays
+  }
+
+  void aRecordingOfAnotherArmIsNotDrawnOnThisOne() {
+    // Three joints' columns only: a recording of another arm.
+    QFile f(file(QStringLiteral("three.csv")));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    QTextStream s(&f);
+    s << "t_s,q1_rad,q2_rad,q3_rad\n";
+    for (int i = 0; i < 100; ++i) s << i * kPeriod << ",0.1,0.2,0.3\n";
+    s.flush();
+    f.close();
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    auto* p = w.replayPanel();
+    QVERIFY(openAndWait(p, f.fileName()));
+    p->setTime(0.1);
+    QVERIFY(!w.replaying());
+    QVERIFY2(w.statusBar()->currentMessage().contains(QStringLiteral("The recording has 3 joints")),
+             qPrintable(w.statusBar()->currentMessage()));
+  }
+
+  // With WB_SCREENSHOT_DIR set: the Replay dock at the default window size, for README.
+  void screenshot() {
+    const QByteArray dir = qgetenv("WB_SCREENSHOT_DIR");
+    if (dir.isEmpty()) QSKIP("WB_SCREENSHOT_DIR not set");
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    auto* p = w.replayPanel();
+    QVERIFY(openAndWait(p, QString::fromLocal8Bit(qgetenv("WB_REPLAY_A"))));
+    if (!qgetenv("WB_REPLAY_B").isEmpty()) QVERIFY(openAndWait(p, QString::fromLocal8Bit(qgetenv("WB_REPLAY_B")), true));
+    p->setTime(p->startTime() + 0.55 * (p->endTime() - p->startTime()));
+    QTest::qWait(2500);
+    QVERIFY(w.armView()->grabWithView(&w).save(QString::fromLocal8Bit(dir) + QStringLiteral("/replay.png")));
+  }
+};
+
+WB_WIDGET_TEST_MAIN(TestReplay)
+#include "test_replay.moc"
