@@ -23,6 +23,7 @@
 #include "record/CsvRecorder.hpp"
 #include "record/Recording.hpp"
 #include "record/RecordingSummary.hpp"
+#include "record/ReplayIndex.hpp"
 #include "util/ProcessStats.hpp"
 
 using namespace wb;
@@ -107,7 +108,7 @@ int main(int argc, char** argv) {
   const double mb = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
   std::printf("recording: %llu rows (%.0f s at 3.5 ms), %.0f MB, written by the recorder in %.1f s\n",
               static_cast<unsigned long long>(rows), static_cast<double>(rows) * 3.5e-3, mb, written);
-  std::vector<double> bytes, plain, ours, summary;
+  std::vector<double> bytes, plain, ours, summary, draw;
   double heldMb = 0;
   std::size_t got = 0;
   for (int k = 0; k < 3; ++k) {
@@ -125,6 +126,26 @@ int main(int argc, char** argv) {
     t0 = Clock::now();
     const record::RecordingSummary s = record::summarize(r);
     summary.push_back(seconds(t0));
+    // What the Replay dock draws of the whole hour at 1000 pixel columns: joint 1 and its
+    // reference, its tracking error, x y z and the two timing columns (8 series).
+    t0 = Clock::now();
+    std::vector<double> xt, xy;
+    std::size_t points = 0;
+    const auto& t = *r.column("t_s");
+    const auto* q1 = r.column("q1_rad");
+    const auto* r1 = r.column("q_ref1_rad");
+    for (const char* name : {"q1_rad", "q_ref1_rad", "x_m", "y_m", "z_m", "wake_latency_us", "compute_us"}) {
+      const auto* c = r.column(name);
+      record::minMaxPerColumn(t, t.front(), t.back(), 1000, [c](std::size_t i) { return (*c)[i]; }, xt, xy);
+      points += xt.size();
+    }
+    record::minMaxPerColumn(t, t.front(), t.back(), 1000, [q1, r1](std::size_t i) { return (*r1)[i] - (*q1)[i]; }, xt, xy);
+    points += xt.size();
+    draw.push_back(seconds(t0));
+    if (points > 8 * 2000) {
+      std::fprintf(stderr, "bench_recording: %zu points drawn for 8 series at 1000 columns\n", points);
+      return 1;
+    }
     if (r.rows() != rows || got != rows || s.samplesDropped != 0) {
       std::fprintf(stderr, "bench_recording: read %zu / %zu rows of %llu, %llu dropped\n", r.rows(), got,
                    static_cast<unsigned long long>(rows), static_cast<unsigned long long>(s.samplesDropped));
@@ -139,6 +160,8 @@ int main(int argc, char** argv) {
   std::printf("peer: reading its bytes %.2f s; a getline + strtod reader %.2f s (medians of 3)\n", b, p);
   std::printf("loadRecording: %.2f s (%.2fx the byte read, %.2fx the strtod reader), summary %.2f s; open to summary %.2f s\n", o,
               o / b, o / p, median(summary), o + median(summary));
+  std::printf("the Replay dock's plots of the whole recording (8 series, 2 points per column of 1000): %.3f s, %.3fx the read\n",
+              median(draw), median(draw) / o);
   std::printf("memory held by the loaded recording: %.0f MB (%.2f of the file's size; 8 bytes per number)\n", heldMb, heldMb / mb);
   return 0;
 }

@@ -37,6 +37,10 @@ class ArmView : public QWidget {
   ~ArmView() override;
   void setRobot(const model::RobotModel& m);
   void setJointValues(const QVector<double>& q);
+  /// The joint values the arm is drawn at (SI).
+  QVector<double> jointValues() const { return QVector<double>(q_.data(), q_.data() + q_.size()); }
+  /// The ghost's joint values (SI), whether or not it is shown.
+  QVector<double> ghostJointValues() const { return QVector<double>(ghostQ_.data(), ghostQ_.data() + ghostQ_.size()); }
   /// Draw a study over the arm: the reference path (white), its knots, and each method's tool
   /// path in the method's colour. nullptr clears it.
   void setTrajectoryOverlay(std::shared_ptr<const trajectory::StudyResult> study);

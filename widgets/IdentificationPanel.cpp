@@ -462,6 +462,16 @@ bool IdentificationPanel::loadFiles(const QString& data, const QString& validati
       v = ident::loadCsv(validation.trimmed().toStdString(), time.toStdString(), input.toStdString(), output.toStdString());
     data_ = ident::prepareData(d, separate ? &v : nullptr, split_->value());
     dataLabel_ = QFileInfo(data).fileName();
+    // The fields show what was loaded (a session keeps them).
+    source_->setCurrentIndex(1);
+    file_->setText(data);
+    validationFile_->setText(validation.trimmed());
+    const QString chosen[] = {time, input, output};
+    QComboBox* boxes[] = {timeCol_, inCol_, outCol_};
+    for (int k = 0; k < 3; ++k) {
+      if (boxes[k]->findText(chosen[k]) < 0) boxes[k]->addItem(chosen[k]);
+      boxes[k]->setCurrentText(chosen[k]);
+    }
     QStringList warnings;
     for (const auto& w : data_.warnings) warnings << QString::fromStdString(w);
     message_->setText(tr("Loaded %1: %2 training and %3 validation samples at %4 ms.%5")

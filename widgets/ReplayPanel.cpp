@@ -616,6 +616,11 @@ bool ReplayPanel::exportPlots(const QString& file) {
   return !shown.empty() && widgets::exportPlots(shown, widths, file, true);
 }
 
+double ReplayPanel::cursorOn(int plot) {
+  cursorLater_->flush();
+  return cursor_[plot]->xValue();
+}
+
 QList<QwtPlot*> ReplayPanel::plots() const { return {plots_[0], plots_[1], plots_[2], plots_[3]}; }
 QString ReplayPanel::summaryText() const { return summary_->text(); }
 QString ReplayPanel::message() const { return message_->text(); }

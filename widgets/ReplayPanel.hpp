@@ -74,6 +74,8 @@ class ReplayPanel : public QWidget {
   bool exportPlots(const QString& file);
 
   QList<QwtPlot*> plots() const;
+  /// Where the cursor is drawn on plot i (s), after pending redraws.
+  double cursorOn(int plot);
   /// Points drawn now on plot i (after the per-pixel reduction), all its curves together.
   int pointsDrawn(int plot) const;
   QTableWidget* comparisonTable() const { return table_; }

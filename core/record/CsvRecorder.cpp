@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "record/CsvRecorder.hpp"
+#include "util/NumberText.hpp"
 
 #include <cerrno>
 #include <charconv>
@@ -23,16 +24,8 @@ std::string utcNow() {
   std::strftime(stamp, sizeof stamp, "%Y-%m-%dT%H:%M:%SZ", &tm);
   return stamp;
 }
-void appendNumber(std::string& b, double v) {
-  char tmp[32];
-  const auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
-  b.append(tmp, r.ptr);
-}
-void appendInt(std::string& b, long long v) {
-  char tmp[24];
-  const auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
-  b.append(tmp, r.ptr);
-}
+using util::appendInt;
+using util::appendNumber;
 }  // namespace
 
 CsvRecorder::CsvRecorder() = default;

@@ -13,6 +13,7 @@
 
 #include "record/Recording.hpp"
 #include "record/RecordingSummary.hpp"
+#include "util/NumberText.hpp"
 
 namespace wb::record {
 
@@ -20,11 +21,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void appendNumber(std::string& b, double v) {
-  char tmp[32];
-  const auto r = std::to_chars(tmp, tmp + sizeof tmp, v);  // shortest text that reads back the same
-  b.append(tmp, r.ptr);
-}
+using util::appendNumber;
 
 // Cycle numbers and stop codes are whole numbers in the recorder's sidecar.
 nlohmann::json whole(double v) {

@@ -8,7 +8,9 @@
 #include <QApplication>
 #include <QFile>
 #include <QLabel>
+#include <QProcess>
 #include <QPushButton>
+#include <QSlider>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -153,6 +155,61 @@ class TestReplay : public QObject {
     p->setTime(20.0);  // and while it moves the cursor does not take the view
     QVERIFY(!w.replaying());
     w.engine()->eStop();
+  }
+
+  void aRunRecordedByTheCliReplaysAtTheRecordedJoints() {
+    const QString rec = file(QStringLiteral("run.csv"));
+    QProcess cli;
+    cli.start(QStringLiteral(WB_CLI), {QStringLiteral("run"), QStringLiteral("--preset"), QStringLiteral("helix"),
+                                       QStringLiteral("--virtual-time"), QStringLiteral("--record"), rec});
+    QVERIFY(cli.waitForFinished(120000));
+    QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+    // The file read here on its own: the header's names, then one row of numbers per line.
+    QFile f(rec);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QStringList lines = QString::fromUtf8(f.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+    const QStringList header = lines[0].split(QLatin1Char(','));
+    auto col = [&](const QString& n) { return header.indexOf(n); };
+    std::vector<std::vector<double>> rows;
+    for (int i = 1; i < lines.size(); ++i) {
+      std::vector<double> r;
+      for (const QString& v : lines[i].split(QLatin1Char(','))) r.push_back(v.toDouble());
+      rows.push_back(r);
+    }
+    QVERIFY(rows.size() > 100);
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    auto* p = w.replayPanel();
+    QVERIFY(openAndWait(p, rec));
+    QCOMPARE(p->recording()->rows(), rows.size());
+    auto* scrub = p->findChild<QSlider*>(QStringLiteral("replayScrubber"));
+    for (double share : {0.1, 0.37, 0.5, 0.81, 1.0}) {
+      scrub->setValue(static_cast<int>(share * scrub->maximum()));
+      const double t = p->time();
+      std::size_t row = 0;  // the last row at or before t
+      while (row + 1 < rows.size() && rows[row + 1][static_cast<std::size_t>(col(QStringLiteral("t_s")))] <= t + 1e-12) ++row;
+      const QVector<double> shown = w.armView()->jointValues(), ghost = w.armView()->ghostJointValues();
+      QCOMPARE(shown.size(), 6);
+      for (int j = 0; j < 6; ++j) {
+        QCOMPARE(shown[j], rows[row][static_cast<std::size_t>(col(QStringLiteral("q%1_rad").arg(j + 1)))]);
+        QCOMPARE(ghost[j], rows[row][static_cast<std::size_t>(col(QStringLiteral("q_cmd%1_rad").arg(j + 1)))]);
+      }
+      for (int k = 0; k < 4; ++k) QCOMPARE(p->cursorOn(k), t);
+    }
+    // The table's max and RMS tracking error, computed here from the file's columns.
+    QTableWidget* table = p->comparisonTable();
+    for (int j = 0; j < 6; ++j) {
+      double maxE = 0, sum = 0;
+      for (const auto& r : rows) {
+        const double e = r[static_cast<std::size_t>(col(QStringLiteral("q_ref%1_rad").arg(j + 1)))] -
+                         r[static_cast<std::size_t>(col(QStringLiteral("q%1_rad").arg(j + 1)))];
+        maxE = std::max(maxE, std::abs(e));
+        sum += e * e;
+      }
+      QVERIFY(std::abs(table->item(j, 1)->text().toDouble() - maxE * 1e3) <= 5e-4);
+      QVERIFY(std::abs(table->item(j, 2)->text().toDouble() - std::sqrt(sum / rows.size()) * 1e3) <= 5e-4);
+    }
   }
 
   void aSpanDraggedOnOnePlotIsTheSpanOfAll() {

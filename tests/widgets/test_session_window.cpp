@@ -6,6 +6,12 @@
 // work; a second workbench keeps no copy of its own.
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QLineEdit>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTextStream>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QMessageBox>
@@ -49,6 +55,23 @@ void openWindow(MainWindow& w) {
   w.sessions()->markSaved();
 }
 
+// An axis's data for the Identification panel: a first-order response to a PRBS-like input.
+QString writeIdentData(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::WriteOnly)) return {};
+  QTextStream s(&f);
+  s << "t,u,y\n";
+  double y = 0;
+  unsigned bits = 0xACE1u;
+  for (int k = 0; k < 2000; ++k) {
+    bits = (bits >> 1) ^ (-(bits & 1u) & 0xB400u);
+    const double u = (bits & 1u) ? 0.1 : -0.1;
+    y = 0.95 * y + 0.05 * u;
+    s << k * 3.5e-3 << ',' << u << ',' << y << '\n';
+  }
+  return path;
+}
+
 // Set something up in every panel a session keeps.
 void setUp(MainWindow& w) {
   w.jointPanel()->setJointValues({0.3, 0.4, 1.2, 0.1, 0.8, -0.2});
@@ -65,6 +88,29 @@ void setUp(MainWindow& w) {
   w.identificationPanel()->setStructure(QStringLiteral("oe"));
   w.identificationPanel()->setOrders(2, 3, 1, 1, 2, 1);
 }
+
+// The rest of what a session keeps: identification data and a fitted model, a camera source,
+// the dock layout.
+void setUpMore(MainWindow& w, const QString& dataFile, const QString& videoFile) {
+  auto* id = w.identificationPanel();
+  QVERIFY(id->loadFiles(dataFile, QString(), QStringLiteral("t"), QStringLiteral("u"), QStringLiteral("y")));
+  id->setStructure(QStringLiteral("arx"));
+  id->setOrders(1, 1, 0, 0, 0, 1);
+  QSignalSpy fitted(id, &wb::widgets::IdentificationPanel::fitFinished);
+  QVERIFY(id->fit());
+  QVERIFY(fitted.wait(30000));
+  QVERIFY(fitted.at(0).at(0).toBool());
+  QVERIFY(id->validationFit().has_value());
+  auto* kind = w.cameraPanel()->findChild<QComboBox*>(QStringLiteral("cameraKind1"));
+  auto* where = w.cameraPanel()->findChild<QLineEdit*>(QStringLiteral("cameraLocation1"));
+  auto* mode = w.cameraPanel()->findChild<QComboBox*>(QStringLiteral("cameraMode1"));
+  QVERIFY(kind && where && mode);
+  kind->setCurrentText(QStringLiteral("file"));
+  QCOMPARE(kind->currentText(), QStringLiteral("file"));
+  where->setText(videoFile);
+  mode->setCurrentText(QStringLiteral("160x120@100"));
+  w.findChild<QDockWidget*>(QStringLiteral("dock_io"))->hide();
+}
 }  // namespace
 
 class TestSession : public QObject {
@@ -80,6 +126,13 @@ class TestSession : public QObject {
     if (QTest::currentTestFailed()) return;
     setUp(a);
     if (QTest::currentTestFailed()) return;
+    const QString video = file(QStringLiteral("cam2.avi"));
+    {
+      QFile v(video);
+      QVERIFY(v.open(QIODevice::WriteOnly));
+    }
+    setUpMore(a, writeIdentData(file(QStringLiteral("axis.csv"))), video);
+    if (QTest::currentTestFailed()) return;
     a.sessions()->refresh();
     QVERIFY(a.sessions()->modified());
     QVERIFY(a.isWindowModified());
@@ -92,11 +145,13 @@ class TestSession : public QObject {
     QVERIFY(a.windowTitle().startsWith(QLatin1String("work.wbsession[*] - Tracking Workbench - ")));
     QCOMPARE(a.sessions()->recentFiles().value(0), file(QStringLiteral("work.wbsession")));
 
-    MainWindow b;
-    openWindow(b);
-    if (QTest::currentTestFailed()) return;
+    MainWindow b;  // a fresh window on another robot
+    QVERIFY(b.loadRobot(QStringLiteral("stanford")));
+    b.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&b));
     QStringList problems;
     QVERIFY2(b.sessions()->open(file(QStringLiteral("work.wbsession")), true, &problems, &error), qPrintable(error));
+    QCOMPARE(QString::fromStdString(b.robot()->name), QStringLiteral("rv2f"));
     QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QLatin1Char('\n'))));
     QVERIFY(!b.sessions()->modified());
     const auto sa = a.captureSession(), sb = b.captureSession();
@@ -112,8 +167,21 @@ class TestSession : public QObject {
     QCOMPARE(sb.explorer->bandwidth, 42.0);
     QCOMPARE(sb.explorer->spheres.size(), std::size_t(1));
     QCOMPARE(b.vision()->syntheticObstacles().size(), 2);
-    QCOMPARE(sb.identification->structure, std::string("oe"));
+    // The identification: its data read again, the model fitted in a, evaluated on it in b.
+    QCOMPARE(sb.identification->structure, std::string("arx"));
     QCOMPARE(sb.identification->orders, sa.identification->orders);
+    QCOMPARE(QString::fromStdString(sb.identification->dataFile), file(QStringLiteral("axis.csv")));
+    QVERIFY(b.identificationPanel()->hasData());
+    QVERIFY(b.identificationPanel()->validationFit().has_value());
+    QVERIFY(std::abs(*b.identificationPanel()->validationFit() - *a.identificationPanel()->validationFit()) < 1e-9);
+    QCOMPARE(b.identificationPanel()->modelTable()->rowCount(), 1);
+    QCOMPARE(b.identificationPanel()->modelTable()->item(0, 3)->text(), a.identificationPanel()->modelTable()->item(0, 3)->text());
+    // A camera's source and mode, and the docks.
+    QCOMPARE(b.vision()->choices().value(1).kind, QStringLiteral("file"));
+    QCOMPARE(b.vision()->choices().value(1).location, video);
+    QCOMPARE(b.vision()->choices().value(1).mode, QStringLiteral("160x120@100"));
+    QVERIFY(b.findChild<QDockWidget*>(QStringLiteral("dock_io"))->isHidden());
+    QVERIFY(!b.findChild<QDockWidget*>(QStringLiteral("dock_jog"))->isHidden());
     // The same document, byte for byte, apart from the layout (each window's own size).
     auto noLayout = [](wb::session::Session s) {
       s.layout.clear();
