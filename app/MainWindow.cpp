@@ -620,6 +620,7 @@ bool MainWindow::loadRobot(const QString& nameOrPath, bool quiet, QString* why) 
   const bool fromFile = nameOrPath.contains(QLatin1Char('/')) || nameOrPath.endsWith(QLatin1String(".json")) ||
                         nameOrPath.endsWith(QLatin1String(".urdf"));
   const QString spec = fromFile ? QFileInfo(nameOrPath).absoluteFilePath() : nameOrPath;
+  robotRef_ = fromFile ? session::RobotRef{{}, spec.toStdString()} : session::RobotRef{spec.toStdString(), {}};
   identPanel_->setRobot(spec, robot_->dof());
   engine_->setSimAxes({});  // identified axes belong to the robot they were identified on
   updateTitle();
@@ -688,9 +689,13 @@ void MainWindow::publishJoints(const QVector<double>& q) {
 
 void MainWindow::showArmState(const QVector<double>& q) {
   if (!robot_ || q.size() != robot_->dof()) return;
+  // Any motion of the arm (commanded here, by the pendant, coasting after a stop) ends a
+  // replay: while the arm moves the 3D view shows the arm.
+  bool moved = false;  // (a first pose, or another robot's, is not motion)
+  for (int i = 0; !moved && liveQ_.size() == q.size() && i < q.size(); ++i) moved = std::abs(q[i] - liveQ_[i]) > 1e-4;
+  if (moved || (engine_->connected() && engine_->moving())) liveMoved_.start();
   liveQ_ = q;
-  // Motion ends a replay: while the arm moves the 3D view shows the arm.
-  if (replaying_ && engine_->connected() && engine_->moving()) endReplay();
+  if (replaying_ && liveMoved_.isValid() && liveMoved_.elapsed() < 1000) endReplay();
   if (!replaying_) armView_->setJointValues(q);
   vision_->setPose(q);
   programPanel_->setLiveJoints(q);
@@ -709,7 +714,14 @@ void MainWindow::showReplayPose(const QVector<double>& measured, const QVector<d
                              8000);
     return;
   }
-  if (engine_->connected() && engine_->moving()) {
+  const std::string recorded = replayPanel_->recording() ? replayPanel_->recording()->info.robot : std::string();
+  if (!recorded.empty() && recorded != robot_->name) {
+    statusBar()->showMessage(tr("The recording is of %1, the robot loaded is %2: not shown in the 3D view")
+                                 .arg(QString::fromStdString(recorded), QString::fromStdString(robot_->name)),
+                             8000);
+    return;
+  }
+  if ((engine_->connected() && engine_->moving()) || (liveMoved_.isValid() && liveMoved_.elapsed() < 1000)) {
     statusBar()->showMessage(tr("The arm is moving: the 3D view shows the arm, not the recording"), 5000);
     return;
   }
@@ -722,6 +734,7 @@ void MainWindow::showReplayPose(const QVector<double>& measured, const QVector<d
 void MainWindow::endReplay() {
   if (!replaying_) return;
   replaying_ = false;
+  replayPanel_->setPlaying(false);  // a playing cursor would take the view back at its next step
   armView_->setReplayBanner(QString());
   armView_->clearGhost();
   if (robot_ && liveQ_.size() == robot_->dof()) armView_->setJointValues(liveQ_);

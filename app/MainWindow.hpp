@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
+#include <QElapsedTimer>
 #include <QMainWindow>
 #include <QVector4D>
 #include <memory>
+#include <utility>
 
 #include "engine/ArmState.hpp"
 #include "engine/EngineCommand.hpp"
@@ -83,7 +85,9 @@ class MainWindow : public QMainWindow {
   ProgramBridge* programs() const { return programs_; }
   SessionKeeper* sessions() const { return sessions_; }
   /// What a person set up, for a session file.
-  session::Session captureSession() const;
+  session::Session captureSession(bool withLayout = true) const;
+  /// What the robot loaded is, as a session names it (the name it was loaded by, or its file).
+  const session::RobotRef& robotRef() const { return robotRef_; }
   /// Set the window up as the session says; a section it leaves out goes to what the window
   /// starts with. Returns what could not be applied (each part named, left at its default).
   /// The arm is never moved by it: a pose is applied only while no link is connected.
@@ -190,6 +194,14 @@ class MainWindow : public QMainWindow {
   ProgramBridge* programs_ = nullptr;
   SessionKeeper* sessions_ = nullptr;
   session::Session defaults_;  // the sections a session may leave out, as the window starts
+  session::RobotRef robotRef_;  // how the current robot was loaded (a shipped name or its file)
+ public:
+  /// Set by applySession when the pose was not applied because an arm is connected.
+  QString takePoseNote() { return std::exchange(poseNote_, QString()); }
+
+ private:
+  QString poseNote_;
+  QElapsedTimer liveMoved_;     // since the live arm last moved (a replay does not hide a moving arm)
   bool reconnectSim_ = false;
   QVector<double> simStart_;
   widgets::StopGuard* stopGuard_ = nullptr;

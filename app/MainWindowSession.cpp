@@ -13,7 +13,6 @@
 #include "SessionKeeper.hpp"
 #include "TrajectoryPanel.hpp"
 #include "VisionBridge.hpp"
-#include "model/RobotLoader.hpp"
 #include "qt/EngineController.hpp"
 
 namespace wb::app {
@@ -31,17 +30,10 @@ std::vector<session::Sphere> fromQt(const QVector<QVector4D>& v) {
 }
 }  // namespace
 
-session::Session MainWindow::captureSession() const {
+session::Session MainWindow::captureSession(bool withLayout) const {
   session::Session s;
-  if (robot_) {
-    // A shipped robot by name (it is found on any machine), anything else by its file.
-    const auto shipped = model::listRobots();
-    const bool isShipped = std::find(shipped.begin(), shipped.end(), robot_->name) != shipped.end() &&
-                           QFileInfo(QString::fromStdString(robot_->filePath)).completeBaseName() ==
-                               QString::fromStdString(robot_->name);
-    if (isShipped) s.robot.name = robot_->name;
-    else s.robot.file = QFileInfo(QString::fromStdString(robot_->filePath)).absoluteFilePath().toStdString();
-  }
+  // A shipped robot by name (it is found on any machine), anything else by its file.
+  if (robot_) s.robot = robotRef_;
   const QVector<double> q = jointPanel_->jointValues();
   s.joints.assign(q.begin(), q.end());
   s.trajectory = trajectoryPanel_->setup();
@@ -58,7 +50,7 @@ session::Session MainWindow::captureSession() const {
   s.cameras = cams;
   s.explorer = explorerPanel_->setup();
   s.identification = identPanel_->setup();
-  s.layout = saveState().toBase64().toStdString();
+  if (withLayout) s.layout = saveState().toBase64().toStdString();
   return s;
 }
 
@@ -66,13 +58,12 @@ QStringList MainWindow::applySession(const session::Session& s) {
   QStringList problems;
   // The robot first: the panels follow it. The same robot is not loaded again (that would
   // re-home a simulated arm for nothing).
-  const QString spec = !s.robot.file.empty()   ? QString::fromStdString(s.robot.file)
-                       : !s.robot.name.empty() ? QString::fromStdString(s.robot.name)
-                                               : QStringLiteral("rv2f");
-  const bool same = robot_ && (s.robot.file.empty() ? robot_->name == spec.toStdString() &&
-                                                          QFileInfo(QString::fromStdString(robot_->filePath)).completeBaseName() == spec
-                                                    : QFileInfo(QString::fromStdString(robot_->filePath)).absoluteFilePath() ==
-                                                          QFileInfo(spec).absoluteFilePath());
+  // A session without a robot (or whose robot part was broken) keeps the robot loaded.
+  const session::RobotRef want = s.robot.name.empty() && s.robot.file.empty() && robot_ ? robotRef_ : s.robot;
+  const QString spec = !want.file.empty()   ? QString::fromStdString(want.file)
+                       : !want.name.empty() ? QString::fromStdString(want.name)
+                                            : QStringLiteral("rv2f");
+  const bool same = robot_ && want == robotRef_;
   if (!same) {
     QString why;
     if (!loadRobot(spec, true, &why)) {
@@ -85,8 +76,9 @@ QStringList MainWindow::applySession(const session::Session& s) {
   if (!s.joints.empty()) {
     if (static_cast<int>(s.joints.size()) != robot_->dof())
       problems << tr("the joint pose has %1 values, the robot %2 joints: not applied").arg(s.joints.size()).arg(robot_->dof());
-    else if (engine_->connected())
-      problems << tr("the joint pose was not applied: the arm is connected (%1), and opening a session never moves it")
+    else if (engine_->connected())  // the rule, not a broken part: said in the status bar
+      poseNote_ = tr("the session's joint pose is not applied while the arm is connected (%1): opening a session "
+                     "never moves it")
                       .arg(engine_->linkName());
     else {
       jointPanel_->setJointValues(QVector<double>(s.joints.begin(), s.joints.end()));

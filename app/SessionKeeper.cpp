@@ -15,6 +15,7 @@
 
 #include "FileDialogs.hpp"
 #include "MainWindow.hpp"
+#include "ProgramPanel.hpp"
 #include "qt/EngineController.hpp"
 #include "session/SessionFile.hpp"
 
@@ -69,24 +70,26 @@ void SessionKeeper::addMenuActions(QMenu* file) {
   QAction* s = file->addAction(tr("&Save session"), this, [this] { save(); });
   s->setShortcut(QKeySequence::Save);
   QAction* sa = file->addAction(tr("Save session &as..."), this, [this] {
-    const QString p = widgets::saveFileName(window_, QStringLiteral("session"), tr("Save session as"),
-                                            path_.isEmpty() ? QStringLiteral("work.wbsession") : QFileInfo(path_).fileName(),
-                                            tr("Sessions (*.wbsession)"));
+    const QString p = chooseFile(tr("Save session as"));
     if (!p.isEmpty()) saveAs(p);
   });
   sa->setShortcut(QKeySequence::SaveAs);
 }
 
+// What counts as a change: not the dock layout (moving a dock is not work to lose) and not the
+// pose (a connected arm moves it; the one saved is the one at the time of saving).
 std::string SessionKeeper::snapshot() const {
-  session::Session s = window_->captureSession();
-  s.layout.clear();  // moving a dock is not work to lose
-  if (window_->engine()->connected()) s.joints.clear();  // the arm moves them, not the user
+  session::Session s = window_->captureSession(false);
+  s.joints.clear();
   return session::sessionToJson(s, {});
 }
 
 void SessionKeeper::markSaved() {
   saved_ = snapshot();
   modified_ = false;
+  // What the copy kept is saved (or was just replaced by another session): it goes.
+  if (lock_ && !crashCopy_) QFile::remove(autosavePath_);
+  autosaved_.clear();
   refreshTitle();
 }
 
@@ -118,35 +121,63 @@ bool SessionKeeper::open(const QString& path, bool quiet, QStringList* problemsO
   };
   if (window_->engine()->moving())
     return refuse(tr("Session not opened"), tr("The arm is moving: stop it before opening a session."));
+  const QString file = QFileInfo(path).absoluteFilePath();
   session::LoadedSession loaded;
   try {
-    loaded = session::loadSession(QFileInfo(path).absoluteFilePath().toStdString());
+    loaded = session::loadSession(file.toStdString());
   } catch (const std::exception& e) {
     return refuse(tr("Session not opened"), tr("Nothing was changed.\n\n%1").arg(QString::fromStdString(e.what())));
   }
+  // Another robot means another engine model: the link is disconnected (a simulated arm
+  // reconnects, re-homed). Asked first, as switching the robot by hand is.
+  const session::RobotRef& r = loaded.session.robot;
+  auto* engine = window_->engine();
+  if (engine->connected() && (!r.name.empty() || !r.file.empty()) && !(r == window_->robotRef())) {
+    const QString robot = QString::fromStdString(r.name.empty() ? r.file : r.name);
+    const bool sim = engine->linkName().startsWith(QLatin1String("sim"));
+    const QString what = sim ? tr("The session's robot is %1: the simulated arm is reconnected with it and starts in "
+                                  "its ready pose (the arm is re-homed).")
+                                   .arg(robot)
+                             : tr("The session's robot is %1: the engine disconnects from %2; connect again for it.")
+                                   .arg(robot, engine->linkName());
+    if (quiet && !sim) return refuse(tr("Session not opened"), what);
+    if (!quiet && QMessageBox::question(window_, tr("Open the session?"), what, QMessageBox::Yes | QMessageBox::Cancel,
+                                        QMessageBox::Cancel) != QMessageBox::Yes) {
+      if (errorOut) *errorOut = tr("cancelled");
+      return false;
+    }
+  }
   QStringList problems;
   for (const auto& p : loaded.problems) problems << QString::fromStdString(p);
-  problems += window_->applySession(loaded.session);
-  path_ = QFileInfo(path).absoluteFilePath();
+  for (const QString& p : window_->applySession(loaded.session)) problems << file + QStringLiteral(": ") + p;
+  path_ = file;
   remember(path_);
   markSaved();
+  if (!problems.isEmpty()) {
+    // What was not applied is not in the window: saving now would drop it, so it shows as a change.
+    saved_ = "{}";
+    modified_ = true;
+    refreshTitle();
+  }
   if (problemsOut) *problemsOut = problems;
   if (!problems.isEmpty() && !quiet)
     QMessageBox::warning(window_, tr("Session opened in part"),
-                         tr("Opened %1. These parts were left at their defaults:\n\n• %2")
+                         tr("Opened %1. These parts were not applied (each stays as a new window has it, or as it "
+                            "was):\n\n• %2")
                              .arg(QFileInfo(path).fileName(), problems.join(QStringLiteral("\n• "))));
-  window_->statusBar()->showMessage(problems.isEmpty() ? tr("Opened session %1").arg(path_)
-                                                       : tr("Opened session %1 (%2 part(s) at their defaults)")
-                                                             .arg(path_)
-                                                             .arg(problems.size()),
-                                    8000);
+  const QString pose = window_->takePoseNote();
+  window_->statusBar()->showMessage((problems.isEmpty() ? tr("Opened session %1").arg(path_)
+                                                        : tr("Opened session %1 (%2 part(s) not applied)")
+                                                              .arg(path_)
+                                                              .arg(problems.size())) +
+                                        (pose.isEmpty() ? QString() : QStringLiteral("; ") + pose),
+                                    10000);
   return true;
 }
 
 bool SessionKeeper::save(QString* error) {
   if (path_.isEmpty()) {
-    const QString p = widgets::saveFileName(window_, QStringLiteral("session"), tr("Save session"),
-                                            QStringLiteral("work.wbsession"), tr("Sessions (*.wbsession)"));
+    const QString p = chooseFile(tr("Save session"));
     if (p.isEmpty()) {
       if (error) *error = tr("no file chosen");
       return false;
@@ -156,9 +187,23 @@ bool SessionKeeper::save(QString* error) {
   return saveAs(path_, error);
 }
 
+QString SessionKeeper::chooseFile(const QString& title) {
+  QString p = widgets::saveFileName(window_, QStringLiteral("session"), title,
+                                    path_.isEmpty() ? QStringLiteral("work.wbsession") : QFileInfo(path_).fileName(),
+                                    tr("Sessions (*.wbsession)"));
+  if (p.isEmpty() || !QFileInfo(p).suffix().isEmpty()) return p;
+  // The dialog asked about "work"; "work.wbsession" is what gets written: ask about that one.
+  p += QStringLiteral(".wbsession");
+  if (QFileInfo::exists(p) &&
+      QMessageBox::question(window_, title, tr("%1 already exists. Replace it?").arg(QFileInfo(p).fileName()),
+                            QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel) != QMessageBox::Yes)
+    return {};
+  return p;
+}
+
 bool SessionKeeper::saveAs(const QString& pathIn, QString* errorOut) {
   QString path = QFileInfo(pathIn).absoluteFilePath();
-  if (!path.endsWith(QLatin1String(".wbsession"))) path += QStringLiteral(".wbsession");
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".wbsession");  // "work" -> "work.wbsession"
   std::string error;
   if (!session::saveSession(window_->captureSession(), path.toStdString(), error, savedBy())) {
     const QString why = QString::fromStdString(error);
@@ -170,8 +215,6 @@ bool SessionKeeper::saveAs(const QString& pathIn, QString* errorOut) {
   path_ = path;
   remember(path_);
   markSaved();
-  if (lock_ && !crashCopy_) QFile::remove(autosavePath_);  // nothing unsaved is left to keep
-  autosaved_.clear();
   window_->statusBar()->showMessage(tr("Saved session %1").arg(path_), 5000);
   return true;
 }
@@ -194,11 +237,19 @@ bool SessionKeeper::newSession() {
 
 bool SessionKeeper::maybeKeep(const QString& doing) {
   refresh();
-  if (!modified_) return true;
-  QMessageBox box(QMessageBox::Question, tr("Unsaved changes"),
-                  tr("The session %1 has changes that are not saved. Save them before %2?")
-                      .arg(path_.isEmpty() ? tr("(new)") : QFileInfo(path_).fileName(), doing),
-                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, window_);
+  const bool program = window_->programPanel()->modified();
+  if (!modified_ && !program) return true;
+  QString text = modified_ ? tr("The session %1 has changes that are not saved. Save them before %2?")
+                                 .arg(path_.isEmpty() ? tr("(new)") : QFileInfo(path_).fileName(), doing)
+                           : tr("Go on %1?").arg(doing);
+  // A session keeps the program's file, not its edits: those are saved in the Program panel.
+  if (program)
+    text += QStringLiteral("\n\n") + tr("The program in the Program panel has edits that are not saved in its file; "
+                                        "they are lost unless you save them there first (Cancel, then Program → Save).");
+  QMessageBox box(QMessageBox::Question, tr("Unsaved changes"), text,
+                  modified_ ? QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel
+                            : QMessageBox::Discard | QMessageBox::Cancel,
+                  window_);
   box.setDefaultButton(QMessageBox::Save);
   const int answer = box.exec();
   if (answer == QMessageBox::Save) return save();
@@ -244,14 +295,16 @@ bool SessionKeeper::offerRestore(bool ask) {
       return false;
     }
   }
-  crashCopy_ = false;
   QStringList problems;
   QString error;
   const QString belongsTo = QSettings().value(kAutosaveOfKey).toString();
+  const QString before = path_;
+  // While it opens the copy is still the crash's: nothing removes it.
   if (!open(autosavePath_, !ask, &problems, &error)) {
-    path_.clear();
+    path_ = before;  // not restored and not discarded: the next start offers it again
     return false;
   }
+  crashCopy_ = false;  // this run's copy from now on (kept until saved or a clean end)
   // The copy is not the session's file: it opens as unsaved work of the session it belongs to.
   path_ = belongsTo;
   saved_ = "{}";

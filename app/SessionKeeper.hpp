@@ -67,6 +67,7 @@ class SessionKeeper : public QObject {
 
  private:
   std::string snapshot() const;
+  QString chooseFile(const QString& title);  // the save dialog, with the suffix and its overwrite question
   void remember(const QString& path);
   void refreshRecentMenu();
   void refreshTitle();

@@ -112,14 +112,14 @@ bool asksForHelpOrVersion(int argc, char** argv) {
   return false;
 }
 
-// Qt's application object takes "-session ID" / "--session ID" for the X11 session manager
+// Qt's application object takes "--session ID" (as "-session ID", the X11 session manager's)
 // and removes it from the arguments before any parser sees them: the workbench's own
 // --session FILE is taken out of argv first. False when the file is missing.
 bool takeSessionArgument(int& argc, char** argv, QString& file) {
   for (int i = 1; i < argc; ++i) {
     const QByteArray a(argv[i]);
     int used = 0;
-    if (a == "--session" || a == "-session") {
+    if (a == "--session") {  // "-session ID" stays: it is the X11 session manager's
       if (i + 1 >= argc) return false;
       file = QString::fromLocal8Bit(argv[i + 1]);
       used = 2;
@@ -219,7 +219,10 @@ int main(int argc, char** argv) {
   }
   if (cli.isSet(o.replayOpt)) {
     const QString file = cli.value(o.replayOpt);
-    QObject::connect(window.replayPanel(), &wb::widgets::ReplayPanel::opened, &window, [file](bool ok, const QString& error) {
+    // The start's own open only: a later failed open in the dock is the dock's to report.
+    auto once = std::make_shared<QMetaObject::Connection>();
+    *once = QObject::connect(window.replayPanel(), &wb::widgets::ReplayPanel::opened, &window, [once](bool ok, const QString& error) {
+      QObject::disconnect(*once);
       if (!ok) {
         std::fprintf(stderr, "workbench: --replay: %s\n", qPrintable(error));
         QApplication::exit(2);

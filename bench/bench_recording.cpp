@@ -136,6 +136,10 @@ int main(int argc, char** argv) {
     const auto* r1 = r.column("q_ref1_rad");
     for (const char* name : {"q1_rad", "q_ref1_rad", "x_m", "y_m", "z_m", "wake_latency_us", "compute_us"}) {
       const auto* c = r.column(name);
+      if (!c) {
+        std::fprintf(stderr, "bench_recording: the recording has no %s column\n", name);
+        return 1;
+      }
       record::minMaxPerColumn(t, t.front(), t.back(), 1000, [c](std::size_t i) { return (*c)[i]; }, xt, xy);
       points += xt.size();
     }

@@ -364,7 +364,9 @@ QStringList IdentificationPanel::applySetup(const session::IdentSetup& s) {
   if (s.epochs > 0) spin(epochs_, s.epochs, tr("the epochs"));
   if (!s.hidden.empty()) hidden_->setText(QString::fromStdString(s.hidden));
 
-  // The data again, then the rows and the current model on it.
+  // The data again, then the rows and the current model on it; nothing of the data before.
+  data_ = ident::PreparedData{};
+  dataLabel_.clear();
   bool haveData = false;
   if (s.source == "file" && !s.dataFile.empty()) {
     haveData = loadFiles(file_->text(), validationFile_->text(), timeCol_->currentText(), inCol_->currentText(),

@@ -238,8 +238,8 @@ ReplayPanel::ReplayPanel(QWidget* parent) : QWidget(parent) {
   connect(&timer_, &QTimer::timeout, this, [this] {
     const double dt = clock_.restart() * 1e-3 * speed_;
     const double next = time_ + dt;
-    setTime(std::min(next, endTime()));
-    if (next >= endTime()) setPlaying(false);  // once to the end, then it rests there
+    setTime(std::min(next, span1_));
+    if (next >= span1_) setPlaying(false);  // once to the end of the span shown, then it rests there
   });
   for (QWidget* w : std::initializer_list<QWidget*>{compare_, closeCompare_, exportCsv_, exportPlots_, play_, back_, forward_,
                                                     scrub_, live_, whole_})
@@ -284,6 +284,13 @@ bool ReplayPanel::openFile(const QString& path, bool compare) {
         auto r = std::make_shared<record::Recording>(record::loadRecording(p));
         if (!r->column("t_s")) throw record::RecordingError(p, "", "no t_s column: not a recording of a run in time");
         if (r->rows() == 0) throw record::RecordingError(p, "", "no rows with numbers");
+        // The replay looks rows up by time: t_s must not run backwards (runs appended to one file).
+        const auto& t = *r->column("t_s");
+        for (std::size_t i = 1; i < t.size(); ++i)
+          if (t[i] < t[i - 1])
+            throw record::RecordingError(p, "t_s", "runs backwards at data row " + std::to_string(i + 1) + " (" +
+                                                       std::to_string(t[i]) + " s after " + std::to_string(t[i - 1]) +
+                                                       " s): not one run");
         *result = std::move(r);
       },
       [this, result](const QString& error) {
@@ -339,7 +346,8 @@ void ReplayPanel::finishOpen(const QString& error) {
   showSummary();
   redraw();
   moveCursor();
-  emitPose();
+  // (The 3D view is offered the recording when the cursor moves, not by opening it.)
+  timeLabel_->setText(tr("t = %1 s of %2 s").arg(fixed(0.0, 3), fixed(endTime() - startTime(), 3)));
   emit opened(true, QString());
 }
 
@@ -378,7 +386,7 @@ void ReplayPanel::stepCycles(int n) {
 }
 
 void ReplayPanel::setPlaying(bool on) {
-  if (on && (!a_ || time_ >= endTime())) {
+  if (on && (!a_ || time_ >= span1_)) {
     if (!a_) on = false;
     else time_ = span0_;  // at the end: from the start of the span again
   }
@@ -544,8 +552,11 @@ void ReplayPanel::emitPose() {
     cmd.push_back(ca_.qCmd[j] ? (*ca_.qCmd[j])[row] : q.back());
   }
   const QString name = QFileInfo(QString::fromStdString(a_->path)).fileName();
-  emit replayPose(q, cmd, tr("REPLAY %1 — t = %2 s — the arm shown is the recording, the ghost its command")
-                              .arg(name, fixed(time_ - startTime(), 3)));
+  const bool commanded = !ca_.qCmd.empty() && ca_.qCmd.front();
+  emit replayPose(q, cmd,
+                  (commanded ? tr("REPLAY %1 — t = %2 s — the arm shown is the recording, the ghost its command")
+                             : tr("REPLAY %1 — t = %2 s — the arm shown is the recording"))
+                      .arg(name, fixed(time_ - startTime(), 3)));
 }
 
 void ReplayPanel::showSummary() {

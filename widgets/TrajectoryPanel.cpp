@@ -260,7 +260,8 @@ bool TrajectoryPanel::applySetup(const session::TrajectorySetup& s, QString& err
   const bool relevant = s.path.type == "line" || (near(shown.a, s.path.a) && near(shown.b, s.path.b) &&
                                                   (s.path.type != "helix" || near(shown.pitch, s.path.pitch)));
   if (!relevant3 || !relevant || !near(shown.duration, s.path.duration)) {
-    error = tr("a value of the path is outside what the fields take (±5 m, ±100 s): the nearest is shown");
+    error = tr("a value of the path is outside what the fields take (points ±5 m, a and b 0–5 m, pitch ±5 m, "
+               "duration ±100 s): the nearest is shown");
     return false;
   }
   error = errorText();

@@ -15,9 +15,9 @@ namespace wb::record {
 /// The last row with t[row] <= time (t ascending); 0 when time is before the first row.
 [[nodiscard]] std::size_t rowAt(const std::vector<double>& t, double time);
 
-/// The rows with t in [t0, t1], at most two points per column of `columns` equal parts: the
-/// smallest and largest value(i) in the column, in the order they occur, at the column's
-/// first time. When the window holds at most 2 * columns rows they are all given as they are.
+/// The rows with t in [t0, t1] (t ascending), at most two points per column of `columns`
+/// equal parts: the smallest and largest value(i) in the column, in the order they occur, both
+/// at the time of the earlier of the two (an empty column's share goes to the next rows). When the window holds at most 2 * columns rows they are all given as they are.
 /// `value(i)` is the row's value (a column, or a difference of two). Output vectors are
 /// cleared first.
 template <class Value>

@@ -1,8 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "session/SessionFile.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -381,24 +386,33 @@ std::string sessionToJson(const Session& s, const std::string& baseDir, const st
 bool saveSession(const Session& s, const std::string& path, std::string& error, const std::string& savedBy) {
   const std::string baseDir = fs::absolute(fs::path(path)).parent_path().string();
   const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = path + ": cannot be written";
-      return false;
-    }
-    out << sessionToJson(s, baseDir, savedBy);
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      error = path + ": writing failed (disk full?)";
-      return false;
-    }
+  const std::string text = sessionToJson(s, baseDir, savedBy);
+  // On disk before it replaces the old file (fsync), so a power cut leaves one or the other whole.
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) {
+    error = path + ": cannot be written (" + std::strerror(errno) + ")";
+    return false;
+  }
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    done += static_cast<std::size_t>(n);
+  }
+  const int writeErrno = done == text.size() ? 0 : errno;
+  const bool synced = writeErrno == 0 && ::fsync(fd) == 0;
+  const int syncErrno = synced ? 0 : errno;
+  ::close(fd);
+  if (!synced) {
+    std::remove(tmp.c_str());
+    error = path + ": writing failed (" + std::strerror(writeErrno ? writeErrno : syncErrno) + ")";
+    return false;
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
     std::remove(tmp.c_str());
-    error = path + ": cannot be replaced";
+    error = path + ": cannot be replaced (" + std::strerror(e) + ")";
     return false;
   }
   return true;

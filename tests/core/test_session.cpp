@@ -223,7 +223,7 @@ TEST(SessionFile, SavingWhereItCannotLeavesNothingAndSaysWhy) {
   TempDir t;
   std::string error;
   EXPECT_FALSE(saveSession(fullSession(t), "/nonexistent/dir/s.wbsession", error));
-  EXPECT_EQ(error, "/nonexistent/dir/s.wbsession: cannot be written");
+  EXPECT_EQ(error, "/nonexistent/dir/s.wbsession: cannot be written (No such file or directory)");
   // Over an existing session: the old one stays whole until the new one is complete.
   const std::string file = (t.dir / "s.wbsession").string();
   ASSERT_TRUE(saveSession(fullSession(t), file, error)) << error;

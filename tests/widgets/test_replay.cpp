@@ -98,6 +98,7 @@ class TestReplay : public QObject {
     QString error;
     QVERIFY2(openAndWait(p, file(QStringLiteral("a.csv")), false, &error), qPrintable(error));
     QCOMPARE(p->recording()->rows(), std::size_t(20000));
+    QVERIFY(!w.replaying());  // opening does not take the 3D view; moving the cursor does
     QVERIFY2(p->summaryText().contains(QStringLiteral("20000 cycles, 0 dropped, stopped: ")), qPrintable(p->summaryText()));
     // The tracking error per joint: max 2 mrad times the joint's number, RMS that over √2.
     QTableWidget* t = p->comparisonTable();
@@ -128,8 +129,8 @@ class TestReplay : public QObject {
     QVERIFY(w.connectEngine(QStringLiteral("sim")));
     auto* p = w.replayPanel();
     QVERIFY(openAndWait(p, file(QStringLiteral("a.csv"))));
-    p->setTime(p->recording()->column("t_s")->at(8000));
-    QVERIFY(w.replaying());
+    // The simulated arm settles after connecting: the cursor takes the view once it is still.
+    QTRY_VERIFY_WITH_TIMEOUT((p->setTime(p->recording()->column("t_s")->at(8000)), w.replaying()), 5000);
     QVERIFY2(w.armView()->replayBanner().contains(QStringLiteral("REPLAY a.csv — t = 28.000 s")),
              qPrintable(w.armView()->replayBanner()));
     QVERIFY(w.armView()->ghostShown());
@@ -145,8 +146,7 @@ class TestReplay : public QObject {
     QVERIFY(w.armView()->replayBanner().isEmpty());
     QVERIFY(!w.armView()->ghostShown());
     // Back in replay, then the arm moves: the 3D view shows the arm at once.
-    p->setTime(10.0);
-    QVERIFY(w.replaying());
+    QTRY_VERIFY_WITH_TIMEOUT((p->setTime(10.0), w.replaying()), 5000);
     Eigen::VectorXd target = w.robot()->readyPose();
     target[0] += 1.0;  // slowly: it still moves when the cursor is tried again below
     w.engine()->post(wb::engine::EngineCommand::run(std::make_shared<wb::engine::MoveTo>(*w.robot(), target, 0.1)));
@@ -277,6 +277,38 @@ class TestReplay : public QObject {
     QVERIFY(!p->comparison());
   }
 
+  void aControllerExplorerRunComparesAsASecondRecording() {
+    // The explorer's Export CSV: t_s, q, q_ref, tau, step_us, and no sidecar.
+    QFile f(file(QStringLiteral("explorer.csv")));
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    QTextStream s(&f);
+    s.setRealNumberPrecision(12);
+    s << "t_s";
+    for (const char* g : {"q", "q_ref", "tau"})
+      for (int j = 1; j <= 6; ++j) s << ',' << g << j << (g[0] == 't' ? "_nm" : "_rad");
+    s << ",step_us\n";
+    for (int k = 0; k < 3000; ++k) {
+      const double t = k * 1e-3;
+      s << t;
+      for (int j = 0; j < 6; ++j) s << ',' << 0.5 - 1e-3 * (j + 1) * std::sin(5 * t);
+      for (int j = 0; j < 6; ++j) s << ',' << 0.5;
+      for (int j = 0; j < 6; ++j) s << ',' << 1.0;
+      s << ",12\n";
+    }
+    s.flush();
+    f.close();
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    auto* p = w.replayPanel();
+    QVERIFY(openAndWait(p, file(QStringLiteral("a.csv"))));
+    QString error;
+    QVERIFY2(openAndWait(p, f.fileName(), true, &error), qPrintable(error));
+    QTableWidget* t = p->comparisonTable();
+    for (int j = 0; j < 6; ++j) QVERIFY(std::abs(t->item(j, 3)->text().toDouble() - (j + 1)) < 2e-3);  // 1 mrad per joint index
+    QVERIFY2(p->summaryText().contains(QStringLiteral("2nd: <b>explorer.csv</b>")), qPrintable(p->summaryText()));
+  }
+
   void aMalformedRowIsNamedAndTheRestLoads() {
     QFile in(file(QStringLiteral("b.csv")));
     QVERIFY(in.open(QIODevice::ReadOnly));
@@ -311,6 +343,14 @@ class TestReplay : public QObject {
     QVERIFY2(error.contains(f.fileName() + QStringLiteral(": no t_s column")), qPrintable(error));
     QVERIFY2(p->message().startsWith(QStringLiteral("Not opened: ")), qPrintable(p->message()));
     QCOMPARE(p->recording()->rows(), std::size_t(20000));  // the open one stays
+    // Two runs appended to one file: time runs backwards, and the replay could not find its rows.
+    QFile twice(file(QStringLiteral("twice.csv")));
+    QVERIFY(twice.open(QIODevice::WriteOnly));
+    twice.write("t_s,q1_rad\n0,0\n1,0\n0.5,0\n");
+    twice.close();
+    QVERIFY(!openAndWait(p, twice.fileName(), false, &error));
+    QVERIFY2(error.contains(twice.fileName() + QStringLiteral(": t_s: runs backwards at data row 3")), qPrintable(error));
+    QCOMPARE(p->recording()->rows(), std::size_t(20000));
   }
 
   void aRecordingOfAnotherArmIsNotDrawnOnThisOne() {

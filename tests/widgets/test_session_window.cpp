@@ -17,6 +17,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QSysInfo>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -30,12 +31,13 @@
 #include "TrajectoryPanel.hpp"
 #include "VisionBridge.hpp"
 #include "WidgetTestMain.hpp"
+#include "qt/EngineController.hpp"
 #include "session/SessionFile.hpp"
 
 using wb::app::MainWindow;
 
 namespace {
-void answerNext(QMessageBox::StandardButton button, QString* text = nullptr) {
+void answerNext(QMessageBox::StandardButton button, QString* text = nullptr, int tries = 100) {
   QTimer::singleShot(100, [=] {
     for (QWidget* w : QApplication::topLevelWidgets())
       if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible()) {
@@ -43,7 +45,21 @@ void answerNext(QMessageBox::StandardButton button, QString* text = nullptr) {
         box->button(button)->click();
         return;
       }
-    answerNext(button, text);
+    if (tries > 0) answerNext(button, text, tries - 1);  // not up yet (given up after 10 s)
+  });
+}
+
+// Click the button with this text on the next message box, once it is up.
+void clickWhenUp(const QString& label, int tries = 100) {
+  QTimer::singleShot(100, [label, tries] {
+    for (QWidget* top : QApplication::topLevelWidgets())
+      if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible())
+        for (QAbstractButton* b : box->buttons())
+          if (b->text() == label) {
+            b->click();
+            return;  // the click ends the dialog: the lists walked here are stale
+          }
+    if (tries > 0) clickWhenUp(label, tries - 1);  // not up yet (given up after 10 s)
   });
 }
 
@@ -315,6 +331,72 @@ class TestSession : public QObject {
     QVERIFY(!QFile::exists(copy));
   }
 
+  void aCopyLeftByARunThatDiedIsFoundThroughItsStaleLock() {
+    // What a killed run leaves: the copy, and a lock file naming a process that is gone.
+    const QString copy = file(QStringLiteral("died.wbsession"));
+    {
+      QFile f(copy);
+      QVERIFY(f.open(QIODevice::WriteOnly));
+      f.write(R"({"format": "wb-session/1", "trajectory": {"path": {"type": "line", "start": [0.3, 0, 0.3], "end": [0.3, 0.1, 0.3], "duration": 2}, "knots": 7}})");
+      QFile lock(copy + QStringLiteral(".lock"));
+      QVERIFY(lock.open(QIODevice::WriteOnly));
+      lock.write(QByteArray::number(0x3fffffff) + "\ntest_session_window\n" + QSysInfo::machineHostName().toUtf8() + "\n");
+    }
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    w.sessions()->setAutosavePath(copy);
+    QVERIFY(w.sessions()->hasCrashCopy());
+    QVERIFY(w.sessions()->offerRestore(false));
+    QCOMPARE(w.trajectoryPanel()->knotCount()->value(), 7);
+  }
+
+  void connectingOrDisconnectingIsNotAChange() {
+    MainWindow w;
+    openWindow(w);
+    if (QTest::currentTestFailed()) return;
+    QVERIFY(w.connectEngine(QStringLiteral("sim")));
+    QTRY_VERIFY(w.engine()->lastStatus().cycles > 20);
+    w.sessions()->refresh();
+    QVERIFY(!w.sessions()->modified());
+    w.disconnectEngine();
+    w.sessions()->refresh();
+    QVERIFY(!w.sessions()->modified());
+  }
+
+  void aSessionOpenedInPartShowsAsChangedAndAnotherRobotIsAskedFor() {
+    MainWindow a;
+    openWindow(a);
+    if (QTest::currentTestFailed()) return;
+    const QString program = file(QStringLiteral("part.wbprog.json"));
+    QVERIFY(QFile::copy(QStringLiteral(WB_RESOURCE_DIR "/programs/rv2f-pick-and-place.wbprog.json"), program));
+    QString error;
+    QVERIFY(a.programPanel()->openFile(program, error));
+    QVERIFY(a.sessions()->saveAs(file(QStringLiteral("part.wbsession")), &error));
+    QVERIFY(QFile::remove(program));
+    // Opened with a part missing: marked as changed, since saving now would drop that part.
+    MainWindow b;
+    openWindow(b);
+    if (QTest::currentTestFailed()) return;
+    QStringList problems;
+    QVERIFY(b.sessions()->open(file(QStringLiteral("part.wbsession")), true, &problems, &error));
+    QCOMPARE(problems.size(), 1);
+    QVERIFY(b.sessions()->modified());
+    QVERIFY(b.isWindowModified());
+    // Another robot while an arm is connected: asked first; Cancel changes nothing.
+    MainWindow c;
+    QVERIFY(c.loadRobot(QStringLiteral("stanford")));
+    c.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&c));
+    QVERIFY(c.connectEngine(QStringLiteral("sim")));
+    QString question;
+    answerNext(QMessageBox::Cancel, &question);
+    QVERIFY(!c.sessions()->open(file(QStringLiteral("part.wbsession")), false, nullptr, &error));
+    QVERIFY2(question.contains(QStringLiteral("the simulated arm is reconnected")), qPrintable(question));
+    QCOMPARE(QString::fromStdString(c.robot()->name), QStringLiteral("stanford"));
+    QVERIFY(c.engine()->connected());
+  }
+
   void aDeclinedCopyIsRemoved() {
     const QString copy = file(QStringLiteral("declined.wbsession"));
     {
@@ -327,15 +409,7 @@ class TestSession : public QObject {
     if (QTest::currentTestFailed()) return;
     w.sessions()->setAutosavePath(copy);
     QVERIFY(w.sessions()->hasCrashCopy());
-    QTimer::singleShot(100, [] {
-      for (QWidget* top : QApplication::topLevelWidgets())
-        if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible())
-          for (QAbstractButton* b : box->buttons())
-            if (b->text() == QLatin1String("Discard")) {
-              b->click();
-              return;  // the click ends the dialog: the lists walked here are stale
-            }
-    });
+    clickWhenUp(QStringLiteral("Discard"));
     QVERIFY(!w.sessions()->offerRestore(true));
     QVERIFY(!QFile::exists(copy));
     QVERIFY(w.trajectoryPanel()->knotCount()->value() != 5);
