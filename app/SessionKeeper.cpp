@@ -48,7 +48,11 @@ void SessionKeeper::setAutosavePath(const QString& file) {
   auto lock = std::make_unique<QLockFile>(file + QStringLiteral(".lock"));
   lock->setStaleLockTime(0);  // stale only when the run that holds it is gone
   crashCopy_ = false;
-  if (!lock->tryLock(0)) return;  // another workbench owns the copy: this one keeps none
+  if (!lock->tryLock(0)) {  // another workbench owns the copy: this one keeps none, and says so
+    window_->statusBar()->showMessage(
+        tr("Another workbench is running and keeps the autosave copy: this one keeps none (save your work)"), 15000);
+    return;
+  }
   lock_ = std::move(lock);
   crashCopy_ = QFileInfo::exists(file);
 }

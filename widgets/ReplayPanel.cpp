@@ -151,14 +151,17 @@ ReplayPanel::ReplayPanel(QWidget* parent) : QWidget(parent) {
 
   table_ = new QTableWidget(0, 5);
   table_->setObjectName(QStringLiteral("replayComparison"));
-  table_->setHorizontalHeaderLabels({tr("joint"), tr("max |e|"), tr("RMS e"), tr("max |e| 2nd"), tr("RMS e 2nd")});
-  table_->setToolTip(tr("Tracking error q_ref − q per joint [mrad]: the recording's, and the second one's when open"));
+  table_->setHorizontalHeaderLabels({tr("joint"), tr("max"), tr("RMS"), tr("2nd max"), tr("2nd RMS")});
+  table_->setToolTip(tr("Tracking error q_ref − q per joint, max |e| and RMS [mrad]: the recording's, and the second one's when open"));
   table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setMinimumHeight(90);
   table_->verticalHeader()->setDefaultSectionSize(20);
   table_->hide();
+  auto* caption = new QLabel(tr("Tracking error q_ref − q per joint [mrad]:"));
+  side->addWidget(caption);
   side->addWidget(table_, 1);
   side->addStretch(0);
   body->addWidget(chooseBox);
@@ -167,7 +170,17 @@ ReplayPanel::ReplayPanel(QWidget* parent) : QWidget(parent) {
   const QString yTitles[4] = {tr("joint [°]"), tr("q_ref − q [mrad]"), tr("tool [mm]"), tr("cycle [µs]")};
   for (int k = 0; k < 4; ++k) {
     // One time axis title per column, under the lower plots: the upper ones share it.
-    plots_[k] = makePlot(this, QStringLiteral("replayPlot%1").arg(k), yTitles[k], k >= 2 ? tr("time [s]") : QString());
+    plots_[k] = makePlot(this, QStringLiteral("replayPlot%1").arg(k), yTitles[k]);
+    // Four plots in a dock: smaller axis titles, and the time title only under the lower two.
+    for (const auto axis : {QwtPlot::yLeft, QwtPlot::xBottom}) {
+      QwtText title = plots_[k]->axisTitle(axis);
+      QFont font = title.font();
+      font.setPointSizeF(font.pointSizeF() * 0.85);
+      font.setBold(false);
+      title.setFont(font);
+      if (axis == QwtPlot::xBottom && k < 2) title = QwtText();
+      plots_[k]->setAxisTitle(axis, title);
+    }
     plots_[k]->setMinimumHeight(110);
     plots_[k]->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);  // may shrink below its hint
     cursor_[k] = new QwtPlotMarker;
