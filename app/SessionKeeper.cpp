@@ -116,6 +116,28 @@ void SessionKeeper::refreshTitle() {
   emit titleChanged();
 }
 
+// Another robot means another engine model: the link is disconnected (a simulated arm
+// reconnects, re-homed). Asked first, as switching the robot by hand is; unattended (quiet)
+// only a simulated arm is switched. False: `why` says why, or is empty when the user said no.
+bool SessionKeeper::confirmRobot(const session::RobotRef& r, bool quiet, QString& why) {
+  auto* engine = window_->engine();
+  if (!engine->connected() || (r.name.empty() && r.file.empty()) || r == window_->robotRef()) return true;
+  const QString robot = QString::fromStdString(r.name.empty() ? r.file : r.name);
+  const bool sim = engine->linkName().startsWith(QLatin1String("sim"));
+  const QString what = sim ? tr("The session's robot is %1: the simulated arm is reconnected with it and starts in "
+                                "its ready pose (the arm is re-homed).")
+                                 .arg(robot)
+                           : tr("The session's robot is %1: the engine disconnects from %2; connect again for it.")
+                                 .arg(robot, engine->linkName());
+  if (quiet) {
+    if (sim) return true;
+    why = what;
+    return false;
+  }
+  return QMessageBox::question(window_, tr("Switch the robot?"), what, QMessageBox::Yes | QMessageBox::Cancel,
+                               QMessageBox::Cancel) == QMessageBox::Yes;
+}
+
 bool SessionKeeper::open(const QString& path, bool quiet, QStringList* problemsOut, QString* errorOut) {
   auto refuse = [&](const QString& title, const QString& why) {
     if (errorOut) *errorOut = why;
@@ -132,24 +154,11 @@ bool SessionKeeper::open(const QString& path, bool quiet, QStringList* problemsO
   } catch (const std::exception& e) {
     return refuse(tr("Session not opened"), tr("Nothing was changed.\n\n%1").arg(QString::fromStdString(e.what())));
   }
-  // Another robot means another engine model: the link is disconnected (a simulated arm
-  // reconnects, re-homed). Asked first, as switching the robot by hand is.
-  const session::RobotRef& r = loaded.session.robot;
-  auto* engine = window_->engine();
-  if (engine->connected() && (!r.name.empty() || !r.file.empty()) && !(r == window_->robotRef())) {
-    const QString robot = QString::fromStdString(r.name.empty() ? r.file : r.name);
-    const bool sim = engine->linkName().startsWith(QLatin1String("sim"));
-    const QString what = sim ? tr("The session's robot is %1: the simulated arm is reconnected with it and starts in "
-                                  "its ready pose (the arm is re-homed).")
-                                   .arg(robot)
-                             : tr("The session's robot is %1: the engine disconnects from %2; connect again for it.")
-                                   .arg(robot, engine->linkName());
-    if (quiet && !sim) return refuse(tr("Session not opened"), what);
-    if (!quiet && QMessageBox::question(window_, tr("Open the session?"), what, QMessageBox::Yes | QMessageBox::Cancel,
-                                        QMessageBox::Cancel) != QMessageBox::Yes) {
-      if (errorOut) *errorOut = tr("cancelled");
-      return false;
-    }
+  QString why;
+  if (!confirmRobot(loaded.session.robot, quiet, why)) {
+    if (!why.isEmpty()) return refuse(tr("Session not opened"), why);
+    if (errorOut) *errorOut = tr("cancelled");
+    return false;
   }
   QStringList problems;
   for (const auto& p : loaded.problems) problems << QString::fromStdString(p);
@@ -230,6 +239,8 @@ bool SessionKeeper::newSession() {
   }
   session::Session fresh;
   fresh.robot.name = "rv2f";
+  QString why;
+  if (!confirmRobot(fresh.robot, false, why)) return false;
   const QStringList problems = window_->applySession(fresh);
   path_.clear();
   markSaved();

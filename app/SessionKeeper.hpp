@@ -11,6 +11,8 @@
 #include <memory>
 #include <string>
 
+#include "session/Session.hpp"
+
 class QMenu;
 class QWidget;
 
@@ -67,7 +69,8 @@ class SessionKeeper : public QObject {
 
  private:
   std::string snapshot() const;
-  QString chooseFile(const QString& title);  // the save dialog, with the suffix and its overwrite question
+  QString chooseFile(const QString& title);
+  bool confirmRobot(const session::RobotRef& r, bool quiet, QString& why);  // the save dialog, with the suffix and its overwrite question
   void remember(const QString& path);
   void refreshRecentMenu();
   void refreshTitle();
