@@ -31,7 +31,7 @@ endfunction()
 # ---- foundations
 wb_core_headers(concurrency)           # LatestValue, SpscRing: lock-free hand-overs between threads
 target_link_libraries(wb_concurrency INTERFACE Threads::Threads)
-wb_core_library(util util/Printable.cpp util/ProcessStats.cpp util/SearchPath.cpp util/Statistics.cpp)
+wb_core_library(util util/Printable.cpp util/ProcessStats.cpp util/SearchPath.cpp util/Statistics.cpp util/TextFile.cpp)
 target_compile_definitions(wb_util PRIVATE WB_RESOURCE_DIR="${WB_RESOURCE_DIR}")
 wb_core_library(math math/Rotation.cpp)
 target_link_libraries(wb_math PUBLIC Eigen3::Eigen)

@@ -168,34 +168,38 @@ void TrajectoryPanel::setRobot(const model::RobotModel& m) {
   else recompute();
 }
 
+void TrajectoryPanel::showSpec(const trajectory::PathSpec& spec, int knots, const QString& placement) {
+  loading_ = true;  // one recompute when all is set, not one per field
+  const QSignalBlocker b1(type_), b2(knots_), b3(placement_);
+  type_->setCurrentText(QString::fromStdString(spec.type));
+  showFieldsFor(type_->currentText());
+  auto set3 = [&](const char* vec, const Eigen::Vector3d& v) {
+    for (int k = 0; k < 3; ++k) {
+      QDoubleSpinBox* f = fields_.value(QStringLiteral("%1.%2").arg(vec, kAxes[k]));
+      const QSignalBlocker b(f);
+      f->setValue(v[k]);
+    }
+  };
+  set3("start", spec.start), set3("end", spec.end), set3("centre", spec.centre);
+  set3("u", spec.u), set3("v", spec.v);
+  for (auto [key, val] : {std::pair<const char*, double>{"a", spec.a},
+                          {"b", spec.b},
+                          {"pitch", spec.pitch},
+                          {"duration", spec.duration}}) {
+    QDoubleSpinBox* f = fields_.value(QString::fromLatin1(key));
+    const QSignalBlocker b(f);
+    f->setValue(val);
+  }
+  knots_->setValue(knots);
+  placement_->setCurrentText(placement);
+  loading_ = false;
+}
+
 void TrajectoryPanel::applyPreset(int index) {
   if (!robot_ || index < 0) return;
   try {
     const trajectory::Preset p = trajectory::loadPreset(preset_->itemData(index).toString().toStdString(), robot_->name);
-    loading_ = true;
-    const QSignalBlocker b1(type_), b2(knots_), b3(placement_);
-    type_->setCurrentText(QString::fromStdString(p.path.type));
-    showFieldsFor(type_->currentText());
-    auto set3 = [&](const char* vec, const Eigen::Vector3d& v) {
-      for (int k = 0; k < 3; ++k) {
-        QDoubleSpinBox* s = fields_.value(QStringLiteral("%1.%2").arg(vec, kAxes[k]));
-        const QSignalBlocker b(s);
-        s->setValue(v[k]);
-      }
-    };
-    set3("start", p.path.start), set3("end", p.path.end), set3("centre", p.path.centre);
-    set3("u", p.path.u), set3("v", p.path.v);
-    for (auto [key, val] : {std::pair<const char*, double>{"a", p.path.a},
-                            {"b", p.path.b},
-                            {"pitch", p.path.pitch},
-                            {"duration", p.path.duration}}) {
-      QDoubleSpinBox* s = fields_.value(QString::fromLatin1(key));
-      const QSignalBlocker b(s);
-      s->setValue(val);
-    }
-    knots_->setValue(p.knots);
-    placement_->setCurrentText(QString::fromLatin1(trajectory::placementName(p.placement)));
-    loading_ = false;
+    showSpec(p.path, p.knots, QString::fromLatin1(trajectory::placementName(p.placement)));
     recompute();
   } catch (const std::exception& e) {
     loading_ = false;
@@ -215,36 +219,11 @@ session::TrajectorySetup TrajectoryPanel::setup() const {
 }
 
 bool TrajectoryPanel::applySetup(const session::TrajectorySetup& s, QString& error) {
-  {
-    loading_ = true;
-    const QSignalBlocker b1(type_), b2(knots_), b3(placement_);
-    type_->setCurrentText(QString::fromStdString(s.path.type));
-    showFieldsFor(type_->currentText());
-    auto set3 = [&](const char* vec, const Eigen::Vector3d& v) {
-      for (int k = 0; k < 3; ++k) {
-        QDoubleSpinBox* f = fields_.value(QStringLiteral("%1.%2").arg(vec, kAxes[k]));
-        const QSignalBlocker b(f);
-        f->setValue(v[k]);
-      }
-    };
-    set3("start", s.path.start), set3("end", s.path.end), set3("centre", s.path.centre);
-    set3("u", s.path.u), set3("v", s.path.v);
-    for (auto [key, val] : {std::pair<const char*, double>{"a", s.path.a},
-                            {"b", s.path.b},
-                            {"pitch", s.path.pitch},
-                            {"duration", s.path.duration}}) {
-      QDoubleSpinBox* f = fields_.value(QString::fromLatin1(key));
-      const QSignalBlocker b(f);
-      f->setValue(val);
-    }
-    knots_->setValue(s.knots);
-    placement_->setCurrentText(QString::fromStdString(s.placement));
-    for (trajectory::Method m : trajectory::allMethods()) {
-      QCheckBox* box = methods_.value(static_cast<int>(m));
-      const QSignalBlocker b(box);
-      box->setChecked(std::find(s.methods.begin(), s.methods.end(), trajectory::methodName(m)) != s.methods.end());
-    }
-    loading_ = false;
+  showSpec(s.path, s.knots, QString::fromStdString(s.placement));
+  for (trajectory::Method m : trajectory::allMethods()) {
+    QCheckBox* box = methods_.value(static_cast<int>(m));
+    const QSignalBlocker b(box);
+    box->setChecked(std::find(s.methods.begin(), s.methods.end(), trajectory::methodName(m)) != s.methods.end());
   }
   recompute();
   // A value outside a field's range is clamped by the field: say so rather than show another path.

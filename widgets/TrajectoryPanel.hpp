@@ -73,6 +73,8 @@ class TrajectoryPanel : public QWidget {
                            const QString& unit);
   void showFieldsFor(const QString& type);
   trajectory::PathSpec spec() const;
+  /// Put a path, its knots and placement into the fields without recomputing.
+  void showSpec(const trajectory::PathSpec& spec, int knots, const QString& placement);
   void showFrame(double t);
 
   std::unique_ptr<model::RobotModel> robot_;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "util/JsonReader.hpp"
+#include "util/TextFile.hpp"
 #include "util/Printable.hpp"
 
 namespace wb::program {
@@ -146,15 +147,7 @@ Program parseProgram(const std::string& text, const std::string& origin) {
 }
 
 Program loadProgram(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ProgramError(path, "", "cannot open the file");
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg()));
-  if (size > kMaxText) throw ProgramError(path, "", "larger than 64 MB: not a program file");
-  in.seekg(0);
-  std::string text(size, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(size));
-  return parseProgram(text, path);
+  return parseProgram(util::readTextFile<ProgramError>(path, kMaxText, "a program file"), path);
 }
 
 std::string programToJson(const Program& p) {
@@ -206,26 +199,7 @@ std::string programToJson(const Program& p) {
 }
 
 bool saveProgram(const Program& p, const std::string& path, std::string& error) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      error = path + ": cannot be written";
-      return false;
-    }
-    out << programToJson(p);
-    out.flush();
-    if (!out) {
-      error = path + ": writing failed (disk full?)";
-      return false;
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    error = path + ": cannot be replaced";
-    return false;
-  }
-  return true;
+  return util::writeFileAtomically(path, programToJson(p), error);
 }
 
 }  // namespace wb::program

@@ -1,13 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "session/SessionFile.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -16,6 +10,7 @@
 #include "trajectory/JointTrajectory.hpp"
 #include "trajectory/Knots.hpp"
 #include "util/JsonReader.hpp"
+#include "util/TextFile.hpp"
 
 namespace wb::session {
 namespace fs = std::filesystem;
@@ -306,15 +301,8 @@ LoadedSession parseSession(const std::string& textIn, const std::string& origin,
 }
 
 LoadedSession loadSession(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SessionError(path, "", "cannot open the file");
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<std::size_t>(std::max<std::streamoff>(0, in.tellg()));
-  if (size > kMaxText) throw SessionError(path, "", "larger than 64 MB: not a session file");
-  in.seekg(0);
-  std::string t(size, '\0');
-  in.read(t.data(), static_cast<std::streamsize>(size));
-  return parseSession(t, path, fs::absolute(fs::path(path)).parent_path().string());
+  return parseSession(util::readTextFile<SessionError>(path, kMaxText, "a session file"), path,
+                      fs::absolute(fs::path(path)).parent_path().string());
 }
 
 std::string sessionToJson(const Session& s, const std::string& baseDir, const std::string& savedBy) {
@@ -385,37 +373,7 @@ std::string sessionToJson(const Session& s, const std::string& baseDir, const st
 
 bool saveSession(const Session& s, const std::string& path, std::string& error, const std::string& savedBy) {
   const std::string baseDir = fs::absolute(fs::path(path)).parent_path().string();
-  const std::string tmp = path + ".tmp";
-  const std::string text = sessionToJson(s, baseDir, savedBy);
-  // On disk before it replaces the old file (fsync), so a power cut leaves one or the other whole.
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    error = path + ": cannot be written (" + std::strerror(errno) + ")";
-    return false;
-  }
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    done += static_cast<std::size_t>(n);
-  }
-  const int writeErrno = done == text.size() ? 0 : errno;
-  const bool synced = writeErrno == 0 && ::fsync(fd) == 0;
-  const int syncErrno = synced ? 0 : errno;
-  ::close(fd);
-  if (!synced) {
-    std::remove(tmp.c_str());
-    error = path + ": writing failed (" + std::strerror(writeErrno ? writeErrno : syncErrno) + ")";
-    return false;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    std::remove(tmp.c_str());
-    error = path + ": cannot be replaced (" + std::strerror(e) + ")";
-    return false;
-  }
-  return true;
+  return util::writeFileAtomically(path, sessionToJson(s, baseDir, savedBy), error);
 }
 
 }  // namespace wb::session

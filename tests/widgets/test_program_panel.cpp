@@ -12,6 +12,7 @@
 #include <QUndoStack>
 
 #include "ArmView.hpp"
+#include "DialogAnswers.hpp"
 #include "JogPanel.hpp"
 #include "MainWindow.hpp"
 #include "ProgramBridge.hpp"
@@ -28,18 +29,6 @@ void hold(QPushButton* b, int ms) {
   QTest::mousePress(b, Qt::LeftButton);
   QTest::qWait(ms);
   QTest::mouseRelease(b, Qt::LeftButton);
-}
-// Answer the next message box with `button` once it is up.
-void answerNextQuestion(QMessageBox::StandardButton button, QString* text = nullptr) {
-  QTimer::singleShot(100, [=] {
-    for (QWidget* w : QApplication::topLevelWidgets())
-      if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible()) {
-        if (text) *text = box->text();
-        box->button(button)->click();
-        return;
-      }
-    answerNextQuestion(button, text);  // not up yet
-  });
 }
 Eigen::Vector3d tool(const MainWindow& w, const QVector<double>& q) {
   return wb::kinematics::toolPose(*w.robot(), Eigen::Map<const Eigen::VectorXd>(q.constData(), q.size())).p;

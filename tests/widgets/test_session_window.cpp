@@ -22,6 +22,7 @@
 #include <QTest>
 
 #include "CameraPanel.hpp"
+#include "DialogAnswers.hpp"
 #include "ControllerExplorerPanel.hpp"
 #include "IdentificationPanel.hpp"
 #include "JointPanel.hpp"
@@ -37,32 +38,6 @@
 using wb::app::MainWindow;
 
 namespace {
-void answerNext(QMessageBox::StandardButton button, QString* text = nullptr, int tries = 100) {
-  QTimer::singleShot(100, [=] {
-    for (QWidget* w : QApplication::topLevelWidgets())
-      if (auto* box = qobject_cast<QMessageBox*>(w); box && box->isVisible()) {
-        if (text) *text = box->text();
-        box->button(button)->click();
-        return;
-      }
-    if (tries > 0) answerNext(button, text, tries - 1);  // not up yet (given up after 10 s)
-  });
-}
-
-// Click the button with this text on the next message box, once it is up.
-void clickWhenUp(const QString& label, int tries = 100) {
-  QTimer::singleShot(100, [label, tries] {
-    for (QWidget* top : QApplication::topLevelWidgets())
-      if (auto* box = qobject_cast<QMessageBox*>(top); box && box->isVisible())
-        for (QAbstractButton* b : box->buttons())
-          if (b->text() == label) {
-            b->click();
-            return;  // the click ends the dialog: the lists walked here are stale
-          }
-    if (tries > 0) clickWhenUp(label, tries - 1);  // not up yet (given up after 10 s)
-  });
-}
-
 // A window on the RV-2F, no link: the pose is the user's to set.
 void openWindow(MainWindow& w) {
   QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
@@ -284,11 +259,11 @@ class TestSession : public QObject {
     if (QTest::currentTestFailed()) return;
     w.trajectoryPanel()->knotCount()->setValue(21);
     QString text;
-    answerNext(QMessageBox::Cancel, &text);
+    answerNextQuestion(QMessageBox::Cancel, &text);
     QVERIFY(!w.close());
     QVERIFY(w.isVisible());
     QVERIFY2(text.contains(QStringLiteral("has changes that are not saved")), qPrintable(text));
-    answerNext(QMessageBox::Discard);
+    answerNextQuestion(QMessageBox::Discard);
     QVERIFY(w.close());
   }
 
@@ -390,7 +365,7 @@ class TestSession : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&c));
     QVERIFY(c.connectEngine(QStringLiteral("sim")));
     QString question;
-    answerNext(QMessageBox::Cancel, &question);
+    answerNextQuestion(QMessageBox::Cancel, &question);
     QVERIFY(!c.sessions()->open(file(QStringLiteral("part.wbsession")), false, nullptr, &error));
     QVERIFY2(question.contains(QStringLiteral("the simulated arm is reconnected")), qPrintable(question));
     QCOMPARE(QString::fromStdString(c.robot()->name), QStringLiteral("stanford"));
