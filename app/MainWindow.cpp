@@ -416,6 +416,10 @@ void MainWindow::showStopped(const QString& reason, bool canReset) {
   stopLabel_->setText(tr("STOPPED: %1").arg(reason));
   stopLabel_->setVisible(stopped);
   armView_->setStopBanner(stopped ? tr("STOPPED — %1").arg(reason) : QString());
+  if (stopped) {  // a stopped arm plans nothing
+    plan_.reset();
+    armView_->setPlannedPath({});
+  }
   applyMotionLock();
 }
 
@@ -513,6 +517,24 @@ void MainWindow::showLiveState(const QVector<double>& q) {
   jogPanel_->setJointValues(q);
   if (!jointPanel_->isEditing()) jointPanel_->setJointValues(q);
   showArmState(q);
+  showPlannedPath();
+}
+
+void MainWindow::showPlannedPath() {
+  if (!plan_) return;
+  // Only while the MPC drives the arm: a stop or another motion clears it.
+  if (!stopReason_.isEmpty() || QString::fromLatin1(engine_->lastStatus().controller) != QLatin1String("nmpc-ddp")) {
+    if (armView_->plannedPathShown() || !stopReason_.isEmpty()) {
+      plan_.reset();
+      armView_->setPlannedPath({});
+    }
+    return;
+  }
+  nmpc::PlannedPath p;
+  if (!plan_->read(p)) return;
+  std::vector<Eigen::Vector3d> pts;
+  for (int k = 0; k < p.count; ++k) pts.emplace_back(p.points[k][0], p.points[k][1], p.points[k][2]);
+  armView_->setPlannedPath(pts);
 }
 
 void MainWindow::moveTo(const QVector<double>& target) {
@@ -557,9 +579,11 @@ void MainWindow::runNmpcLive(const QString& solver, const QString& horizon, cons
     req.solver = solver.toStdString();
     req.horizon = horizon.toStdString();
     req.feed = vision_->feed();  // the cameras' obstacles, when they run
+    if (solver == QLatin1String("ddp")) req.plan = std::make_shared<nmpc::PlannedPathFeed>();
     for (const auto& s : spheres) req.spheres.push_back({Eigen::Vector3d(s.x(), s.y(), s.z()), s.w()});
     const nmpc::LiveNmpc live = nmpc::makeLiveNmpc(robot_, Eigen::Map<const Eigen::VectorXd>(now.constData(), now.size()), req);
     engine_->post(engine::EngineCommand::run(live.motion));
+    plan_ = req.plan;
     statusBar()->showMessage(tr("NMPC (%1, horizon %2) running a %3 s sweep on the engine%4")
                                  .arg(solver, horizon)
                                  .arg(live.duration, 0, 'f', 2)

@@ -6,6 +6,7 @@
 #include <memory>
 #include <utility>
 
+#include "nmpc/PlannedPath.hpp"
 #include "engine/ArmState.hpp"
 #include "engine/EngineCommand.hpp"
 #include "concurrency/LatestValue.hpp"
@@ -208,6 +209,9 @@ class MainWindow : public QMainWindow {
   widgets::IoPanel* ioPanel_ = nullptr;
   widgets::EncoderPanel* encoderPanel_ = nullptr;
   VisionBridge* vision_ = nullptr;
+  /// The live full-horizon MPC's planned tool path, drawn while it runs (null otherwise).
+  std::shared_ptr<nmpc::PlannedPathFeed> plan_;
+  void showPlannedPath();
   widgets::ProgramPanel* programPanel_ = nullptr;
   widgets::ReplayPanel* replayPanel_ = nullptr;
   bool replaying_ = false;

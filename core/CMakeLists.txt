@@ -50,7 +50,7 @@ wb_core_library(kinematics kinematics/ForwardKinematics.cpp kinematics/Jacobian.
   kinematics/SphericalWristIk.cpp kinematics/DlsIk.cpp kinematics/InverseKinematics.cpp kinematics/BiasAcceleration.cpp)
 target_link_libraries(wb_kinematics PUBLIC wb_model)
 wb_core_library(dynamics dynamics/NewtonEuler.cpp dynamics/MassMatrix.cpp dynamics/EulerLagrange.cpp dynamics/Actuation.cpp
-  dynamics/ForwardDynamics.cpp dynamics/FeedbackLinearization.cpp)
+  dynamics/ForwardDynamics.cpp dynamics/FeedbackLinearization.cpp dynamics/DynamicsDerivatives.cpp)
 target_link_libraries(wb_dynamics PUBLIC wb_kinematics)
 wb_core_library(sim sim/Integrator.cpp sim/Plant.cpp sim/IntegratorComparison.cpp)
 target_link_libraries(wb_sim PUBLIC wb_dynamics)
@@ -87,7 +87,7 @@ wb_core_library(control control/Gains.cpp control/IndependentJointPid.cpp contro
 target_link_libraries(wb_control PUBLIC wb_sim wb_trajectory)
 wb_core_library(nmpc nmpc/Powell.cpp nmpc/Ddp.cpp nmpc/Penalty.cpp nmpc/Horizon.cpp nmpc/Predictor.cpp nmpc/Sphere.cpp
   nmpc/NmpcCost.cpp nmpc/LevenbergMarquardt.cpp nmpc/Nmpc.cpp nmpc/NmpcMotion.cpp nmpc/NmpcTorque.cpp
-  nmpc/ObstacleExperiment.cpp nmpc/HorizonExperiment.cpp nmpc/LiveNmpc.cpp)
+  nmpc/ObstacleExperiment.cpp nmpc/HorizonExperiment.cpp nmpc/LiveNmpc.cpp nmpc/ArmMpcProblem.cpp nmpc/ArmMpc.cpp)
 target_link_libraries(wb_nmpc PUBLIC wb_control wb_engine wb_world)
 wb_core_library(study study/ControllerRun.cpp)
 target_link_libraries(wb_study PUBLIC wb_nmpc)

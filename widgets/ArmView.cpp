@@ -340,6 +340,7 @@ void ArmView::rebuildScene() {
   programActors_.clear();  // a program belongs to the robot it was written for
   programPoints_ = 0;
   programPath_ = false;
+  plannedActor_ = nullptr;
   obstacleActors_.clear();
   fusedActors_.clear();
   frustumActors_.clear();
@@ -628,6 +629,16 @@ void ArmView::setProgramOverlay(const std::vector<Eigen::Vector3d>& path,
     renderer_->AddViewProp(label);
     programActors_.push_back(label);
     ++programPoints_;
+  }
+  render();
+}
+
+void ArmView::setPlannedPath(const std::vector<Eigen::Vector3d>& path) {
+  if (plannedActor_) renderer_->RemoveViewProp(plannedActor_);
+  plannedActor_ = nullptr;
+  if (path.size() >= 2) {
+    plannedActor_ = polylineActor(path, 1.0, 0.25, 0.85, 4.0f);
+    renderer_->AddActor(plannedActor_);
   }
   render();
 }

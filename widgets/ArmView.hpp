@@ -50,6 +50,9 @@ class ArmView : public QWidget {
   void setProgramOverlay(const std::vector<Eigen::Vector3d>& path, const std::vector<std::pair<QString, Eigen::Vector3d>>& points);
   int programPointCount() const { return programPoints_; }
   bool programPathShown() const { return programPath_; }
+  /// The full-horizon MPC's planned tool path (magenta), refreshed as it replans; empty clears it.
+  void setPlannedPath(const std::vector<Eigen::Vector3d>& path);
+  bool plannedPathShown() const { return plannedActor_ != nullptr; }
   /// Obstacle spheres (centre x, y, z and radius w, m, base frame), drawn translucent red;
   /// kept across robot changes. An empty list clears them.
   void setObstacles(const QVector<QVector4D>& spheres);
@@ -144,6 +147,7 @@ class ArmView : public QWidget {
   std::vector<vtkSmartPointer<vtkProp>> programActors_;
   int programPoints_ = 0;
   bool programPath_ = false;
+  vtkSmartPointer<vtkActor> plannedActor_;
   std::vector<vtkSmartPointer<vtkActor>> obstacleActors_;
   QVector<QVector4D> obstacles_, fused_;
   QVector<QVector<QVector3D>> frusta_;

@@ -77,6 +77,7 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
   horizon_->setObjectName(QStringLiteral("explorerHorizon"));
   horizon_->addItem(tr("20 ms in 5 ms steps"), QStringLiteral("20ms"));
   horizon_->addItem(tr("90 ms in 30 ms steps"), QStringLiteral("90ms"));
+  horizon_->addItem(tr("100 ms in 5 ms steps (MPC)"), QStringLiteral("100ms"));
   joint_ = new QSpinBox(this);
   joint_->setRange(1, 6);
   joint_->setPrefix(tr("joint "));
@@ -187,12 +188,16 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
       return;
     }
     const QVector<QVector4D> v = toVec4(list);
-    const QString solver = controller_->currentText() == QLatin1String("nmpc-lm") ? QStringLiteral("lm")
-                                                                                  : QStringLiteral("powell");
+    const QString c = controller_->currentText();
+    const QString solver = c.startsWith(QLatin1String("nmpc-")) ? c.mid(5) : QStringLiteral("powell");
     message_->setText(tr("NMPC (%1) handed to the engine; watch the arm, the Jog and the Jitter panels.").arg(solver));
     emit runLiveRequested(solver, horizon_->currentData().toString(), v);
   });
   connect(joint_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int) { redraw(); });
+  connect(controller_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) {
+    // The full-horizon MPC plans over its own 20 steps of 5 ms unless the user picks another.
+    if (controller_->currentText() == QLatin1String("nmpc-ddp")) horizon_->setCurrentIndex(horizon_->findData(QStringLiteral("100ms")));
+  });
   for (auto* c : {robot_, controller_, horizon_})
     connect(c, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) { updateHint(); });
   connect(bandwidth_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double) { updateHint(); });
@@ -248,7 +253,7 @@ QStringList ControllerExplorerPanel::applySetup(const session::ExplorerSetup& s)
   else problems << tr("the controller '%1' is not one the explorer knows").arg(c);
   const int h = horizon_->findData(QString::fromStdString(s.horizon));
   if (h >= 0) horizon_->setCurrentIndex(h);
-  else if (!s.horizon.empty()) problems << tr("the NMPC horizon '%1' is not 20ms or 90ms").arg(QString::fromStdString(s.horizon));
+  else if (!s.horizon.empty()) problems << tr("the NMPC horizon '%1' is not 20ms, 90ms or 100ms").arg(QString::fromStdString(s.horizon));
   auto setIn = [&](QDoubleSpinBox* box, double v, const QString& what, const QString& unit) {
     if (v >= box->minimum() && v <= box->maximum()) box->setValue(v);
     else problems << tr("the %1 %2 %3 is outside %4–%5 %3").arg(what).arg(v).arg(unit).arg(box->minimum()).arg(box->maximum());
@@ -317,7 +322,12 @@ void ControllerExplorerPanel::updateHint() {
                     : liveWhy_.isEmpty() ? tr("Connect the engine first (Jog dock)")
                                          : liveWhy_);
   bandwidth_->setEnabled(!nmpc);
-  if (nmpc) {
+  if (c == QLatin1String("nmpc-ddp")) {
+    h = tr("Full-horizon MPC: one torque per joint for every step of the horizon (live on the RV-2F: servo targets), "
+           "solved by DDP (iLQR, Gauss–Newton, line search), warm-started by shifting. Cost: tracking + velocity + effort + "
+           "velocity limits + spheres. The plot shows its cost, the summary its iterations per cycle; live, the 3D view "
+           "draws its planned tool path (magenta).");
+  } else if (nmpc) {
     h = tr("NMPC sets a PD+ loop's target; cost: horizon error + velocity term + spheres. %1.")
             .arg(c == QLatin1String("nmpc-lm") ? tr("Levenberg–Marquardt, warm-started") : tr("Powell, appendix D settings"));
   } else {
@@ -394,6 +404,8 @@ void ControllerExplorerPanel::finish(const QString& error) {
         m += tr(", least clearance %1").arg(mm(*std::min_element(last_->clearance.begin(), last_->clearance.end())));
       if (!r.healthy) m += tr(" — the plant failed (unstable loop)");
     }
+    if (last_->iterationsMax > 0)
+      m += tr("; solver iterations per cycle: mean %1, max %2").arg(fixed(last_->iterationsMean, 2)).arg(last_->iterationsMax);
     message_->setText(m);
     progress_->setValue(100);
     ok = true;

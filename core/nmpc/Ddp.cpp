@@ -40,8 +40,10 @@ void DdpProblem::dynamicsDerivatives(int k, const Eigen::VectorXd& x, const Eige
 Ddp::Ddp(int nx, int nu, int N, DdpSettings s)
     : nx_(nx), nu_(nu), N_(N), s_(s), xs_(N + 1, Eigen::VectorXd::Zero(nx)), us_(N, Eigen::VectorXd::Zero(nu)),
       xt_(N + 1, Eigen::VectorXd::Zero(nx)), ut_(N, Eigen::VectorXd::Zero(nu)), kff_(N, Eigen::VectorXd::Zero(nu)),
-      K_(N, Eigen::MatrixXd::Zero(nu, nx)), Vx_(nx), Qx_(nx), Qu_(nu), lx_(nx), lu_(nu), Vxx_(nx, nx), Qxx_(nx, nx),
-      Quu_(nu, nu), Qux_(nu, nx), fx_(nx, nx), fu_(nx, nu), lxx_(nx, nx), luu_(nu, nu), lux_(nu, nx), VxxFx_(nx, nx),
+      K_(N, Eigen::MatrixXd::Zero(nu, nx)), lxk_(N, Eigen::VectorXd::Zero(nx)), luk_(N, Eigen::VectorXd::Zero(nu)),
+      fxk_(N, Eigen::MatrixXd::Zero(nx, nx)), fuk_(N, Eigen::MatrixXd::Zero(nx, nu)), lxxk_(N, Eigen::MatrixXd::Zero(nx, nx)),
+      luuk_(N, Eigen::MatrixXd::Zero(nu, nu)), luxk_(N, Eigen::MatrixXd::Zero(nu, nx)), lxN_(nx), ushift_(nu),
+      lxxN_(nx, nx), Vx_(nx), Qx_(nx), Qu_(nu), Vxx_(nx, nx), Qxx_(nx, nx), Quu_(nu, nu), Qux_(nu, nx), VxxFx_(nx, nx),
       VxxFu_(nx, nu), QuuK_(nu, nx), Quk_(nu), dx_(nx), llt_(nu) {}
 
 void Ddp::setControls(const std::vector<Eigen::VectorXd>& us) {
@@ -50,6 +52,18 @@ void Ddp::setControls(const std::vector<Eigen::VectorXd>& us) {
 
 void Ddp::shift() noexcept {
   for (int k = 0; k + 1 < N_; ++k) us_[static_cast<std::size_t>(k)] = us_[static_cast<std::size_t>(k + 1)];
+}
+
+void Ddp::shiftBy(double steps) noexcept {
+  if (!(steps > 0) || N_ == 0) return;
+  for (int k = 0; k < N_; ++k) {  // reads only indices >= k: in place, front to back
+    const double at = std::min(k + steps, static_cast<double>(N_ - 1));
+    const int i0 = static_cast<int>(std::floor(at));
+    const int i1 = std::min(i0 + 1, N_ - 1);
+    const double f = at - i0;
+    ushift_ = (1 - f) * us_[static_cast<std::size_t>(i0)] + f * us_[static_cast<std::size_t>(i1)];
+    us_[static_cast<std::size_t>(k)] = ushift_;
+  }
 }
 
 double Ddp::rollout(DdpProblem& p, const Eigen::VectorXd& x0) noexcept {
@@ -63,21 +77,30 @@ double Ddp::rollout(DdpProblem& p, const Eigen::VectorXd& x0) noexcept {
   return J + p.terminalCost(xs_[static_cast<std::size_t>(N_)], nullptr, nullptr);
 }
 
-bool Ddp::backward(DdpProblem& p, double mu) noexcept {
+void Ddp::linearize(DdpProblem& p) noexcept {
+  p.terminalCost(xs_[static_cast<std::size_t>(N_)], &lxN_, &lxxN_);
+  for (int k = 0; k < N_; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    p.runningCost(k, xs_[i], us_[i], &lxk_[i], &luk_[i], &lxxk_[i], &luuk_[i], &luxk_[i]);
+    p.dynamicsDerivatives(k, xs_[i], us_[i], fxk_[i], fuk_[i]);
+  }
+}
+
+bool Ddp::backward(double mu) noexcept {
   expected_ = 0;
-  p.terminalCost(xs_[static_cast<std::size_t>(N_)], &Vx_, &Vxx_);
+  Vx_ = lxN_;
+  Vxx_ = lxxN_;
   for (int k = N_ - 1; k >= 0; --k) {
     const auto i = static_cast<std::size_t>(k);
-    p.runningCost(k, xs_[i], us_[i], &lx_, &lu_, &lxx_, &luu_, &lux_);
-    p.dynamicsDerivatives(k, xs_[i], us_[i], fx_, fu_);
+    const Eigen::MatrixXd &fx = fxk_[i], &fu = fuk_[i];
     // Q = l + V(f): Gauss-Newton (the dynamics' second derivatives are left out).
-    Qx_.noalias() = lx_ + fx_.transpose() * Vx_;
-    Qu_.noalias() = lu_ + fu_.transpose() * Vx_;
-    VxxFx_.noalias() = Vxx_ * fx_;
-    VxxFu_.noalias() = Vxx_ * fu_;
-    Qxx_.noalias() = lxx_ + fx_.transpose() * VxxFx_;
-    Quu_.noalias() = luu_ + fu_.transpose() * VxxFu_;
-    Qux_.noalias() = lux_ + fu_.transpose() * VxxFx_;
+    Qx_.noalias() = lxk_[i] + fx.transpose() * Vx_;
+    Qu_.noalias() = luk_[i] + fu.transpose() * Vx_;
+    VxxFx_.noalias() = Vxx_ * fx;
+    VxxFu_.noalias() = Vxx_ * fu;
+    Qxx_.noalias() = lxxk_[i] + fx.transpose() * VxxFx_;
+    Quu_.noalias() = luuk_[i] + fu.transpose() * VxxFu_;
+    Qux_.noalias() = luxk_[i] + fu.transpose() * VxxFx_;
     Quu_.diagonal().array() += mu;
     llt_.compute(Quu_);
     if (llt_.info() != Eigen::Success) return false;
@@ -122,15 +145,19 @@ DdpResult Ddp::solve(DdpProblem& p, const Eigen::VectorXd& x0, const std::functi
   if (x0.size() != nx_ || p.stateSize() != nx_ || p.controlSize() != nu_) return r;  // not this solver's problem
   if (p.xp_.size() != nx_ || p.up_.size() != nu_) p.sizeScratch(nx_, nu_);  // the first solve of a problem (prepare())
   r.cost = rollout(p, x0);
+  r.rollouts = 1;
   double mu = s_.regularisation;
+  bool linearized = false;  // the derivatives belong to the current trajectory
   for (; r.iterations < s_.maxIterations; ++r.iterations) {
-    if (expired && expired()) {
+    if (r.iterations > 0 && expired && expired()) {
       r.stoppedByDeadline = true;
       break;
     }
-    while (!backward(p, mu)) {  // Q_uu not positive: regularise more
+    if (!linearized) linearize(p);
+    linearized = true;
+    while (!backward(mu)) {  // Q_uu not positive: regularise more
       mu = std::max(10 * mu, kMuFloor);
-      if (mu > s_.regularisationMax || (expired && expired())) return r;
+      if (mu > s_.regularisationMax || (r.iterations > 0 && expired && expired())) return r;
     }
     // The model sees no decrease worth a step: a minimum (the Gauss-Newton model's), judged
     // only at the base regularisation (a large mu shrinks every predicted step).
@@ -143,12 +170,14 @@ DdpResult Ddp::solve(DdpProblem& p, const Eigen::VectorXd& x0, const std::functi
     bool accepted = false;
     for (int ls = 0; ls < s_.lineSearchSteps; ++ls, alpha *= 0.5) {
       const double J = forward(p, alpha);
+      ++r.rollouts;
       if (std::isfinite(J) && J < r.cost) {
         std::swap(xs_, xt_);
         std::swap(us_, ut_);
         r.lastStep = alpha;
         r.cost = J;
         accepted = true;
+        linearized = false;
         break;
       }
     }

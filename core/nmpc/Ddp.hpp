@@ -5,9 +5,11 @@
 // iteration is iLQR: a backward pass on the Gauss-Newton (first-order dynamics) model of the
 // cost-to-go with a Levenberg regularisation mu on Q_uu, then a forward pass on the true
 // dynamics with the feedback gains and a backtracking line search on the feed-forward step
-// (alpha = 1, 1/2, ... accepted on the actual cost's decrease). Warm-started by shifting the
-// last solution one step. Anytime: a deadline checked between iterations keeps the best
-// trajectory so far. Preallocated: an iteration does not allocate.
+// (alpha = 1, 1/2, ... accepted on the actual cost's decrease). The derivatives are taken once
+// per iteration, so a retry at a larger mu costs only the backward pass. Warm-started by
+// shifting the last solution by the time that has passed. Anytime: a deadline checked after
+// each iteration (the first always runs) keeps the best trajectory so far. Preallocated: an
+// iteration does not allocate.
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <functional>
@@ -54,6 +56,7 @@ struct DdpSettings {
 struct DdpResult {
   double cost = 0;
   int iterations = 0;
+  int rollouts = 0;  ///< trajectories simulated (the first, and each line-search trial)
   bool converged = false;
   bool stoppedByDeadline = false;
   double lastStep = 0;  ///< the accepted alpha of the last iteration (0: none accepted)
@@ -68,26 +71,37 @@ class Ddp {
   /// Size `p`'s scratch for this solver, outside the cycle (solve() does it on first use).
   void prepare(DdpProblem& p);
   /// Minimise from x0, starting from the current controls (zeros, a warm start or a shift).
-  /// A problem of other sizes is not solved (cost 0, no iteration).
+  /// At least one iteration runs; `expired` is asked after each. A problem of other sizes is
+  /// not solved (cost 0, no iteration).
   DdpResult solve(DdpProblem& p, const Eigen::VectorXd& x0, const std::function<bool()>& expired = {}) noexcept;
   /// Move every control one step earlier (the last one kept): the warm start of the next cycle.
   void shift() noexcept;
+  /// Move the controls `steps` (>= 0, any fraction) steps earlier, linearly interpolated
+  /// between neighbours; the last one is held. For a cycle shorter than a step.
+  void shiftBy(double steps) noexcept;
   void setControls(const std::vector<Eigen::VectorXd>& us);
+  void setControl(int k, const Eigen::VectorXd& u) noexcept { us_[static_cast<std::size_t>(k)] = u; }
   const Eigen::VectorXd& control(int k) const { return us_[static_cast<std::size_t>(k)]; }
   const Eigen::VectorXd& state(int k) const { return xs_[static_cast<std::size_t>(k)]; }
   const Eigen::MatrixXd& gain(int k) const { return K_[static_cast<std::size_t>(k)]; }
 
  private:
   double rollout(DdpProblem& p, const Eigen::VectorXd& x0) noexcept;
-  bool backward(DdpProblem& p, double mu) noexcept;
+  void linearize(DdpProblem& p) noexcept;
+  bool backward(double mu) noexcept;
   double forward(DdpProblem& p, double alpha) noexcept;
 
   int nx_, nu_, N_;
   DdpSettings s_;
   std::vector<Eigen::VectorXd> xs_, us_, xt_, ut_, kff_;
   std::vector<Eigen::MatrixXd> K_;
-  Eigen::VectorXd Vx_, Qx_, Qu_, lx_, lu_;
-  Eigen::MatrixXd Vxx_, Qxx_, Quu_, Qux_, fx_, fu_, lxx_, luu_, lux_, VxxFx_, VxxFu_, QuuK_;
+  // The derivatives along the current trajectory, per step (and lxN_, lxxN_ at its end).
+  std::vector<Eigen::VectorXd> lxk_, luk_;
+  std::vector<Eigen::MatrixXd> fxk_, fuk_, lxxk_, luuk_, luxk_;
+  Eigen::VectorXd lxN_, ushift_;
+  Eigen::MatrixXd lxxN_;
+  Eigen::VectorXd Vx_, Qx_, Qu_;
+  Eigen::MatrixXd Vxx_, Qxx_, Quu_, Qux_, VxxFx_, VxxFu_, QuuK_;
   Eigen::VectorXd Quk_, dx_;
   double expected_ = 0;  ///< the backward pass's predicted change of cost for the full step
   Eigen::LLT<Eigen::MatrixXd> llt_;

@@ -21,6 +21,7 @@ bool Horizon::parsePreset(const std::string& name, Horizon& out) {
   if (name == "none") out = none();
   else if (name == "20ms") out = short20ms();
   else if (name == "90ms") out = long90ms();
+  else if (name == "100ms") out = mpc100ms();
   else return false;
   return true;
 }

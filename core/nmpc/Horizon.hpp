@@ -21,7 +21,9 @@ struct Horizon {
   static Horizon none() { return {0.0, 0.005, sim::Method::Ode4}; }
   static Horizon short20ms() { return {0.02, 0.005, sim::Method::Ode4}; }
   static Horizon long90ms() { return {0.09, 0.03, sim::Method::Ode4}; }
-  /// "none", "20ms" or "90ms"; false if unknown.
+  /// 20 steps of 5 ms: the full-horizon MPC's own (its default without a preset).
+  static Horizon mpc100ms() { return {0.1, 0.005, sim::Method::Ode4}; }
+  /// "none", "20ms", "90ms" or "100ms"; false if unknown.
   [[nodiscard]] static bool parsePreset(const std::string& name, Horizon& out);
 };
 

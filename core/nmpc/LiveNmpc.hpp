@@ -16,10 +16,11 @@
 namespace wb::nmpc {
 
 struct LiveNmpcRequest {
-  std::string solver = "powell";  ///< "powell" or "lm"
+  std::string solver = "powell";  ///< "powell", "lm" or "ddp"
   std::string horizon = "20ms";   ///< a Horizon preset
   std::vector<Sphere> spheres;
   std::shared_ptr<world::ObstacleFeed> feed;  ///< may be null
+  std::shared_ptr<PlannedPathFeed> plan;      ///< ddp: its planned tool path each cycle (may be null)
   double speed = 0.5;                         ///< share of the joint limits the sweep uses
 };
 

@@ -5,11 +5,28 @@
 
 namespace wb::nmpc {
 
-const char* solverName(Solver s) { return s == Solver::Powell ? "powell" : "lm"; }
+const char* solverName(Solver s) {
+  switch (s) {
+    case Solver::Powell: return "powell";
+    case Solver::LevenbergMarquardt: return "lm";
+    case Solver::Ddp: return "ddp";
+  }
+  return "?";
+}
+
+const char* controllerName(Solver s) {
+  switch (s) {
+    case Solver::Powell: return "nmpc-powell";
+    case Solver::LevenbergMarquardt: return "nmpc-lm";
+    case Solver::Ddp: return "nmpc-ddp";
+  }
+  return "nmpc";
+}
 
 bool parseSolver(const std::string& name, Solver& out) {
   if (name == "powell") out = Solver::Powell;
   else if (name == "lm") out = Solver::LevenbergMarquardt;
+  else if (name == "ddp") out = Solver::Ddp;
   else return false;
   return true;
 }
@@ -28,6 +45,22 @@ const model::RobotModel& checked(const std::shared_ptr<const model::RobotModel>&
 }
 }  // namespace
 
+ArmMpcOptions armMpcOptions(const NmpcOptions& o) {
+  ArmMpcOptions a;
+  a.control = o.plant == PlantModel::Servo ? ArmControl::ServoTarget : ArmControl::Torque;
+  a.steps = o.horizon.steps() > 0 ? o.horizon.steps() : o.mpcSteps;
+  a.step = o.horizon.steps() > 0 ? o.horizon.step : o.mpcStep;
+  a.weights = o.mpcWeights;
+  a.obstacles = o.weights;
+  a.linkRadius = o.linkRadius;
+  a.pdBandwidth = o.pdBandwidth;
+  a.sphereCapacity = o.sphereCapacity;
+  a.dynamics = o.mpcDynamics;
+  // A rigid arm's dynamics are smooth at 2.5 ms; the servo (60 rad/s) wants 1 ms.
+  if (a.control == ArmControl::Torque) a.maxSubstep = 0.0025;
+  return a;
+}
+
 Nmpc::Nmpc(std::shared_ptr<const model::RobotModel> m, std::shared_ptr<const trajectory::JointTrajectory> ref,
            std::vector<JointBox> boxes, std::vector<Sphere> spheres, NmpcOptions opt)
     : m_(std::move(m)), ref_(std::move(ref)), opt_(opt),
@@ -35,6 +68,16 @@ Nmpc::Nmpc(std::shared_ptr<const model::RobotModel> m, std::shared_ptr<const tra
             opt.pdBandwidth, opt.sphereCapacity),
       powell_(m_->dof(), opt.powell), lm_(m_->dof(), cost_.residualCount(), opt.lm), previous_(Eigen::VectorXd::Zero(m_->dof())) {
   expired_ = [this] { return opt_.budget > 0 && std::chrono::steady_clock::now() > deadline_; };
+  if (opt_.solver == Solver::Ddp) {
+    std::vector<Sphere> spheres;
+    for (int i = 0; i < cost_.sphereCount(); ++i) spheres.push_back(cost_.sphere(i));
+    mpc_ = std::make_unique<ArmMpc>(*m_, armMpcOptions(opt_), cost_.boxes(), std::move(spheres), opt_.ddp);
+  }
+}
+
+int Nmpc::setSpheres(const Sphere* spheres, int count) noexcept {
+  if (mpc_) mpc_->problem().setSpheres(spheres, count);
+  return cost_.setSpheres(spheres, count);
 }
 
 const NmpcStep& Nmpc::solve(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::VectorXd& p) noexcept {
@@ -42,14 +85,21 @@ const NmpcStep& Nmpc::solve(double t, const Eigen::VectorXd& q, const Eigen::Vec
   deadline_ = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(opt_.budget));
   cost_.setProblem(*ref_, t, opt_.lookahead, q, qd);
   PowellResult r;
-  if (opt_.solver == Solver::Powell) {
+  if (mpc_) {
+    const DdpResult& d = mpc_->solve(*ref_, t, q, qd, p, expired_);
+    r.evaluations = d.rollouts;
+    r.iterations = d.iterations;
+    r.stoppedByDeadline = d.stoppedByDeadline;
+    r.value = d.cost;
+  } else if (opt_.solver == Solver::Powell) {
     p = q;  // the thesis starts Powell at the measured joints
     r = powell_.minimize(cost_, p, expired_);
   } else {
     p = warm_ ? previous_ : q;
     r = lm_.minimize(cost_, p, expired_);
   }
-  if (!p.allFinite()) p = q;  // never command what the solver could not make sense of
+  // Never command what the solver could not make sense of (the MPC falls back on its own).
+  if (!mpc_ && !p.allFinite()) p = q;
   previous_ = p;
   warm_ = true;
   last_.evaluations = r.evaluations;

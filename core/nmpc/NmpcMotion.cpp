@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "kinematics/ForwardKinematics.hpp"
+
 namespace wb::nmpc {
 
 namespace {
@@ -15,11 +17,24 @@ NmpcOptions withRoom(const NmpcMotionOptions& o) {
 
 NmpcMotion::NmpcMotion(std::shared_ptr<const model::RobotModel> m, std::shared_ptr<const trajectory::JointTrajectory> ref,
                        std::vector<JointBox> boxes, std::vector<Sphere> spheres, const NmpcMotionOptions& opt)
-    : opt_(opt), nmpc_(std::move(m), std::move(ref), std::move(boxes), std::move(spheres), withRoom(opt)) {
-  qd_ = qdd_ = Eigen::VectorXd::Zero(nmpc_.reference().dof());
+    : opt_(opt), nmpc_(m, std::move(ref), std::move(boxes), std::move(spheres), withRoom(opt)), kin_(*m), m_(m) {
+  qd_ = qdd_ = qPlan_ = Eigen::VectorXd::Zero(nmpc_.reference().dof());
 }
 
-const char* NmpcMotion::name() const noexcept { return nmpc_.options().solver == Solver::Powell ? "nmpc-powell" : "nmpc-lm"; }
+void NmpcMotion::publishPlan() noexcept {
+  const ArmMpc* mpc = nmpc_.mpc();
+  if (!mpc || !opt_.plan) return;
+  path_.count = std::min(mpc->steps() + 1, PlannedPath::kMax);
+  for (int k = 0; k < path_.count; ++k) {
+    qPlan_ = mpc->plannedJoints(k);
+    kinematics::forwardKinematics(*m_, qPlan_, kin_, false);
+    const Eigen::Vector3d& p = kin_.tool.p;
+    path_.points[static_cast<std::size_t>(k)] = {p.x(), p.y(), p.z()};
+  }
+  opt_.plan->publish(path_);
+}
+
+const char* NmpcMotion::name() const noexcept { return controllerName(nmpc_.options().solver); }
 
 void NmpcMotion::start(const engine::MotionInput& in) noexcept {
   t0_ = in.t;
@@ -37,9 +52,10 @@ engine::MotionStatus NmpcMotion::step(const engine::MotionInput& in, Eigen::Vect
       const auto& s = set_.spheres[static_cast<std::size_t>(i)];
       fed_[static_cast<std::size_t>(i)] = {Eigen::Vector3d(s[0], s[1], s[2]), s[3]};
     }
-    nmpc_.cost().setSpheres(fed_.data(), n);
+    nmpc_.setSpheres(fed_.data(), n);
   }
   nmpc_.solve(t, *in.q, *in.qd, qCmd);
+  publishPlan();
   const double after = t - ref.endTime();
   if (after < opt_.settle) return engine::MotionStatus::Running;
   const bool arrived = opt_.arrival <= 0 || (*in.q - qRef).cwiseAbs().maxCoeff() <= opt_.arrival;

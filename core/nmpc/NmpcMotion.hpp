@@ -8,7 +8,9 @@
 #include <memory>
 
 #include "engine/MotionGenerator.hpp"
+#include "kinematics/KinematicsWorkspace.hpp"
 #include "nmpc/Nmpc.hpp"
+#include "nmpc/PlannedPath.hpp"
 #include "world/ObstacleFeed.hpp"
 
 namespace wb::nmpc {
@@ -26,6 +28,8 @@ struct NmpcMotionOptions {
   double budgetShare = 0.15;
   /// Spheres from the cameras, taken each step (the cost gets room for world::ObstacleSet::kMax).
   std::shared_ptr<world::ObstacleFeed> feed;
+  /// With the full-horizon MPC: its planned tool path, published every step (may be null).
+  std::shared_ptr<PlannedPathFeed> plan;
 };
 
 class NmpcMotion final : public engine::MotionGenerator {
@@ -40,11 +44,17 @@ class NmpcMotion final : public engine::MotionGenerator {
   const NmpcStep& last() const { return nmpc_.last(); }
 
  private:
+  void publishPlan() noexcept;
+
   NmpcMotionOptions opt_;
   Nmpc nmpc_;
   double t0_ = 0;
   Eigen::VectorXd qd_, qdd_;
   world::ObstacleSet set_;
+  kinematics::KinematicsWorkspace kin_;
+  PlannedPath path_;
+  Eigen::VectorXd qPlan_;
+  std::shared_ptr<const model::RobotModel> m_;
   std::array<Sphere, world::ObstacleSet::kMax> fed_;
 };
 

@@ -10,7 +10,7 @@ NmpcTorque::NmpcTorque(std::shared_ptr<const model::RobotModel> m, std::shared_p
   reset();
 }
 
-const char* NmpcTorque::name() const noexcept { return nmpc_.options().solver == Solver::Powell ? "nmpc-powell" : "nmpc-lm"; }
+const char* NmpcTorque::name() const noexcept { return controllerName(nmpc_.options().solver); }
 
 void NmpcTorque::reset() noexcept {
   t_ = nmpc_.reference().startTime();
@@ -20,7 +20,8 @@ void NmpcTorque::reset() noexcept {
 void NmpcTorque::step(double dt, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const control::JointReference&,
                       Eigen::VectorXd& tau) noexcept {
   nmpc_.solve(t_, q, qd, p_);
-  nmpc_.cost().predictor().input(q, qd, p_, tau);
+  if (nmpc_.mpc()) tau = p_;  // the MPC's decision is the torque itself
+  else nmpc_.cost().predictor().input(q, qd, p_, tau);
   t_ += dt;
 }
 

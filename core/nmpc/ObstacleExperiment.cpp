@@ -69,6 +69,8 @@ ObstacleExperimentResult runObstacleExperiment(const ObstacleExperimentOptions& 
   co.nmpc.horizon = opt.horizon;
   co.budgetShare = 0;  // virtual time: every step runs to the solver's own end (deterministic)
   co.nmpc.weights.boxTerm = opt.boxTerm;
+  co.nmpc.mpcSteps = opt.mpcSteps;
+  co.nmpc.mpcStep = opt.mpcStep;
   // The run ends once the arm is back at the goal (or 2 s after the reference ends): the final
   // error says whether it returns to the path, not how far it got in a fixed time.
   co.arrival = 2e-4;

@@ -20,6 +20,8 @@ struct ObstacleExperimentOptions {
   ObstacleKind obstacles = ObstacleKind::JointBoxes;
   BoxTerm boxTerm = BoxTerm::Compact;  ///< Thesis: appendix D's atan product, for comparison
   double period = 3.5e-3;  ///< s, the engine cycle
+  int mpcSteps = 20;       ///< DDP without a horizon preset: N steps of mpcStep
+  double mpcStep = 0.005;  ///< s
 };
 
 struct ObstacleExperimentResult {

@@ -29,7 +29,12 @@ class TimedTorque final : public control::TorqueController {
     const auto t0 = std::chrono::steady_clock::now();
     inner_.step(dt, q, qd, ref, tau);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (nmpc_) evaluationsMax = std::max(evaluationsMax, nmpc_->last().evaluations);
+    if (nmpc_) {
+      evaluationsMax = std::max(evaluationsMax, nmpc_->last().evaluations);
+      iterationsMax = std::max(iterationsMax, nmpc_->last().iterations);
+      iterationsSum += nmpc_->last().iterations;
+      ++steps;
+    }
     if (k_++ % every_ == 0 && seconds.size() < seconds.capacity()) {
       seconds.push_back(s);
       if (nmpc_ && cost.size() < cost.capacity()) cost.push_back(nmpc_->last().cost);
@@ -37,6 +42,8 @@ class TimedTorque final : public control::TorqueController {
   }
   std::vector<double> seconds, cost;
   int evaluationsMax = 0;
+  int iterationsMax = 0;
+  long iterationsSum = 0, steps = 0;  ///< the NMPC's iterations over all steps, and the steps
 
  private:
   control::TorqueController& inner_;

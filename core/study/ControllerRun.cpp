@@ -21,7 +21,8 @@ std::vector<std::string> controllerNames() {
           "adaptive-slotine-li",
           "pd+neural",
           "nmpc-powell",
-          "nmpc-lm"};
+          "nmpc-lm",
+          "nmpc-ddp"};
 }
 
 ControllerRun runController(const ControllerRunRequest& req) {
@@ -40,9 +41,12 @@ ControllerRun runController(const ControllerRunRequest& req) {
 
   std::unique_ptr<control::TorqueController> c;
   nmpc::Nmpc* optimiser = nullptr;  // the NMPC's, for its step times and cost
-  if (req.controller == "nmpc-powell" || req.controller == "nmpc-lm") {
+  nmpc::Solver solver{};
+  if (req.controller.rfind("nmpc-", 0) == 0 && nmpc::parseSolver(req.controller.substr(5), solver)) {
     nmpc::NmpcOptions o;
-    o.solver = req.controller == "nmpc-lm" ? nmpc::Solver::LevenbergMarquardt : nmpc::Solver::Powell;
+    o.solver = solver;
+    // The MPC's model of a motor-driven arm carries the rotors and a smooth friction.
+    if (motors) o.mpcDynamics = {true, true, 0.05};
     o.horizon = req.horizon;
     o.lookahead = req.horizon.length;
     auto t = std::make_unique<nmpc::NmpcTorque>(m, ref, std::vector<nmpc::JointBox>{}, req.spheres, o);
@@ -65,6 +69,8 @@ ControllerRun runController(const ControllerRunRequest& req) {
   out.result = control::simulateTracking(*m, timed, *ref, duration, t);
   out.stepSeconds = std::move(timed.seconds);
   out.cost = std::move(timed.cost);
+  out.iterationsMax = timed.iterationsMax;
+  out.iterationsMean = timed.steps > 0 ? static_cast<double>(timed.iterationsSum) / static_cast<double>(timed.steps) : 0.0;
   if (!req.spheres.empty()) {
     nmpc::ArmSegments arm(*m);
     out.clearance.reserve(out.result.q.size());

@@ -32,10 +32,13 @@ struct ControllerRun {
   std::vector<double> clearance;    ///< per recorded sample, the links' least clearance to any sphere [m]
   std::vector<double> stepSeconds;  ///< per recorded sample, the controller's step time [s]
   std::vector<double> cost;         ///< NMPC only: the cost of the applied decision
+  double iterationsMean = 0;        ///< NMPC only: the solver's iterations per cycle
+  int iterationsMax = 0;
   Eigen::VectorXd start, target;
 };
 
-/// The 9 tracking controllers of the comparison, then "nmpc-powell" and "nmpc-lm".
+/// The 9 tracking controllers of the comparison, then "nmpc-powell", "nmpc-lm" and the
+/// full-horizon MPC "nmpc-ddp".
 std::vector<std::string> controllerNames();
 /// Throws std::invalid_argument (unknown robot or controller, bad option) or control::GainError.
 ControllerRun runController(const ControllerRunRequest& req);

@@ -94,8 +94,9 @@ void runControllers(const Output& out, const ExperimentArgs& a) {
 
 std::vector<nmpc::Solver> solversOf(const std::string& name) {
   if (name == "both") return {nmpc::Solver::Powell, nmpc::Solver::LevenbergMarquardt};
+  if (name == "all") return {nmpc::Solver::Powell, nmpc::Solver::LevenbergMarquardt, nmpc::Solver::Ddp};
   nmpc::Solver s;
-  if (!nmpc::parseSolver(name, s)) throw UsageError("--solver: '" + name + "' is not powell, lm or both");
+  if (!nmpc::parseSolver(name, s)) throw UsageError("--solver: '" + name + "' is not powell, lm, ddp, both or all");
   return {s};
 }
 
@@ -116,7 +117,7 @@ void runNmpcObstacles(const Output& out, const ExperimentArgs& a) {
   if (!a.robot.empty() && a.robot != "rv2f") throw UsageError("nmpc-obstacles runs on the rv2f (the thesis's experiment)");
   nmpc::ObstacleExperimentOptions o;
   if (!nmpc::Horizon::parsePreset(a.horizon, o.horizon))
-    throw UsageError("--horizon: '" + a.horizon + "' is not none, 20ms or 90ms");
+    throw UsageError("--horizon: '" + a.horizon + "' is not none, 20ms, 90ms or 100ms");
   if (a.obstacles == "boxes") o.obstacles = nmpc::ObstacleKind::JointBoxes;
   else if (a.obstacles == "spheres") o.obstacles = nmpc::ObstacleKind::Spheres;
   else throw UsageError("--obstacles: '" + a.obstacles + "' is not boxes or spheres");
@@ -187,7 +188,7 @@ void runNmpcObstacles(const Output& out, const ExperimentArgs& a) {
 
 void runNmpcHorizons(const Output& out, const ExperimentArgs& a) {
   nmpc::HorizonExperimentOptions o;
-  const auto solvers = solversOf(a.solver == "both" ? "powell" : a.solver);
+  const auto solvers = solversOf(a.solver == "both" || a.solver == "all" ? "powell" : a.solver);
   o.solver = solvers.front();
   std::vector<std::string> robots = {"twolink", "stanford"};
   if (!a.robot.empty()) robots = {a.robot};
@@ -240,11 +241,14 @@ void addControlCommands(CLI::App& app, const Output& out, std::function<void()>&
       "nmpc-obstacles: the thesis's RV-2F run, joint 1 0 -> pi/2 in 1.5 s and joint 2 0 -> pi/15 past two\n"
       "obstacles (joint-space boxes or Cartesian spheres), NMPC on the engine in virtual time, per solver.\n"
       "nmpc-horizons: the NMPC on the two-link mechanism and the Stanford arm (or --robot), horizon 20 ms in\n"
-      "5 ms steps against 90 ms in 30 ms steps.");
+      "5 ms steps against 90 ms in 30 ms steps. --solver ddp runs the full-horizon MPC (N decisions over the horizon,\n"
+      "solved by DDP; without a horizon 20 steps of 5 ms).");
   ex->add_option("name", a->name, "experiment: controllers, nmpc-obstacles or nmpc-horizons")->required();
-  ex->add_option("--solver", a->solver, "NMPC solver: powell (thesis mode), lm (Levenberg-Marquardt) or both")
+  ex->add_option("--solver", a->solver, "NMPC solver: powell (thesis mode), lm (Levenberg-Marquardt), ddp (full-horizon MPC), "
+                 "both (powell and lm) or all")
       ->capture_default_str();
-  ex->add_option("--horizon", a->horizon, "nmpc-obstacles prediction horizon: none (appendix D), 20ms or 90ms")
+  ex->add_option("--horizon", a->horizon, "nmpc-obstacles prediction horizon: none (appendix D; ddp: 20 steps of 5 ms), 20ms, 90ms or "
+                 "100ms (20 steps of 5 ms)")
       ->capture_default_str();
   ex->add_option("--obstacles", a->obstacles, "nmpc-obstacles obstacles: boxes (joint space) or spheres (Cartesian)")
       ->capture_default_str();
