@@ -99,7 +99,8 @@ int main() {
         o.solver = solver;
         if (!nmpc::Horizon::parsePreset(h, o.horizon)) continue;
         int evals = 0;
-        printRow(kindName, h, nmpc::solverName(solver), pooledRuns(o, evals), evals, kdlNs);
+        std::vector<double> pooled = pooledRuns(o, evals);  // before printRow reads evals
+        printRow(kindName, h, nmpc::solverName(solver), std::move(pooled), evals, kdlNs);
       }
     // The full-horizon MPC: N decisions of h each (evals: trajectories simulated per cycle).
     for (auto [N, step] : {std::pair{20, 5e-3}, std::pair{30, 3.5e-3}}) {
@@ -111,7 +112,8 @@ int main() {
       int evals = 0;
       char label[32];
       std::snprintf(label, sizeof label, "%dx%gms", N, step * 1e3);
-      printRow(kindName, label, "ddp", pooledRuns(o, evals), evals, kdlNs);
+      std::vector<double> pooled = pooledRuns(o, evals);
+      printRow(kindName, label, "ddp", std::move(pooled), evals, kdlNs);
     }
   }
 

@@ -170,7 +170,8 @@ TEST(ArmMpc, TracksOnItsOwnModelAndIsDeterministicWithoutAllocating) {
   EXPECT_EQ(end, end2) << "deterministic";
 }
 
-TEST(ArmMpc, PassesTheThesisObstaclesAndReturnsToThePath) {
+// Closed-loop experiments: in the suites the sanitizer leg leaves out (minutes under ASan).
+TEST(NmpcObstacles, TheFullHorizonMpcPassesThemAndReturnsToThePath) {
   nmpc::ObstacleExperimentOptions o;
   o.solver = nmpc::Solver::LevenbergMarquardt;
   const auto lm = nmpc::runObstacleExperiment(o);
@@ -194,7 +195,7 @@ TEST(ArmMpc, PassesTheThesisObstaclesAndReturnsToThePath) {
   }
 }
 
-TEST(ArmMpc, TheLongHorizonIsNoLongerWeaker) {
+TEST(NmpcHorizons, TheFullHorizonMpcsLongHorizonIsNoLongerWeaker) {
   // The thesis's NMPC holds one target over the horizon, so 90 ms in 30 ms steps weakens its
   // action (NmpcHorizons). With a decision per step the long horizon tracks within a small
   // factor of the short one's and far better than the held target over the same horizon.

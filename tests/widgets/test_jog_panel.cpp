@@ -220,6 +220,29 @@ class TestJogPanel : public QObject {
     if (!shots.isEmpty()) w.armView()->grabView().save(QString::fromLocal8Bit(shots) + QStringLiteral("/obstacles-3d.png"));
   }
 
+  void theFullHorizonMpcRunsLiveAndDrawsItsPlan() {
+    MainWindow w;
+    QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    auto* ex = w.explorerPanel();
+    ex->setController(QStringLiteral("nmpc-ddp"));
+    QVERIFY(w.connectEngine(QStringLiteral("sim")));
+    QTRY_VERIFY(w.engine()->lastStatus().cycles > 10);
+    QVERIFY(!w.armView()->plannedPathShown());
+    QTest::mouseClick(ex->liveButton(), Qt::LeftButton);
+    QTRY_VERIFY(QString::fromLatin1(w.engine()->lastStatus().controller) == QLatin1String("nmpc-ddp"));
+    QTRY_VERIFY_WITH_TIMEOUT(w.armView()->plannedPathShown(), 5000);  // the plan, drawn as it replans
+    const QByteArray shots = qgetenv("WB_SCREENSHOT_DIR");
+    if (!shots.isEmpty()) {
+      QTest::qWait(450);  // mid-sweep, where the plan is long enough to see
+      w.armView()->grabView().save(QString::fromLocal8Bit(shots) + QStringLiteral("/mpc-plan.png"));
+    }
+    QTest::mouseClick(w.jogPanel()->eStopButton(), Qt::LeftButton);
+    QTRY_VERIFY(w.engine()->lastStatus().stop != wb::engine::StopReason::None);
+    QTRY_VERIFY2(!w.armView()->plannedPathShown(), "a stopped arm plans nothing");
+  }
+
   void aBadControllerAddressIsAClearMessage() {
     MainWindow w;
     QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
