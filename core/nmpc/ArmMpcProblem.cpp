@@ -285,6 +285,10 @@ double ArmMpcProblem::runningCost(int k, const Eigen::VectorXd& x, const Eigen::
     luu->diagonal() = (2 * wu) * effortScale_.cwiseAbs2();
     lux->setZero();
   }
+  // A servo target is a configuration the arm is sent towards, ahead of where it is: the
+  // obstacle terms weigh it too (as the NMPC weighs its held target), which sees an obstacle
+  // a short horizon's states would reach too late.
+  if (opt_.control == ArmControl::ServoTarget) cost += obstacleTerms(u, scale * opt_.weights.obstacle, lu, luu);
   return cost;
 }
 

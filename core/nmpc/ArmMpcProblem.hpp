@@ -16,7 +16,7 @@
 //              kinds weigh the effort in rad
 //   velocity   w_l sum max(0, |q'_i| - limit_i)^2      the file's velocity limits
 //   obstacles  the NMPC's box term (compact or appendix D's) and sphere term, as in NmpcCost,
-//              at every state
+//              at every state and at every servo target (a configuration ahead of the arm)
 //   terminal   w_N times the tracking terms at x_N, and the obstacles there.
 // Gauss-Newton Hessians: every non-quadratic term is a squared residual rho^2, differentiated
 // as 2 rho grad(rho) and 2 grad(rho) grad(rho)^T. Preallocated; no allocation after setReference.

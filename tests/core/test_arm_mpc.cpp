@@ -176,23 +176,27 @@ TEST(NmpcObstacles, TheFullHorizonMpcPassesThemAndReturnsToThePath) {
   o.solver = nmpc::Solver::LevenbergMarquardt;
   const auto lm = nmpc::runObstacleExperiment(o);
   o.solver = nmpc::Solver::Ddp;
-  for (auto kind : {nmpc::ObstacleKind::JointBoxes, nmpc::ObstacleKind::Spheres}) {
-    o.obstacles = kind;
-    const auto r = nmpc::runObstacleExperiment(o);
-    const char* name = kind == nmpc::ObstacleKind::JointBoxes ? "boxes" : "spheres";
-    ASSERT_FALSE(r.stopped) << name;
-    ASSERT_EQ(r.minDistance.size(), 2u);
-    EXPECT_GT(r.minDistance[0], 0) << name << ": never inside obstacle 1";
-    EXPECT_GT(r.minDistance[1], 0) << name << ": never inside obstacle 2";
-    EXPECT_GT(r.maxDeviation, 0.05) << name << ": it goes round them";
-    EXPECT_LE(r.finalError, 1e-3) << name << ": and ends at the goal";
-    if (kind == nmpc::ObstacleKind::JointBoxes) {
-      EXPECT_LE(r.rmsTrackingError, lm.rmsTrackingError) << "tracks no worse than Levenberg-Marquardt";
-      const auto again = nmpc::runObstacleExperiment(o);
-      ASSERT_EQ(again.samples.size(), r.samples.size());
-      EXPECT_EQ(again.samples.back().q, r.samples.back().q) << "deterministic in virtual time";
+  for (auto kind : {nmpc::ObstacleKind::JointBoxes, nmpc::ObstacleKind::Spheres})
+    for (const char* h : {"none", "20ms", "90ms"}) {
+      o.obstacles = kind;
+      ASSERT_TRUE(nmpc::Horizon::parsePreset(h, o.horizon));
+      const auto r = nmpc::runObstacleExperiment(o);
+      const std::string name =
+          std::string(kind == nmpc::ObstacleKind::JointBoxes ? "boxes" : "spheres") + " horizon " + h;
+      ASSERT_FALSE(r.stopped) << name;
+      ASSERT_EQ(r.minDistance.size(), 2u);
+      EXPECT_GT(r.minDistance[0], 0) << name << ": never inside obstacle 1";
+      EXPECT_GT(r.minDistance[1], 0) << name << ": never inside obstacle 2";
+      EXPECT_GT(r.maxDeviation, 0.05) << name << ": it goes round them";
+      EXPECT_LE(r.finalError, 1e-3) << name << ": and ends at the goal";
+      if (kind == nmpc::ObstacleKind::JointBoxes && std::string(h) == "none") {
+        EXPECT_LE(r.rmsTrackingError, lm.rmsTrackingError) << "tracks no worse than Levenberg-Marquardt";
+        EXPECT_LE(r.maxTrackingError, lm.maxTrackingError);
+        const auto again = nmpc::runObstacleExperiment(o);
+        ASSERT_EQ(again.samples.size(), r.samples.size());
+        EXPECT_EQ(again.samples.back().q, r.samples.back().q) << "deterministic in virtual time";
+      }
     }
-  }
 }
 
 TEST(NmpcHorizons, TheFullHorizonMpcsLongHorizonIsNoLongerWeaker) {
@@ -217,4 +221,30 @@ TEST(NmpcHorizons, TheFullHorizonMpcsLongHorizonIsNoLongerWeaker) {
     EXPECT_LT(l.result.rmsError, 3 * held[i].result.rmsError) << s.robot << ": close to the thesis NMPC's 20 ms";
     EXPECT_LT(l.result.finalError, 1e-3) << s.robot;
   }
+}
+
+TEST(ArmMpc, TheNmpcWithDdpStepsWithoutAllocating) {
+  ASSERT_TRUE(test::counterCounts());
+  auto m = std::make_shared<const model::RobotModel>(model::loadRobot("rv2f"));
+  const VectorXd a = m->readyPose();
+  VectorXd b = a;
+  b[0] += 0.5;
+  nmpc::NmpcOptions o;
+  o.solver = nmpc::Solver::Ddp;
+  o.budget = 1e-3;  // the deadline path too
+  o.sphereCapacity = 4;
+  nmpc::Nmpc nmpc(m, move(a, b, 1.0), {}, {}, o);
+  ASSERT_NE(nmpc.mpc(), nullptr);
+  VectorXd q = a, qd = VectorXd::Zero(6), p(6);
+  nmpc.solve(0.0, q, qd, p);
+  const nmpc::Sphere s{kinematics::toolPose(*m, a).p + Eigen::Vector3d(0.0, 0.05, 0.0), 0.03};
+  test::AllocationCheck check;
+  for (int c = 1; c < 50; ++c) {
+    nmpc.setSpheres(&s, 1);
+    nmpc.solve(c * 0.0035, q, qd, p);
+    q = p;  // anything plausible
+  }
+  EXPECT_EQ(check.count(), 0);
+  EXPECT_EQ(nmpc.mpc()->problem().sphereCount(), 1) << "the fed sphere is in the MPC's cost";
+  EXPECT_TRUE(p.allFinite());
 }

@@ -615,6 +615,28 @@ TEST(CliExperiment, ControllersComparisonMakesPhysicalSense) {
   EXPECT_EQ(cli("experiment controllers --bandwidth -3").code, 2);
 }
 
+TEST(CliExperiment, TheFullHorizonMpcRunsEveryExperimentInTheSameShape) {
+  const CliRun r = cli("experiment nmpc-obstacles --solver all --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  ASSERT_EQ(j["runs"].size(), 3u);
+  EXPECT_EQ(j["runs"][2]["solver"], "ddp");
+  const auto& ddp = j["runs"][2];
+  for (const auto& o : ddp["obstacles"]) EXPECT_FALSE(o["entered"].get<bool>());
+  EXPECT_LE(ddp["final_error_rad"].get<double>(), 1e-3);
+  EXPECT_LE(ddp["rms_tracking_error_rad"].get<double>(), j["runs"][1]["rms_tracking_error_rad"].get<double>());
+  for (const auto& [key, value] : j["runs"][1].items()) EXPECT_TRUE(ddp.contains(key)) << key;
+  const CliRun h = cli("experiment nmpc-horizons --solver ddp --robot twolink --json");
+  ASSERT_EQ(h.code, 0) << h.err;
+  const json hj = parse(h);
+  EXPECT_EQ(hj["solver"], "ddp");
+  ASSERT_EQ(hj["runs"].size(), 2u);
+  EXPECT_LT(hj["runs"][1]["rms_error_rad"].get<double>(), 1e-3) << "90 ms follows the sweep";
+  const CliRun bad = cli("experiment nmpc-obstacles --solver newton");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("'newton' is not powell, lm, ddp, both or all"), std::string::npos) << bad.err;
+}
+
 TEST(CliExperiment, NmpcObstaclesNeverEntersAnObstacleWithEitherSolver) {
   const CliRun r = cli("experiment nmpc-obstacles --json");
   ASSERT_EQ(r.code, 0) << r.err;

@@ -97,6 +97,27 @@ class TestControllerExplorer : public QObject {
     if (!shots.isEmpty()) panel.grab().save(QString::fromLocal8Bit(shots) + QStringLiteral("/controller-explorer.png"));
   }
 
+  void theFullHorizonMpcIsTheTwelfthAndReportsItsIterations() {
+    ControllerExplorerPanel panel;
+    panel.resize(1300, 640);
+    panel.show();
+    panel.setRobot(QStringLiteral("puma560"));  // with motors and friction: the held-target NMPC fails here
+    panel.setController(QStringLiteral("nmpc-ddp"));
+    auto* horizon = panel.findChild<QComboBox*>(QStringLiteral("explorerHorizon"));
+    QVERIFY(horizon);
+    QCOMPARE(horizon->currentData().toString(), QStringLiteral("100ms"));  // its own 20 steps of 5 ms
+    QVERIFY2(panel.stabilityHint().contains(QStringLiteral("DDP")), qPrintable(panel.stabilityHint()));
+    QVERIFY(runAndWait(panel));
+    const auto& run = *panel.lastRun();
+    QCOMPARE(QString::fromStdString(run.controller), QStringLiteral("nmpc-ddp"));
+    QVERIFY2(run.result.rmsError < 5e-3, "the MPC follows the sweep on the motor-driven Puma");
+    QVERIFY(run.iterationsMax >= 1);
+    QVERIFY2(panel.message().contains(QStringLiteral("iterations per cycle")), qPrintable(panel.message()));
+    QCOMPARE(run.cost.size(), run.result.t.size());
+    const QByteArray shots = qgetenv("WB_SCREENSHOT_DIR");
+    if (!shots.isEmpty()) panel.grab().save(QString::fromLocal8Bit(shots) + QStringLiteral("/controller-explorer-ddp.png"));
+  }
+
   void badSphereIsRefusedAndChangesNothing() {
     ControllerExplorerPanel panel;
     panel.setController(QStringLiteral("nmpc-lm"));
