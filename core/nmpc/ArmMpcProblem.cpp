@@ -10,10 +10,6 @@
 
 namespace wb::nmpc {
 
-namespace {
-constexpr double kClearanceStep = 1e-6;  // rad, the central difference of a link's clearance
-}
-
 ArmMpcProblem::ArmMpcProblem(const model::RobotModel& m, const ArmMpcOptions& opt, std::vector<JointBox> boxes,
                              std::vector<Sphere> spheres)
     : m_(m), opt_(opt), n_(m.dof()), N_(opt.steps), sub_(1), hs_(opt.step), boxes_(std::move(boxes)),
@@ -56,7 +52,6 @@ ArmMpcProblem::ArmMpcProblem(const model::RobotModel& m, const ArmMpcOptions& op
   q_ = qx_ = qd_ = qdd_ = rdd_ = grad_ = Eigen::VectorXd::Zero(n_);
   const int pairs = static_cast<int>(spheres_.size()) * arm_.count();
   clear_ = Eigen::VectorXd::Zero(pairs);
-  cgrad_ = Eigen::MatrixXd::Zero(pairs, n_);
   A_ = As_ = tmpA_ = Eigen::MatrixXd::Zero(2 * n_, 2 * n_);
   B_ = Bs_ = tmpB_ = Eigen::MatrixXd::Zero(2 * n_, n_);
   Aq_ = Av_ = Au_ = Eigen::MatrixXd::Zero(n_, n_);
@@ -212,21 +207,6 @@ double ArmMpcProblem::obstacleTerms(const Eigen::VectorXd& q, double scale, Eige
       near = near || c < w.sphereMargin;
     }
   if (!near) return cost;
-  if (lx) {  // each clearance's gradient by central differences (a minimum distance: no closed form worth its cases)
-    for (int j = 0; j < n_; ++j) {
-      q_ = q;
-      q_[j] += kClearanceStep;
-      arm_.update(q_);
-      for (int s = 0; s < activeSpheres_; ++s)
-        for (int i = 0; i < segs; ++i) cgrad_(s * segs + i, j) = arm_.clearance(spheres_[static_cast<std::size_t>(s)], i);
-      q_[j] -= 2 * kClearanceStep;
-      arm_.update(q_);
-      for (int s = 0; s < activeSpheres_; ++s)
-        for (int i = 0; i < segs; ++i)
-          cgrad_(s * segs + i, j) =
-              (cgrad_(s * segs + i, j) - arm_.clearance(spheres_[static_cast<std::size_t>(s)], i)) / (2 * kClearanceStep);
-    }
-  }
   const double sw = std::sqrt(w.sphere);
   for (int p = 0; p < activeSpheres_ * segs; ++p) {
     const double v = 1.0 - clear_[p] / w.sphereMargin;
@@ -234,7 +214,8 @@ double ArmMpcProblem::obstacleTerms(const Eigen::VectorXd& q, double scale, Eige
     const double rho = sw * v * std::sqrt(v);  // squared: w_s v^3
     cost += scale * rho * rho;
     if (lx) {
-      grad_ = (-1.5 * sw * std::sqrt(v) / w.sphereMargin) * cgrad_.row(p).transpose();
+      arm_.clearanceGradient(spheres_[static_cast<std::size_t>(p / segs)], p % segs, grad_);
+      grad_ *= -1.5 * sw * std::sqrt(v) / w.sphereMargin;
       addResidual(rho, grad_, scale, lx, lxx);
     }
   }

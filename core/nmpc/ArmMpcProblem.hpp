@@ -111,7 +111,7 @@ class ArmMpcProblem final : public DdpProblem {
   dynamics::DerivativesWorkspace dws_;
   Eigen::VectorXd wn2_, damp_, effortScale_, vmax_;
   Eigen::VectorXd q_, qx_, qd_, qdd_, rdd_, grad_, clear_;
-  Eigen::MatrixXd A_, B_, As_, Bs_, Aq_, Av_, Au_, tmpA_, tmpB_, servoA_, servoB_, cgrad_;
+  Eigen::MatrixXd A_, B_, As_, Bs_, Aq_, Av_, Au_, tmpA_, tmpB_, servoA_, servoB_;
   std::vector<Eigen::VectorXd> r_, rd_, ur_;
   bool failed_ = false;
 };

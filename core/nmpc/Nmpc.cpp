@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "nmpc/Nmpc.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace wb::nmpc {
@@ -48,16 +50,19 @@ const model::RobotModel& checked(const std::shared_ptr<const model::RobotModel>&
 ArmMpcOptions armMpcOptions(const NmpcOptions& o) {
   ArmMpcOptions a;
   a.control = o.plant == PlantModel::Servo ? ArmControl::ServoTarget : ArmControl::Torque;
-  a.steps = o.horizon.steps() > 0 ? o.horizon.steps() : o.mpcSteps;
-  a.step = o.horizon.steps() > 0 ? o.horizon.step : o.mpcStep;
+  a.steps = o.mpcSteps;
+  a.step = o.mpcStep;
+  if (o.horizon.steps() > 0) {  // the preset's length, a decision at least every mpcStep
+    const int per = std::max(1, static_cast<int>(std::ceil(o.horizon.step / o.mpcStep - 1e-9)));
+    a.steps = o.horizon.steps() * per;
+    a.step = o.horizon.step / per;
+  }
   a.weights = o.mpcWeights;
   a.obstacles = o.weights;
   a.linkRadius = o.linkRadius;
   a.pdBandwidth = o.pdBandwidth;
   a.sphereCapacity = o.sphereCapacity;
   a.dynamics = o.mpcDynamics;
-  // A rigid arm's dynamics are smooth at 2.5 ms; the servo (60 rad/s) wants 1 ms.
-  if (a.control == ArmControl::Torque) a.maxSubstep = 0.0025;
   return a;
 }
 

@@ -27,6 +27,10 @@ class ArmSegments {
   double clearance(const Sphere& s, int i) const noexcept;
   /// The smallest over all segments.
   double clearance(const Sphere& s) const noexcept;
+  /// d clearance(s, i) / d q at the configuration of the last update() (n values): the
+  /// segment's nearest point moved by the joints before it (zero when the sphere's centre is
+  /// on the segment, where the distance has no direction).
+  void clearanceGradient(const Sphere& s, int i, Eigen::Ref<Eigen::VectorXd> grad) const noexcept;
 
  private:
   const model::RobotModel& m_;

@@ -201,8 +201,8 @@ TEST(NmpcObstacles, TheFullHorizonMpcPassesThemAndReturnsToThePath) {
 
 TEST(NmpcHorizons, TheFullHorizonMpcsLongHorizonIsNoLongerWeaker) {
   // The thesis's NMPC holds one target over the horizon, so 90 ms in 30 ms steps weakens its
-  // action (NmpcHorizons). With a decision per step the long horizon tracks within a small
-  // factor of the short one's and far better than the held target over the same horizon.
+  // action (NmpcHorizons). With a decision every 5 ms over the same 90 ms the long horizon
+  // tracks better than the thesis NMPC's short one, and far better than its long one.
   nmpc::HorizonExperimentOptions o;
   o.solver = nmpc::Solver::LevenbergMarquardt;
   const auto held = nmpc::runHorizonExperiment(o);
@@ -218,7 +218,7 @@ TEST(NmpcHorizons, TheFullHorizonMpcsLongHorizonIsNoLongerWeaker) {
     EXPECT_LT(s.result.rmsError, 1e-3) << s.robot;
     EXPECT_LT(l.result.rmsError, 1e-3) << s.robot << ": 90 ms follows the sweep";
     EXPECT_LT(l.result.rmsError, held[i + 1].result.rmsError / 10) << s.robot << ": ten times the held target's 90 ms";
-    EXPECT_LT(l.result.rmsError, 3 * held[i].result.rmsError) << s.robot << ": close to the thesis NMPC's 20 ms";
+    EXPECT_LT(l.result.rmsError, held[i].result.rmsError) << s.robot << ": better than the thesis NMPC's 20 ms";
     EXPECT_LT(l.result.finalError, 1e-3) << s.robot;
   }
 }
@@ -247,4 +247,37 @@ TEST(ArmMpc, TheNmpcWithDdpStepsWithoutAllocating) {
   EXPECT_EQ(check.count(), 0);
   EXPECT_EQ(nmpc.mpc()->problem().sphereCount(), 1) << "the fed sphere is in the MPC's cost";
   EXPECT_TRUE(p.allFinite());
+}
+
+TEST(ArmSegments, ClearanceGradientMatchesDifferencesOnEveryRobot) {
+  std::mt19937 rng(11);
+  for (const auto& name : test::shippedRobots()) {
+    const auto m = std::make_shared<const model::RobotModel>(model::loadRobot(name));
+    const int n = m->dof();
+    nmpc::ArmSegments arm(*m);
+    for (int trial = 0; trial < 5; ++trial) {
+      const VectorXd q = test::randomConfiguration(*m, rng);
+      arm.update(q);
+      // A sphere beside a random segment's middle, so its nearest point is inside the segment
+      // for some segments and at an end for others.
+      const int pick = static_cast<int>(rng() % static_cast<unsigned>(arm.count()));
+      const Eigen::Vector3d mid = 0.5 * (kinematics::toolPose(*m, q).p + m->base.p);
+      const nmpc::Sphere s{mid + Eigen::Vector3d(0.07, -0.05, 0.04) * (1 + pick % 3), 0.02};
+      VectorXd g(n);
+      for (int i = 0; i < arm.count(); ++i) {
+        arm.update(q);
+        arm.clearanceGradient(s, i, g);
+        VectorXd d(n);
+        for (int j = 0; j < n; ++j) {
+          VectorXd p = q, mm = q;
+          p[j] += 1e-7, mm[j] -= 1e-7;
+          arm.update(p);
+          const double cp = arm.clearance(s, i);
+          arm.update(mm);
+          d[j] = (cp - arm.clearance(s, i)) / 2e-7;
+        }
+        EXPECT_LT((g - d).cwiseAbs().maxCoeff(), 1e-6) << name << " segment " << i << "\n" << g.transpose() << "\n" << d.transpose();
+      }
+    }
+  }
 }
