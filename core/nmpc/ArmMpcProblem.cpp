@@ -167,6 +167,7 @@ void ArmMpcProblem::addResidual(double rho, const Eigen::VectorXd& grad, double 
 
 double ArmMpcProblem::obstacleTerms(const Eigen::VectorXd& q, double scale, Eigen::VectorXd* lx, Eigen::MatrixXd* lxx) noexcept {
   const CostWeights& w = opt_.obstacles;
+  const double boxScale = scale * opt_.weights.box, sphereScale = scale * opt_.weights.sphere;
   double cost = 0;
   for (const auto& b : boxes_) {
     double rho = 0;
@@ -193,8 +194,8 @@ double ArmMpcProblem::obstacleTerms(const Eigen::VectorXd& q, double scale, Eige
         grad_[j] = phi > 0 ? rho * dphi / (2 * phi) : 0.0;
       }
     }
-    cost += scale * rho * rho;
-    addResidual(rho, grad_, scale, lx, lxx);
+    cost += boxScale * rho * rho;
+    addResidual(rho, grad_, boxScale, lx, lxx);
   }
   if (activeSpheres_ == 0 || w.sphere <= 0) return cost;
   const int segs = arm_.count();
@@ -212,11 +213,11 @@ double ArmMpcProblem::obstacleTerms(const Eigen::VectorXd& q, double scale, Eige
     const double v = 1.0 - clear_[p] / w.sphereMargin;
     if (v <= 0) continue;
     const double rho = sw * v * std::sqrt(v);  // squared: w_s v^3
-    cost += scale * rho * rho;
+    cost += sphereScale * rho * rho;
     if (lx) {
       arm_.clearanceGradient(spheres_[static_cast<std::size_t>(p / segs)], p % segs, grad_);
       grad_ *= -1.5 * sw * std::sqrt(v) / w.sphereMargin;
-      addResidual(rho, grad_, scale, lx, lxx);
+      addResidual(rho, grad_, sphereScale, lx, lxx);
     }
   }
   return cost;
@@ -248,7 +249,7 @@ double ArmMpcProblem::stateCost(const Eigen::VectorXd& x, int k, double scale, E
     }
   }
   qx_ = x.head(n_);
-  return cost + obstacleTerms(qx_, base * w.obstacle, lx, lxx);
+  return cost + obstacleTerms(qx_, base, lx, lxx);
 }
 
 double ArmMpcProblem::runningCost(int k, const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd* lx,
@@ -269,7 +270,7 @@ double ArmMpcProblem::runningCost(int k, const Eigen::VectorXd& x, const Eigen::
   // A servo target is a configuration the arm is sent towards, ahead of where it is: the
   // obstacle terms weigh it too (as the NMPC weighs its held target), which sees an obstacle
   // a short horizon's states would reach too late.
-  if (opt_.control == ArmControl::ServoTarget) cost += obstacleTerms(u, scale * opt_.weights.obstacle, lu, luu);
+  if (opt_.control == ArmControl::ServoTarget) cost += obstacleTerms(u, scale, lu, luu);
   return cost;
 }
 

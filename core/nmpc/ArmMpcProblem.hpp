@@ -16,7 +16,8 @@
 //              kinds weigh the effort in rad
 //   velocity   w_l sum max(0, |q'_i| - limit_i)^2      the file's velocity limits
 //   obstacles  the NMPC's box term (compact or appendix D's) and sphere term, as in NmpcCost,
-//              at every state and at every servo target (a configuration ahead of the arm)
+//              at every state and at every servo target (a configuration ahead of the arm),
+//              times ArmMpcWeights' box and sphere factors
 //   terminal   w_N times the tracking terms at x_N, and the obstacles there.
 // Gauss-Newton Hessians: every non-quadratic term is a squared residual rho^2, differentiated
 // as 2 rho grad(rho) and 2 grad(rho) grad(rho)^T. Preallocated; no allocation after setReference.
@@ -45,7 +46,10 @@ struct ArmMpcWeights {
   double terminal = 10.0;       ///< w_N: the last state's tracking weight, times the running one
   double velocityLimit = 1e4;   ///< w_l [s^2/rad^2]
   double velocityLimitShare = 1.0;  ///< share of the file's velocity limit where the term starts
-  double obstacle = 30.0;       ///< times the NMPC's box and sphere weights
+  /// Times the NMPC's box and sphere weights (chosen on the thesis's RV-2F run, README): the
+  /// spheres' lower, so the arm passes them as closely as Levenberg-Marquardt does.
+  double box = 30.0;
+  double sphere = 9.0;
 };
 
 struct ArmMpcOptions {

@@ -174,7 +174,9 @@ TEST(ArmMpc, TracksOnItsOwnModelAndIsDeterministicWithoutAllocating) {
 TEST(NmpcObstacles, TheFullHorizonMpcPassesThemAndReturnsToThePath) {
   nmpc::ObstacleExperimentOptions o;
   o.solver = nmpc::Solver::LevenbergMarquardt;
-  const auto lm = nmpc::runObstacleExperiment(o);
+  const auto lmBoxes = nmpc::runObstacleExperiment(o);
+  o.obstacles = nmpc::ObstacleKind::Spheres;
+  const auto lmSpheres = nmpc::runObstacleExperiment(o);
   o.solver = nmpc::Solver::Ddp;
   for (auto kind : {nmpc::ObstacleKind::JointBoxes, nmpc::ObstacleKind::Spheres})
     for (const char* h : {"none", "20ms", "90ms"}) {
@@ -189,9 +191,10 @@ TEST(NmpcObstacles, TheFullHorizonMpcPassesThemAndReturnsToThePath) {
       EXPECT_GT(r.minDistance[1], 0) << name << ": never inside obstacle 2";
       EXPECT_GT(r.maxDeviation, 0.05) << name << ": it goes round them";
       EXPECT_LE(r.finalError, 1e-3) << name << ": and ends at the goal";
-      if (kind == nmpc::ObstacleKind::JointBoxes && std::string(h) == "none") {
-        EXPECT_LE(r.rmsTrackingError, lm.rmsTrackingError) << "tracks no worse than Levenberg-Marquardt";
-        EXPECT_LE(r.maxTrackingError, lm.maxTrackingError);
+      if (std::string(h) == "none") {
+        const auto& lm = kind == nmpc::ObstacleKind::JointBoxes ? lmBoxes : lmSpheres;
+        EXPECT_LE(r.rmsTrackingError, lm.rmsTrackingError) << name << ": tracks no worse than Levenberg-Marquardt";
+        EXPECT_LE(r.maxTrackingError, lm.maxTrackingError) << name;
         const auto again = nmpc::runObstacleExperiment(o);
         ASSERT_EQ(again.samples.size(), r.samples.size());
         EXPECT_EQ(again.samples.back().q, r.samples.back().q) << "deterministic in virtual time";
