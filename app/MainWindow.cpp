@@ -505,6 +505,8 @@ bool MainWindow::connectEngine(const QString& spec, double period, QString* why)
 void MainWindow::disconnectEngine() {
   if (!engine_ || !engine_->connected()) return;
   programs_->setArmSource(nullptr);
+  plan_.reset();  // no engine, no plan
+  armView_->setPlannedPath({});
   delete liveSource_;
   liveSource_ = nullptr;
   engine_->disconnectLink();

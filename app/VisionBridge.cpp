@@ -243,6 +243,7 @@ void VisionBridge::poll() {
                    {tr("mask"), r.times.mask * 1e3},
                    {tr("edges"), r.times.edges * 1e3},
                    {tr("diff"), r.times.difference * 1e3},
+                   {tr("shadows"), r.times.shadows * 1e3},
                    {tr("blobs"), r.times.blobs * 1e3}};
     }
     for (const auto& o : snap.objects) {

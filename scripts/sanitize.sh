@@ -4,8 +4,9 @@
 #   bash scripts/sanitize.sh asan   AddressSanitizer + UndefinedBehaviorSanitizer: core, the
 #                                   camera sources, workbench-cli, melfa-sim and all their
 #                                   tests, the file-format fuzzers at WB_FUZZ_CASES (default
-#                                   10^4) cases each; the two NMPC experiments (long
-#                                   simulations, 4 min under ASan) are left to the normal leg
+#                                   10^4) cases each; the NMPC experiments (long simulations,
+#                                   4 min under ASan) and the vision grid (a few hundred lit
+#                                   renders) are left to the normal leg
 #   bash scripts/sanitize.sh tsan   ThreadSanitizer: the tests that run real threads (engine,
 #                                   lock-free buffers, sample drain, camera workers and fusion,
 #                                   encoder monitor)
@@ -35,9 +36,10 @@ case "$mode" in
     # leaks LeakSanitizer cannot attribute; the camera tests open files through FFmpeg.
     export OPENCV_VIDEOIO_PRIORITY_GSTREAMER=0
     export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-    # The NMPC experiments run whole closed-loop simulations (their code is in the NMPC unit
-    # tests, which do run here): left out to keep .ci/run on a fresh root near 45 minutes.
-    "${norandom[@]}" ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE package -E '^Nmpc(Horizons|Obstacles)\.'
+    # The NMPC experiments run whole closed-loop simulations and the vision grid renders a few
+    # hundred lit scenes (their code is in the unit tests, which do run here): left out to
+    # keep .ci/run on a fresh root near 45 minutes.
+    "${norandom[@]}" ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE package -E '^(Nmpc(Horizons|Obstacles)|VisionGrid)\.'
     ;;
   tsan)
     # test_melfa_loopback is left out: it holds real-time deadlines against melfa-sim that

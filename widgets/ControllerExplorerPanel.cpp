@@ -195,8 +195,12 @@ ControllerExplorerPanel::ControllerExplorerPanel(QWidget* parent) : QWidget(pare
   });
   connect(joint_, qOverload<int>(&QSpinBox::valueChanged), this, [this](int) { redraw(); });
   connect(controller_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) {
-    // The full-horizon MPC plans over its own 20 steps of 5 ms unless the user picks another.
-    if (controller_->currentText() == QLatin1String("nmpc-ddp")) horizon_->setCurrentIndex(horizon_->findData(QStringLiteral("100ms")));
+    // The full-horizon MPC plans over its own 20 steps of 5 ms unless the user picks another;
+    // the held-target NMPC goes back to its 20 ms (predicting 100 ms is slow for it).
+    const bool ddp = controller_->currentText() == QLatin1String("nmpc-ddp");
+    if (ddp) horizon_->setCurrentIndex(horizon_->findData(QStringLiteral("100ms")));
+    else if (horizon_->currentData().toString() == QLatin1String("100ms"))
+      horizon_->setCurrentIndex(horizon_->findData(QStringLiteral("20ms")));
   });
   for (auto* c : {robot_, controller_, horizon_})
     connect(c, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int) { updateHint(); });

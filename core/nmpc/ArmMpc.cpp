@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "nmpc/ArmMpc.hpp"
 
+#include <algorithm>
+
 namespace wb::nmpc {
 
 ArmMpc::ArmMpc(const model::RobotModel& m, const ArmMpcOptions& opt, std::vector<JointBox> boxes, std::vector<Sphere> spheres,
                DdpSettings s)
     : n_(m.dof()), problem_(m, opt, std::move(boxes), std::move(spheres)), ddp_(2 * m.dof(), m.dof(), opt.steps, s),
-      x0_(2 * m.dof()) {
+      x0_(2 * m.dof()), blend_(m.dof()) {
   ddp_.prepare(problem_);
 }
 
@@ -15,9 +17,15 @@ const DdpResult& ArmMpc::solve(const trajectory::JointTrajectory& ref, double t,
   problem_.setReference(ref, t);
   const int N = ddp_.steps();
   if (warm_) {
-    ddp_.shiftBy((t - tPrev_) / problem_.options().step);
-    // The step that entered at the end has no plan yet: the reference's own input.
-    if (t > tPrev_) ddp_.setControl(N - 1, problem_.referenceInput(N - 1));
+    const double s = (t - tPrev_) / problem_.options().step;
+    ddp_.shiftBy(s);
+    // What entered at the end has no plan yet: the reference's own input, in the share of
+    // the last step that is new (a cycle shorter than a step keeps most of the old plan).
+    if (s > 0) {
+      const double f = std::min(1.0, s);
+      blend_ = (1 - f) * ddp_.control(N - 1) + f * problem_.referenceInput(N - 1);
+      ddp_.setControl(N - 1, blend_);
+    }
   } else {
     for (int k = 0; k < N; ++k) ddp_.setControl(k, problem_.referenceInput(k));
   }

@@ -47,7 +47,7 @@ class ArmMpc {
   DdpResult last_;
   bool warm_ = false;
   double tPrev_ = 0;
-  Eigen::VectorXd x0_;
+  Eigen::VectorXd x0_, blend_;
 };
 
 }  // namespace wb::nmpc

@@ -17,9 +17,11 @@ ArmMpcProblem::ArmMpcProblem(const model::RobotModel& m, const ArmMpcOptions& op
   if (opt.steps < 1) throw std::invalid_argument("MPC: the horizon needs at least 1 step");
   if (!(opt.step > 0) || !(opt.maxSubstep > 0)) throw std::invalid_argument("MPC: the step and substep must be > 0 s");
   const ArmMpcWeights& w = opt.weights;
-  if (!(w.tracking >= 0 && w.velocity >= 0 && w.effort > 0 && w.terminal >= 0 && w.velocityLimit >= 0 &&
-        w.velocityLimitShare > 0))
-    throw std::invalid_argument("MPC: the weights must be >= 0, the effort weight and the velocity-limit share > 0");
+  if (!(w.tracking >= 0 && w.velocity >= 0 && w.effort > 0 && w.torqueEffort > 0 && w.terminal >= 0 &&
+        w.velocityLimit >= 0 && w.velocityLimitShare > 0 && w.box >= 0 && w.sphere >= 0))
+    throw std::invalid_argument("MPC: the weights must be >= 0, the effort weights and the velocity-limit share > 0");
+  if (opt.control == ArmControl::Torque && !(opt.pdBandwidth > 0))
+    throw std::invalid_argument("MPC: the torque effort's bandwidth must be > 0 rad/s");
   const CostWeights& o = opt.obstacles;
   if (o.sphere < 0 || o.sphereMargin <= 0 || o.box < 0 || o.boxMargin <= 0)
     throw std::invalid_argument("MPC: the sphere and box weights must be >= 0 and the margins > 0");
@@ -106,10 +108,8 @@ void ArmMpcProblem::acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd
     qdd = wn2_.cwiseProduct(u - q) - damp_.cwiseProduct(qd);
     return;
   }
-  if (!dynamics::forwardDynamics(m_, q, qd, u, opt_.dynamics, dws_.dyn, qdd)) {
-    failed_ = true;
-    qdd.setZero();
-  }
+  // A non-positive inertia (a model outside its range) coasts rather than fails.
+  if (!dynamics::forwardDynamics(m_, q, qd, u, opt_.dynamics, dws_.dyn, qdd)) qdd.setZero();
 }
 
 void ArmMpcProblem::dynamics(int, const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::VectorXd& next) noexcept {
@@ -136,10 +136,8 @@ void ArmMpcProblem::dynamicsDerivatives(int, const Eigen::VectorXd& x, const Eig
   A_.setIdentity();
   B_.setZero();
   for (int s = 0; s < sub_; ++s) {
-    if (!dynamics::forwardDynamicsDerivatives(m_, q_, qd_, u, opt_.dynamics, dws_, qdd_, Aq_, Av_, Au_)) {
-      failed_ = true;
+    if (!dynamics::forwardDynamicsDerivatives(m_, q_, qd_, u, opt_.dynamics, dws_, qdd_, Aq_, Av_, Au_))
       qdd_.setZero(), Aq_.setZero(), Av_.setZero(), Au_.setZero();
-    }
     As_.setIdentity();
     As_.block(n_, 0, n_, n_) = hs_ * Aq_;
     As_.block(n_, n_, n_, n_) += hs_ * Av_;

@@ -93,8 +93,6 @@ class ArmMpcProblem final : public DdpProblem {
   int setSpheres(const Sphere* spheres, int count) noexcept;
   int sphereCount() const { return activeSpheres_; }
   const std::vector<JointBox>& boxes() const { return boxes_; }
-  /// Set when the torque model met a non-positive inertia (the state is then held).
-  bool modelFailed() const { return failed_; }
 
  private:
   void acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& u, Eigen::VectorXd& qdd) noexcept;
@@ -117,7 +115,6 @@ class ArmMpcProblem final : public DdpProblem {
   Eigen::VectorXd q_, qx_, qd_, qdd_, rdd_, grad_, clear_;
   Eigen::MatrixXd A_, B_, As_, Bs_, Aq_, Av_, Au_, tmpA_, tmpB_, servoA_, servoB_;
   std::vector<Eigen::VectorXd> r_, rd_, ur_;
-  bool failed_ = false;
 };
 
 }  // namespace wb::nmpc

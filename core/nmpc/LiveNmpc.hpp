@@ -2,7 +2,7 @@
 #pragma once
 // The NMPC as a motion on the engine, as the controller explorer's *Run NMPC live* asks for
 // it: the same joint sweep the explorer's offline runs track (from where the arm is now),
-// either solver, a horizon preset, the typed spheres, and the cameras' obstacles when a feed
+// any of its solvers (powell, lm, or the full-horizon MPC ddp), a horizon preset, the typed spheres, and the cameras' obstacles when a feed
 // is given.
 #include <Eigen/Core>
 #include <memory>

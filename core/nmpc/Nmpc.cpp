@@ -48,6 +48,7 @@ const model::RobotModel& checked(const std::shared_ptr<const model::RobotModel>&
 }  // namespace
 
 ArmMpcOptions armMpcOptions(const NmpcOptions& o) {
+  if (!(o.mpcStep > 0) || o.mpcSteps < 1) throw std::invalid_argument("MPC: want at least 1 step of more than 0 s");
   ArmMpcOptions a;
   a.control = o.plant == PlantModel::Servo ? ArmControl::ServoTarget : ArmControl::Torque;
   a.steps = o.mpcSteps;
@@ -88,7 +89,7 @@ int Nmpc::setSpheres(const Sphere* spheres, int count) noexcept {
 const NmpcStep& Nmpc::solve(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::VectorXd& p) noexcept {
   const auto t0 = std::chrono::steady_clock::now();
   deadline_ = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(opt_.budget));
-  cost_.setProblem(*ref_, t, opt_.lookahead, q, qd);
+  if (!mpc_) cost_.setProblem(*ref_, t, opt_.lookahead, q, qd);  // the MPC has its own
   PowellResult r;
   if (mpc_) {
     const DdpResult& d = mpc_->solve(*ref_, t, q, qd, p, expired_);

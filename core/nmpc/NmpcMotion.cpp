@@ -27,6 +27,7 @@ void NmpcMotion::publishPlan() noexcept {
   path_.count = std::min(mpc->steps() + 1, PlannedPath::kMax);
   for (int k = 0; k < path_.count; ++k) {
     qPlan_ = mpc->plannedJoints(k);
+    if (!qPlan_.allFinite()) return;  // nothing to draw from a plan that failed
     kinematics::forwardKinematics(*m_, qPlan_, kin_, false);
     const Eigen::Vector3d& p = kin_.tool.p;
     path_.points[static_cast<std::size_t>(k)] = {p.x(), p.y(), p.z()};

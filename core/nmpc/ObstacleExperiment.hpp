@@ -2,7 +2,7 @@
 #pragma once
 // The thesis's NMPC experiment on the RV-2F (ch. 7): joint 1 from 0 to pi/2 rad in 1500 ms
 // and joint 2 from 0 to pi/15, with two obstacles on the path; the engine in virtual time on
-// the simulated arm, the NMPC (either solver) as its controller.
+// the simulated arm, the NMPC (any solver: Powell, LM, or the full-horizon MPC) as its controller.
 #include <string>
 #include <vector>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// One run of the controller explorer: any tracking controller, or the NMPC (either solver,
-// PD+ inner loop) with Cartesian spheres, on a robot's joint sweep from its ready pose, on
+// One run of the controller explorer: any tracking controller, the NMPC (Powell or LM on a
+// PD+ inner loop) or the full-horizon MPC (DDP on the torques), with Cartesian spheres, on a robot's joint sweep from its ready pose, on
 // the simulated plant in virtual time (motors and friction on when the robot file has motor
 // data). The GUI runs it on a worker thread; deterministic apart from the step times.
 #include <atomic>

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <functional>
+#include <optional>
 
 #include "vision/Triangulation.hpp"
 
@@ -15,90 +18,196 @@ struct Member {
 
 double colourDistance(const Blob& a, const Blob& b) { return cv::norm(a.meanBgr - b.meanBgr); }
 
-FusedObject fuse(const std::vector<CameraBlobs>& views, const std::vector<Member>& group, const Triangulation& t, double now) {
-  FusedObject o;
-  o.centre = t.midpoint;
-  o.dlt = t.dlt;
-  o.gap = t.largestGap;
-  o.reprojection = t.midpointReprojection;
-  o.dltReprojection = t.dltReprojection;
-  for (const auto& m : group) o.views.push_back(views[m.view].index >= 0 ? views[m.view].index : static_cast<int>(m.view));
-  std::sort(o.views.begin(), o.views.end());
-  o.cameras = static_cast<int>(group.size());
-  o.confidence = static_cast<double>(group.size()) / static_cast<double>(views.size());
-  o.stamp = now;
-  double r = 0;
-  for (const auto& m : group) {
-    const Camera& c = *views[m.view].camera;
-    const double depth = (c.R * t.midpoint + c.t).z();
-    r += views[m.view].blobs[m.blob].radius * depth / c.K(0, 0);
-  }
-  o.radius = r / static_cast<double>(group.size());
-  return o;
+/// The blob's radius in the world at point X [m].
+double worldRadius(const CameraBlobs& v, const Blob& b, const Eigen::Vector3d& X) {
+  const Camera& c = *v.camera;
+  return b.radius * std::max((c.R * X + c.t).z(), 1e-6) / c.K(0, 0);
 }
+
+/// Distance from X to the blob's viewing ray [m].
+double rayDistance(const CameraBlobs& v, const Blob& b, const Eigen::Vector3d& X) {
+  const Ray r = v.camera->ray(b.centroid);
+  const Eigen::Vector3d w = X - r.origin;
+  return (w - w.dot(r.dir) * r.dir).norm();
+}
+
+int cameraNumber(const std::vector<CameraBlobs>& views, std::size_t v) {
+  return views[v].index >= 0 ? views[v].index : static_cast<int>(v);
+}
+
+std::string millimetres(double m) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.0f mm", m * 1e3);
+  return b;
+}
+std::string pixels(double px) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f px", px);
+  return b;
+}
+
+/// A triangulated group and its score.
+struct Trial {
+  std::vector<Member> group;
+  Triangulation t;
+  double bound = 0;  ///< px, the reprojection it had to stay within
+  int whole = 0;     ///< members whose blob is not partial
+};
+
+/// The better of two groups: more whole blobs, then more blobs, then a lower error.
+bool better(const Trial& x, const Trial& y) {
+  if (x.whole != y.whole) return x.whole > y.whole;
+  if (x.group.size() != y.group.size()) return x.group.size() > y.group.size();
+  return x.t.midpointReprojection < y.t.midpointReprojection;
+}
+
 }  // namespace
 
 Fusion::Fusion(FusionOptions opt) : opt_(opt) {}
 
 const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& views, double now) {
-  // Candidate pairs between cameras whose rays nearly meet, best first.
-  struct Pair {
-    Member a, b;
-    double gap;
+  auto observations = [&](const std::vector<Member>& g, bool wholeOnly) {
+    std::vector<Observation> obs;
+    for (const auto& m : g) {
+      const Blob& b = views[m.view].blobs[m.blob];
+      if (!wholeOnly || !b.partial) obs.push_back({views[m.view].camera, b.centroid});
+    }
+    return obs;
   };
-  std::vector<Pair> pairs;
+  auto gate = [&](const Member& m, const Eigen::Vector3d& X) {
+    return std::max(opt_.maxGap, opt_.gapScale * worldRadius(views[m.view], views[m.view].blobs[m.blob], X));
+  };
+  auto colourOk = [&](const Blob& a, const Blob& b) {
+    return opt_.colourTolerance < 0 || colourDistance(a, b) <= opt_.colourTolerance;
+  };
+  // Triangulate a group: on its whole blobs when two or more are whole, else on all.
+  auto evaluate = [&](const std::vector<Member>& g) -> std::optional<Trial> {
+    std::vector<Observation> obs = observations(g, true);
+    if (obs.size() < 2) obs = observations(g, false);
+    const auto t = triangulate(obs);
+    if (!t) return std::nullopt;
+    double meanRadius = 0;
+    for (const auto& m : g) meanRadius += views[m.view].blobs[m.blob].radius;
+    meanRadius /= static_cast<double>(g.size());
+    Trial tr{g, *t, std::max(opt_.maxReprojection, opt_.reprojectionScale * meanRadius), 0};
+    for (const auto& m : g) tr.whole += views[m.view].blobs[m.blob].partial ? 0 : 1;
+    // Every member's ray, partial ones too, passes within its gate of the point.
+    for (const auto& m : g)
+      if (rayDistance(views[m.view], views[m.view].blobs[m.blob], t->midpoint) > gate(m, t->midpoint)) return std::nullopt;
+    if (t->midpointReprojection > tr.bound) return std::nullopt;
+    return tr;
+  };
+
+  // Hypotheses: pairs of colour-compatible blobs of two cameras whose rays meet within the gate.
+  std::vector<Trial> best;
   for (std::size_t i = 0; i < views.size(); ++i)
     for (std::size_t j = i + 1; j < views.size(); ++j)
       for (std::size_t a = 0; a < views[i].blobs.size(); ++a)
         for (std::size_t b = 0; b < views[j].blobs.size(); ++b) {
           const Blob &ba = views[i].blobs[a], &bb = views[j].blobs[b];
-          if (opt_.colourTolerance >= 0 && colourDistance(ba, bb) > opt_.colourTolerance) continue;
-          const auto m = midpoint(views[i].camera->ray(ba.centroid), views[j].camera->ray(bb.centroid));
-          if (m && m->gap < opt_.maxGap) pairs.push_back({{i, a}, {j, b}, m->gap});
+          if (!colourOk(ba, bb)) continue;
+          const auto mp = midpoint(views[i].camera->ray(ba.centroid), views[j].camera->ray(bb.centroid));
+          if (!mp || mp->gap > std::max(gate({i, a}, mp->point), gate({j, b}, mp->point))) continue;
+          // Every camera's candidates near the hypothesis (the pair's own blobs among them).
+          std::vector<std::vector<std::size_t>> offer(views.size());
+          for (std::size_t k = 0; k < views.size(); ++k)
+            for (std::size_t c = 0; c < views[k].blobs.size(); ++c) {
+              const Blob& blob = views[k].blobs[c];
+              if (colourOk(blob, ba) && rayDistance(views[k], blob, mp->point) <= 2 * gate({k, c}, mp->point))
+                offer[k].push_back(c);
+            }
+          // Every subset: for each camera none or one of its candidates (few cameras, few blobs).
+          std::optional<Trial> top;
+          std::vector<Member> g;
+          std::function<void(std::size_t)> walk = [&](std::size_t k) {
+            if (k == views.size()) {
+              if (g.size() < 2) return;
+              const auto tr = evaluate(g);
+              if (tr && (!top || better(*tr, *top))) top = tr;
+              return;
+            }
+            walk(k + 1);
+            for (std::size_t c : offer[k]) {
+              g.push_back({k, c});
+              walk(k + 1);
+              g.pop_back();
+            }
+          };
+          walk(0);
+          if (top) best.push_back(*top);
         }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.gap < y.gap; });
-
+  // The strongest hypotheses first (more whole blobs, more cameras, lower error); each blob once.
+  std::sort(best.begin(), best.end(), better);
   std::vector<std::vector<bool>> used(views.size());
   for (std::size_t i = 0; i < views.size(); ++i) used[i].assign(views[i].blobs.size(), false);
-  auto observations = [&](const std::vector<Member>& g) {
-    std::vector<Observation> obs;
-    obs.reserve(g.size());
-    for (const auto& m : g) obs.push_back({views[m.view].camera, views[m.view].blobs[m.blob].centroid});
-    return obs;
-  };
   std::vector<FusedObject> fresh;
-  for (const auto& p : pairs) {
-    if (used[p.a.view][p.a.blob] || used[p.b.view][p.b.blob]) continue;
-    std::vector<Member> group{p.a, p.b};
-    auto t = triangulate(observations(group));
-    if (!t) continue;
-    // Grow: from every other camera the blob that keeps the reprojection error lowest.
-    for (std::size_t k = 0; k < views.size(); ++k) {
-      if (k == p.a.view || k == p.b.view) continue;
-      double best = opt_.maxReprojection;
-      std::optional<Triangulation> bestT;
-      std::size_t bestBlob = 0;
-      for (std::size_t c = 0; c < views[k].blobs.size(); ++c) {
-        if (used[k][c]) continue;
-        const Blob& blob = views[k].blobs[c];
-        if (opt_.colourTolerance >= 0 && colourDistance(blob, views[p.a.view].blobs[p.a.blob]) > opt_.colourTolerance) continue;
-        auto g = group;
-        g.push_back({k, c});
-        const auto tt = triangulate(observations(g));
-        if (tt && tt->midpointReprojection < best) {
-          best = tt->midpointReprojection;
-          bestT = tt;
-          bestBlob = c;
-        }
-      }
-      if (bestT) {
-        group.push_back({k, bestBlob});
-        t = bestT;
+  for (const auto& tr : best) {
+    bool free = true;
+    for (const auto& m : tr.group) free = free && !used[m.view][m.blob];
+    if (!free) continue;
+    if (std::isfinite(opt_.floorZ)) {  // flat on the table: a shadow or a mark, not an obstacle
+      double r = 0;
+      for (const auto& m : tr.group) r = std::max(r, worldRadius(views[m.view], views[m.view].blobs[m.blob], tr.t.midpoint));
+      if (tr.t.midpoint.z() - opt_.floorZ < 0.5 * r) {
+        for (const auto& m : tr.group) used[m.view][m.blob] = true;
+        continue;
       }
     }
-    if (t->midpointReprojection > opt_.maxReprojection) continue;
-    for (const auto& m : group) used[m.view][m.blob] = true;
-    fresh.push_back(fuse(views, group, *t, now));
+    for (const auto& m : tr.group) used[m.view][m.blob] = true;
+    FusedObject o;
+    const Triangulation& t = tr.t;
+    o.centre = t.midpoint;
+    o.dlt = t.dlt;
+    o.gap = t.largestGap;
+    o.reprojection = t.midpointReprojection;
+    o.dltReprojection = t.dltReprojection;
+    for (const auto& m : tr.group) o.views.push_back(cameraNumber(views, m.view));
+    std::sort(o.views.begin(), o.views.end());
+    o.cameras = static_cast<int>(tr.group.size());
+    o.confidence = static_cast<double>(tr.group.size()) / static_cast<double>(views.size());
+    o.stamp = now;
+    // The largest sphere every whole blob allows; only partial blobs: the largest they show.
+    double whole = 1e9, partial = 0;
+    for (const auto& m : tr.group) {
+      const Blob& b = views[m.view].blobs[m.blob];
+      const double r = worldRadius(views[m.view], b, t.midpoint);
+      if (b.partial) partial = std::max(partial, r);
+      else whole = std::min(whole, r);
+    }
+    o.radius = whole < 1e9 ? std::max(whole, partial) : partial;
+    // Why the other cameras are not in the group.
+    for (std::size_t k = 0; k < views.size(); ++k) {
+      bool in = false;
+      for (const auto& m : tr.group) in = in || m.view == k;
+      if (in) continue;
+      FusedObject::LeftOut why{cameraNumber(views, k), {}};
+      double nearest = 1e9;
+      std::size_t nearestBlob = 0;
+      for (std::size_t c = 0; c < views[k].blobs.size(); ++c) {
+        const Blob& blob = views[k].blobs[c];
+        if (!colourOk(blob, views[tr.group[0].view].blobs[tr.group[0].blob])) continue;
+        const double d = rayDistance(views[k], blob, t.midpoint);
+        if (d < nearest) nearest = d, nearestBlob = c;
+      }
+      if (nearest >= 1e9) {
+        why.why = "no blob of its colour";
+      } else if (used[k][nearestBlob] && nearest <= gate({k, nearestBlob}, t.midpoint)) {
+        why.why = "its blob belongs to another object";
+      } else if (nearest > gate({k, nearestBlob}, t.midpoint)) {
+        why.why = "its nearest blob's ray passes " + millimetres(nearest) + " away (gate " +
+                  millimetres(gate({k, nearestBlob}, t.midpoint)) + ")";
+      } else {
+        auto g = tr.group;
+        g.push_back({k, nearestBlob});
+        std::vector<Observation> obs = observations(g, false);
+        const auto tt = triangulate(obs);
+        why.why = tt ? "its blob would raise the reprojection to " + pixels(tt->midpointReprojection) + " (bound " +
+                           pixels(tr.bound) + ")"
+                     : "its blob's ray is parallel to the others";
+      }
+      o.leftOut.push_back(why);
+    }
+    fresh.push_back(std::move(o));
   }
 
   // Keep what is no longer seen for a while, marked stale.

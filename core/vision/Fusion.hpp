@@ -1,12 +1,20 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// Fusion of the cameras' blobs into obstacles in the world. Blobs correspond across cameras
-// when their viewing rays nearly meet (epipolar consistency: the shortest segment between
-// the rays is short) and their colours agree; a group grows camera by camera while its
-// reprojection error stays small. Each group is triangulated (pairwise midpoints and DLT).
+// Fusion of the cameras' blobs into obstacles in the world, by consistency rather than camera
+// order. Every pair of blobs from two cameras whose colours agree and whose viewing rays pass
+// within a gate (scaled with the blob's size in the world: a partly seen 4 cm sphere's
+// centroid ray can honestly miss another's by a few cm) is a hypothesis. For each, every
+// camera offers the blobs whose rays pass within the gate of it; every subset of two or more
+// cameras is triangulated, and the subset kept is the one with the most whole blobs, then the
+// most blobs, whose reprojection error stays within bounds (the lowest error among equals). Partial blobs (touching the arm or the image
+// border) take no part in the centroid when two whole ones are there. The cameras used are
+// reported, and for each other camera why it was left out. Each group is triangulated
+// (pairwise midpoints and DLT); its radius is the largest sphere consistent with every whole
+// blob (the smallest of their extents in the world).
 // An object that fewer than two cameras see now (occluded by the arm) keeps its last fused
 // position for holdTime and is marked stale; after that it is dropped.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "world/ObstacleFeed.hpp"
@@ -32,14 +40,24 @@ struct FusedObject {
   double reprojection = 0;                           ///< RMS reprojection error of `centre` [px]
   double dltReprojection = 0;                        ///< the same for `dlt` [px]
   std::vector<int> views;                            ///< the cameras that saw it (CameraBlobs::index), ascending
+  struct LeftOut {
+    int camera = -1;  ///< CameraBlobs::index
+    std::string why;  ///< "no blob of its colour near the rays", "its blob would raise the reprojection to 7.1 px", ...
+  };
+  std::vector<LeftOut> leftOut;  ///< the other cameras of the rig, and why
   bool stale = false;
 };
 
 struct FusionOptions {
-  double maxGap = 0.02;          ///< m, rays of one object pass closer than this
-  double maxReprojection = 3.0;  ///< px, a group stays within this
+  double maxGap = 0.02;          ///< m, rays of one object pass closer than this (at least)
+  double gapScale = 0.75;        ///< the gate is also this share of the blob's radius in the world
+  double maxReprojection = 3.0;  ///< px, a group stays within this (at least)
+  double reprojectionScale = 0.3;  ///< the bound is also this share of the blobs' mean radius [px]
   double colourTolerance = 60;   ///< BGR distance between a group's blobs; < 0: colour not used
   double holdTime = 0.5;         ///< s an unseen object is kept (stale)
+  /// The table's surface [m]: an object whose centre is less than half its radius above it is
+  /// flat (a shadow, a mark) and no obstacle. NaN: no such test.
+  double floorZ = 0.0;
   double matchDistance = 0.08;   ///< m, the same object from one update to the next
 };
 

@@ -75,6 +75,31 @@ SceneFile parseSceneFile(const std::string& text, const std::string& name) {
     if (!j["seed"].is_number_unsigned()) r.fail("/seed", "want a non-negative integer");
     s.seed = j["seed"].get<unsigned>();
   }
+  auto number = [&](const char* key, double lo, double hi, const char* want) {
+    const std::string w = std::string("/") + key;
+    if (!j[key].is_number() || !(j[key].get<double>() >= lo && j[key].get<double>() <= hi)) r.fail(w, want);
+    return j[key].get<double>();
+  };
+  auto flag = [&](const char* key) {
+    if (!j[key].is_boolean()) r.fail(std::string("/") + key, "want true or false");
+    return j[key].get<bool>();
+  };
+  if (j.contains("light")) {
+    s.lighting.enabled = true;
+    s.lighting.toLight = r.vec3(j["light"], "/light");
+    if (!(s.lighting.toLight.norm() > 0) || !(s.lighting.toLight.z() > 0))
+      r.fail("/light", "want a direction towards the light with z > 0 (the light above the table)");
+  }
+  if (j.contains("ambient")) s.lighting.ambient = number("ambient", 0, 1, "want a share of light in 0..1");
+  if (j.contains("shadows")) s.lighting.shadows = flag("shadows");
+  if (j.contains("table")) s.table = flag("table");
+  if (j.contains("table_colour")) {
+    json holder = json::object();
+    holder["colour"] = j["table_colour"];
+    s.tableColour = r.colour(holder, "/table_colour", s.tableColour);
+  }
+  if (j.contains("blur")) s.blur = number("blur", 0, 10, "want a blur of 0..10 px");
+  if (j.contains("gain_drift")) s.gainDrift = number("gain_drift", 0, 0.5, "want a drift of 0..0.5 of the gain");
   const json& spheres = r.array(j, "spheres");
   for (std::size_t i = 0; i < spheres.size(); ++i) {
     const std::string w = "/spheres/" + std::to_string(i);
@@ -102,6 +127,18 @@ SceneFile parseSceneFile(const std::string& text, const std::string& name) {
     s.boxes.push_back(b);
   }
   return s;
+}
+
+SceneOptions SceneFile::options() const {
+  SceneOptions o;
+  o.noise = noise;
+  o.gain = gain;
+  o.lighting = lighting;
+  o.table = table;
+  o.tableColour = tableColour;
+  o.blur = blur;
+  o.gainDrift = gainDrift;
+  return o;
 }
 
 SceneFile loadSceneFile(const std::string& path) {

@@ -44,6 +44,8 @@ void ScenePipeline::findTable(const cv::Mat& bgr) {
 
 void ScenePipeline::setBackground(const cv::Mat& bgr, const cv::Mat& armMask) {
   background_.learn(bgr);
+  cv::blur(bgr, backgroundF_, cv::Size(3, 3));  // smoothed, as the frame is: the ratio's noise down
+  backgroundF_.convertTo(backgroundF_, CV_32FC3, 1.0, 1.0);
   bgArm_ = armMask.empty() ? cv::Mat::zeros(bgr.size(), CV_8UC1) : armMask.clone();
   findTable(bgr);
 }
@@ -74,6 +76,11 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
   times_.difference = since(t0);
 
   t0 = Clock::now();
+  if (opt_.suppressShadows && backgroundF_.size() == bgr.size()) findShadows(bgr);
+  else shadow_.release();
+  times_.shadows = since(t0);
+
+  t0 = Clock::now();
   // Outlines to areas: fill each outer contour.
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(change_, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
@@ -92,14 +99,81 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
     b.box = cv::Rect(stats.at<int>(i, cv::CC_STAT_LEFT), stats.at<int>(i, cv::CC_STAT_TOP), stats.at<int>(i, cv::CC_STAT_WIDTH),
                      stats.at<int>(i, cv::CC_STAT_HEIGHT));
     b.area = area;
-    b.radius = std::sqrt(area / M_PI);
     cv::compare(labels, cv::Scalar(i), buf_.mine, cv::CMP_EQ);
+    if (!shadow_.empty()) {  // the object without its shadow, when enough of it is not shadow
+      const cv::Rect old = b.box;
+      cv::Mat roi = buf_.mine(old);  // a view: writing it edits buf_.mine
+      cv::bitwise_and(roi, buf_.notShadow(old), buf_.lit);
+      const cv::Moments mo = cv::moments(buf_.lit, true);
+      if (mo.m00 < area && mo.m00 >= std::max(opt_.minArea, opt_.shadowKeep * area)) {
+        b.centroid = {old.x + mo.m10 / mo.m00, old.y + mo.m01 / mo.m00};
+        b.area = mo.m00;
+        b.box = cv::boundingRect(buf_.lit) + old.tl();
+        buf_.lit.copyTo(roi);
+      }
+    }
+    b.radius = std::sqrt(b.area / M_PI);
     const cv::Scalar mean = cv::mean(bgr, buf_.mine);
     b.meanBgr = cv::Vec3d(mean[0], mean[1], mean[2]);
+    // Partial: at the image border, or next to the arm (hidden behind it, or cut by its mask).
+    const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
+    b.partial = b.box.x <= 0 || b.box.y <= 0 || b.box.x + b.box.width >= bgr.cols || b.box.y + b.box.height >= bgr.rows;
+    if (!b.partial && !ignore.empty()) {
+      const cv::Rect roi = (b.box + cv::Size(8, 8) - cv::Point(4, 4)) & frame;
+      cv::dilate(buf_.mine(roi), buf_.near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(7, 7)));
+      cv::bitwise_and(buf_.near, ignore(roi), buf_.near);
+      b.partial = cv::countNonZero(buf_.near) > 0;
+    }
     out.push_back(b);
   }
   times_.blobs = since(t0);
   return out;
+}
+
+void ScenePipeline::findShadows(const cv::Mat& bgr) {
+  Buffers& b = buf_;
+  cv::blur(bgr, b.frameF, cv::Size(3, 3));
+  b.frameF.convertTo(b.frameF, CV_32FC3, 1.0, 1.0);
+  cv::divide(b.frameF, backgroundF_, b.ratio);
+  cv::split(b.ratio, b.ch);
+  cv::add(b.ch[0], b.ch[1], b.mean);
+  cv::add(b.mean, b.ch[2], b.mean);
+  b.mean.convertTo(b.mean, -1, 1.0 / 3.0);
+  cv::absdiff(b.ch[0], b.mean, b.spread);
+  for (int c = 1; c < 3; ++c) {
+    cv::absdiff(b.ch[c], b.mean, b.dev);
+    cv::max(b.spread, b.dev, b.spread);
+  }
+  // Shadow: mean in [low, high] and every channel within spread * mean of it.
+  cv::inRange(b.mean, opt_.shadowLow, opt_.shadowHigh, shadow_);
+  cv::addWeighted(b.mean, opt_.shadowSpread, b.spread, -1.0, 0.0, b.dev);
+  cv::compare(b.dev, 0.0, b.lit, cv::CMP_GT);
+  cv::bitwise_and(shadow_, b.lit, shadow_);
+  // One light: every cast shadow darkens by the same share. Take the most common share among
+  // the candidates and keep only pixels near it, so that the shaded side of a grey or white
+  // object (a smooth range of shares) is not taken for shadow.
+  constexpr int kBins = 64;
+  int hist[kBins] = {};
+  int candidates = 0;
+  for (int y = 0; y < shadow_.rows; ++y) {
+    const unsigned char* s = shadow_.ptr<unsigned char>(y);
+    const float* m = b.mean.ptr<float>(y);
+    for (int x = 0; x < shadow_.cols; ++x)
+      if (s[x]) {
+        const int k = static_cast<int>((m[x] - opt_.shadowLow) / (opt_.shadowHigh - opt_.shadowLow) * kBins);
+        ++hist[std::clamp(k, 0, kBins - 1)];
+        ++candidates;
+      }
+  }
+  if (candidates < opt_.minArea) {
+    shadow_.setTo(0);
+  } else {
+    const int peak = static_cast<int>(std::max_element(hist, hist + kBins) - hist);
+    const double share = opt_.shadowLow + (peak + 0.5) * (opt_.shadowHigh - opt_.shadowLow) / kBins;
+    cv::inRange(b.mean, share - opt_.shadowBand, share + opt_.shadowBand, b.lit);
+    cv::bitwise_and(shadow_, b.lit, shadow_);
+  }
+  cv::bitwise_not(shadow_, b.notShadow);
 }
 
 cv::Mat workspaceRegion(const Camera& c, const Eigen::Vector3d& centre, double hx, double hy, double height) {

@@ -7,7 +7,12 @@
 //      frame against those of the background (or another background method), kept over the table (inside the workspace
 //      region when one is set: the table's volume as the calibrated camera sees it, which
 //      also holds what stands on the table in a side view);
-//   4. blobs: centroid and extent of each object in the image.
+//   4. blobs: centroid and extent of each object in the image, without its shadow: a pixel
+//      the frame only darkens against the background, by the same share in every channel (a
+//      shadow changes brightness, not chromaticity), is shadow; a blob with enough pixels that
+//      are not is measured on those alone (a blob that is all "shadow" - a shadow, or a grey
+//      object on a grey floor - is kept whole, and the cameras' geometry decides); a blob at
+//      the image border or next to the arm is marked partial.
 // Every stage times itself.
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -23,6 +28,9 @@ struct Blob {
   double area = 0;                                     ///< px^2
   double radius = 0;                                   ///< px, sqrt(area / pi)
   cv::Vec3d meanBgr;                                   ///< the object's mean colour
+  /// The blob touches the arm's mask or the image border: part of the object may be hidden,
+  /// so its centroid is not trusted for triangulation (its extent still bounds the object).
+  bool partial = false;
 };
 
 struct PipelineOptions {
@@ -32,13 +40,19 @@ struct PipelineOptions {
   BackgroundOptions background;  ///< the moving-object stage's method and thresholds
   int closeSize = 7;             ///< px, closing that turns an object's outline into its area
   double minArea = 25;           ///< px^2, smaller blobs are noise
+  bool suppressShadows = true;
+  /// A shadow darkens to between these shares of the background, with the three channels'
+  /// ratios within shadowSpread (relative) of their mean.
+  double shadowLow = 0.2, shadowHigh = 0.9, shadowSpread = 0.12;
+  double shadowKeep = 0.3;  ///< a blob is measured without its shadow when this share of it is not shadow
+  double shadowBand = 0.06;  ///< a shadow pixel's share lies this close to the frame's most common one
 };
 
 struct StageTimes {
   /// s: table; arm mask; the background method (edges and their difference for scharr-diff);
-  /// the change kept over the workspace and closed; blobs.
-  double table = 0, mask = 0, edges = 0, difference = 0, blobs = 0;
-  double total() const { return table + mask + edges + difference + blobs; }
+  /// the change kept over the workspace and closed; the shadow test; blobs.
+  double table = 0, mask = 0, edges = 0, difference = 0, shadows = 0, blobs = 0;
+  double total() const { return table + mask + edges + difference + shadows + blobs; }
 };
 
 class ScenePipeline {
@@ -56,6 +70,7 @@ class ScenePipeline {
   const cv::Mat& tableRegion() const { return tableRegion_; }               ///< 255 inside the table's hull
   const std::vector<cv::Vec4i>& tableLines() const { return tableLines_; }  ///< hull edges (x1 y1 x2 y2)
   const cv::Mat& changeMask() const { return change_; }                     ///< the objects, before blobs
+  const cv::Mat& shadowMask() const { return shadow_; }                     ///< 255: darkened, not recoloured
 
   /// Scharr edge magnitude 0.5 |dI/dx| + 0.5 |dI/dy| of a BGR image (8 bit, the largest channel).
   static cv::Mat scharrEdges(const cv::Mat& bgr) { return BackgroundModel::scharrEdges(bgr); }
@@ -66,9 +81,12 @@ class ScenePipeline {
   PipelineOptions opt_;
   BackgroundModel background_;
   struct Buffers {  // kept between frames: same size and type, no allocation
-    cv::Mat hsv, colour, canny, ignore, filled, labels, stats, centroids, mine;
+    cv::Mat hsv, colour, canny, ignore, filled, labels, stats, centroids, mine, near, lit;
+    cv::Mat frameF, ratio, ch[3], mean, spread, dev, notShadow;
   } buf_;
-  cv::Mat bgArm_, tableRegion_, change_, workspace_;
+  void findShadows(const cv::Mat& bgr);
+
+  cv::Mat bgArm_, tableRegion_, change_, workspace_, shadow_, backgroundF_;
   std::vector<cv::Vec4i> tableLines_;
   StageTimes times_;
 };

@@ -2,6 +2,7 @@
 #include "vision/SyntheticScene.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "kinematics/ForwardKinematics.hpp"
@@ -48,13 +49,28 @@ void SyntheticScene::drawArm(const Camera& c, cv::Mat& img, const cv::Scalar& co
 }
 
 cv::Mat SyntheticScene::render(const Camera& c) {
-  cv::Mat img(c.height, c.width, CV_8UC3, opt_.floorColour);
+  const Lighting& light = opt_.lighting;
+  const double plane = light.enabled ? lambert(light, Eigen::Vector3d::UnitZ()) : 1.0;
+  auto lit = [](const cv::Scalar& s, double f) { return cv::Scalar(s[0] * f, s[1] * f, s[2] * f); };
+  cv::Mat img(c.height, c.width, CV_8UC3, lit(opt_.floorColour, plane));
   const Eigen::Vector3d& tc = opt_.tableCentre;
-  fillProjected(
-      c, img,
-      {tc + Eigen::Vector3d(-opt_.tableHalfX, -opt_.tableHalfY, 0), tc + Eigen::Vector3d(opt_.tableHalfX, -opt_.tableHalfY, 0),
-       tc + Eigen::Vector3d(opt_.tableHalfX, opt_.tableHalfY, 0), tc + Eigen::Vector3d(-opt_.tableHalfX, opt_.tableHalfY, 0)},
-      opt_.tableColour);
+  if (opt_.table)
+    fillProjected(c, img,
+                  {tc + Eigen::Vector3d(-opt_.tableHalfX, -opt_.tableHalfY, 0),
+                   tc + Eigen::Vector3d(opt_.tableHalfX, -opt_.tableHalfY, 0),
+                   tc + Eigen::Vector3d(opt_.tableHalfX, opt_.tableHalfY, 0),
+                   tc + Eigen::Vector3d(-opt_.tableHalfX, opt_.tableHalfY, 0)},
+                  lit(opt_.tableColour, plane));
+  kinematics::forwardKinematics(m_, q_, ws_, true);
+  if (light.enabled && light.shadows) {
+    std::vector<Caster> casters;
+    for (const auto& s : spheres_) casters.push_back({Caster::Sphere, s.centre, Eigen::Vector3d::Zero(), s.radius});
+    for (const auto& b : boxes_) casters.push_back({Caster::Box, b.centre, b.halfSize, 0.0});
+    for (std::size_t i = 0; i < ws_.frames.size(); ++i)
+      casters.push_back({Caster::Capsule, ws_.frames[i].p, i + 1 < ws_.frames.size() ? ws_.frames[i + 1].p : ws_.tool.p,
+                         opt_.linkRadius});
+    castShadows(c, light, tc.z(), casters, img);
+  }
   // Painter's order: farthest first, the arm drawn where its depth falls among the objects
   // (as one item at its mean depth: the cell's objects are small beside it).
   struct Item {
@@ -65,7 +81,6 @@ cv::Mat SyntheticScene::render(const Camera& c) {
   for (std::size_t i = 0; i < spheres_.size(); ++i)
     items.push_back({(c.R * spheres_[i].centre + c.t).z(), 0, static_cast<int>(i)});
   for (std::size_t i = 0; i < boxes_.size(); ++i) items.push_back({(c.R * boxes_[i].centre + c.t).z(), 1, static_cast<int>(i)});
-  kinematics::forwardKinematics(m_, q_, ws_, true);
   Eigen::Vector3d armMid = Eigen::Vector3d::Zero();
   for (const auto& f : ws_.frames) armMid += f.p;
   armMid /= static_cast<double>(ws_.frames.size());
@@ -76,6 +91,10 @@ cv::Mat SyntheticScene::render(const Camera& c) {
       drawArm(c, img, opt_.armColour, 0);
     } else if (it.kind == 0) {
       const auto& s = spheres_[static_cast<std::size_t>(it.index)];
+      if (light.enabled) {
+        drawLitSphere(c, light, s.centre, s.radius, s.colour, img);
+        continue;
+      }
       Eigen::Vector2d px;
       if (!c.project(s.centre, px)) continue;
       const double r = pixelRadius(c, s.radius, it.depth);
@@ -83,6 +102,10 @@ cv::Mat SyntheticScene::render(const Camera& c) {
                  4);
     } else {
       const auto& b = boxes_[static_cast<std::size_t>(it.index)];
+      if (light.enabled) {
+        drawLitBox(c, light, b.centre, b.halfSize, b.colour, img);
+        continue;
+      }
       std::vector<Eigen::Vector3d> corners;
       corners.reserve(8);
       for (int k = 0; k < 8; ++k)
@@ -91,7 +114,9 @@ cv::Mat SyntheticScene::render(const Camera& c) {
       fillProjected(c, img, corners, b.colour);
     }
   }
-  if (opt_.gain != 1.0) img.convertTo(img, -1, opt_.gain, 0);
+  if (opt_.blur > 0) cv::GaussianBlur(img, img, cv::Size(), opt_.blur);
+  const double gain = opt_.gain * (1 + opt_.gainDrift * std::sin(0.9 * static_cast<double>(frame_++)));
+  if (gain != 1.0) img.convertTo(img, -1, gain, 0);
   if (opt_.noise > 0) {
     cv::Mat n(img.size(), CV_16SC3);
     rng_.fill(n, cv::RNG::NORMAL, 0.0, opt_.noise);

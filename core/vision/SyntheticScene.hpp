@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// What a calibrated camera would see of the workbench's cell: a grey floor, a green table,
-// the arm in its pose (links as thick orange bars between its joint frames, from the robot
-// model), and obstacles (spheres and axis-aligned boxes) in their colours; optional pixel
-// noise and a lighting gain. Deterministic for a given seed. The default camera source when
-// no camera is present, and the truth for the pipeline's tests.
+// What a calibrated camera would see of the workbench's cell: a grey floor, a table (green by
+// default, any colour, or none), the arm in its pose (links as thick orange bars between its
+// joint frames, from the robot model), and obstacles (spheres and axis-aligned boxes) in their
+// colours; optionally lit (SceneLighting: shaded spheres with a highlight, shaded box faces,
+// shadows of everything on the table and floor), slightly blurred, with pixel noise and an
+// exposure gain that may drift from frame to frame. Deterministic for a given seed. The
+// default camera source when no camera is present, and the truth for the pipeline's tests.
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "kinematics/KinematicsWorkspace.hpp"
 #include "model/RobotModel.hpp"
 #include "vision/Camera.hpp"
+#include "vision/SceneLighting.hpp"
 
 namespace wb::vision {
 
@@ -36,6 +39,12 @@ struct SceneOptions {
   double linkRadius = 0.03;                         ///< m, drawn thickness of the links
   double noise = 0.0;                               ///< std dev of Gaussian pixel noise [grey levels]
   double gain = 1.0;                                ///< lighting: every pixel times this
+  bool table = true;                                ///< false: the floor only
+  Lighting lighting;                                ///< off by default: flat colours
+  double blur = 0.0;                                ///< px, Gaussian sigma of the lens's softness (0: none)
+  /// Auto-exposure that drifts: frame k's gain is gain (1 + gainDrift sin(0.9 k)), k counted
+  /// per render() call.
+  double gainDrift = 0.0;
 };
 
 class SyntheticScene {
@@ -57,6 +66,7 @@ class SyntheticScene {
   const model::RobotModel& m_;
   SceneOptions opt_;
   cv::RNG rng_;  // OpenCV's: fills a frame of Gaussian noise in a fraction of a millisecond
+  long frame_ = 0;
   mutable kinematics::KinematicsWorkspace ws_;
   Eigen::VectorXd q_;
   std::vector<SceneSphere> spheres_;

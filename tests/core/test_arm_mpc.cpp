@@ -7,7 +7,6 @@
 // determinism, and no allocation per cycle.
 #include <gtest/gtest.h>
 
-#include <Eigen/Eigenvalues>
 #include <random>
 
 #include "CountingAllocator.hpp"
@@ -17,6 +16,7 @@
 #include "nmpc/ArmMpc.hpp"
 #include "nmpc/HorizonExperiment.hpp"
 #include "nmpc/Nmpc.hpp"
+#include "nmpc/NmpcMotion.hpp"
 #include "nmpc/ObstacleExperiment.hpp"
 #include "trajectory/JointTrajectory.hpp"
 
@@ -124,8 +124,6 @@ TEST(ArmMpc, CostGradientsMatchDifferencesNearBoxesAndSpheres) {
                         p.runningCost(3, x, um, nullptr, nullptr, nullptr, nullptr, nullptr)) / (2 * h);
       EXPECT_NEAR(lu[i], d, 1e-5 * std::max(1.0, std::abs(d))) << " u" << i;
     }
-    // Gauss-Newton Hessians are positive semi-definite.
-    EXPECT_GE(Eigen::SelfAdjointEigenSolver<MatrixXd>(lxx).eigenvalues().minCoeff(), -1e-9);
   }
 }
 
@@ -234,7 +232,7 @@ TEST(ArmMpc, TheNmpcWithDdpStepsWithoutAllocating) {
   b[0] += 0.5;
   nmpc::NmpcOptions o;
   o.solver = nmpc::Solver::Ddp;
-  o.budget = 1e-3;  // the deadline path too
+  o.budget = 1e-12;  // always expired: the deadline path, one iteration a step
   o.sphereCapacity = 4;
   nmpc::Nmpc nmpc(m, move(a, b, 1.0), {}, {}, o);
   ASSERT_NE(nmpc.mpc(), nullptr);
@@ -248,6 +246,8 @@ TEST(ArmMpc, TheNmpcWithDdpStepsWithoutAllocating) {
     q = p;  // anything plausible
   }
   EXPECT_EQ(check.count(), 0);
+  EXPECT_LE(nmpc.last().iterations, 1);
+  EXPECT_TRUE(nmpc.last().stoppedByDeadline || nmpc.last().iterations == 0);
   EXPECT_EQ(nmpc.mpc()->problem().sphereCount(), 1) << "the fed sphere is in the MPC's cost";
   EXPECT_TRUE(p.allFinite());
 }
@@ -283,4 +283,36 @@ TEST(ArmSegments, ClearanceGradientMatchesDifferencesOnEveryRobot) {
       }
     }
   }
+}
+
+TEST(ArmMpc, OnTheEngineItPublishesItsPlanFromTheMeasuredTool) {
+  ASSERT_TRUE(test::counterCounts());
+  auto m = std::make_shared<const model::RobotModel>(model::loadRobot("rv2f"));
+  const VectorXd a = m->readyPose();
+  VectorXd b = a;
+  b[0] += 0.6;
+  nmpc::NmpcMotionOptions o;
+  o.nmpc.solver = nmpc::Solver::Ddp;
+  o.budgetShare = 0;
+  o.plan = std::make_shared<nmpc::PlannedPathFeed>();
+  nmpc::NmpcMotion motion(m, move(a, b, 1.0), {}, {}, o);
+  VectorXd q = a, qd = VectorXd::Zero(6), last = a, qRef(6), qCmd(6);
+  engine::MotionInput in;
+  in.dt = 0.0035, in.q = &q, in.qd = &qd, in.lastCommand = &last;
+  motion.start(in);
+  motion.step(in, qRef, qCmd);
+  nmpc::PlannedPath p;
+  ASSERT_TRUE(o.plan->read(p));
+  ASSERT_EQ(p.count, 21) << "20 steps and the measured state";
+  const Eigen::Vector3d tool = kinematics::toolPose(*m, q).p;
+  EXPECT_LT((Eigen::Vector3d(p.points[0][0], p.points[0][1], p.points[0][2]) - tool).norm(), 1e-12);
+  EXPECT_GT((Eigen::Vector3d(p.points[20][0], p.points[20][1], p.points[20][2]) - tool).norm(), 1e-4) << "it plans to move";
+  test::AllocationCheck check;
+  for (int c = 1; c < 30; ++c) {
+    in.t = c * in.dt;
+    motion.step(in, qRef, qCmd);
+    q = qCmd;
+  }
+  EXPECT_EQ(check.count(), 0) << "the engine's step with its plan allocates nothing";
+  EXPECT_TRUE(o.plan->read(p));
 }

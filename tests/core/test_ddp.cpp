@@ -263,3 +263,39 @@ TEST(Ddp, ANonConvexOrMismatchedProblemEndsWithoutHanging) {
   EXPECT_FALSE(m.converged);
 }
 }  // namespace
+
+namespace {
+TEST(Ddp, ShiftByInterpolatesInPlaceAndHoldsTheLast) {
+  nmpc::Ddp ddp(1, 1, 5);
+  std::vector<VectorXd> us;
+  for (int k = 0; k < 5; ++k) us.push_back(VectorXd::Constant(1, 10.0 * k));  // 0 10 20 30 40
+  ddp.setControls(us);
+  ddp.shiftBy(0.25);
+  EXPECT_DOUBLE_EQ(ddp.control(0)[0], 2.5);
+  EXPECT_DOUBLE_EQ(ddp.control(3)[0], 32.5);
+  EXPECT_DOUBLE_EQ(ddp.control(4)[0], 40.0) << "beyond the plan: the last decision held";
+  ddp.setControls(us);
+  ddp.shiftBy(2.0);  // a whole number: the plain shift
+  EXPECT_DOUBLE_EQ(ddp.control(0)[0], 20.0);
+  EXPECT_DOUBLE_EQ(ddp.control(2)[0], 40.0);
+  EXPECT_DOUBLE_EQ(ddp.control(4)[0], 40.0);
+  ddp.setControls(us);
+  ddp.shiftBy(-1.0);  // time going backwards changes nothing
+  EXPECT_DOUBLE_EQ(ddp.control(1)[0], 10.0);
+}
+
+TEST(Ddp, AnExpiredDeadlineStillGetsOneIteration) {
+  std::mt19937 rng(5);
+  LinearQuadratic p = randomLq(rng, 3, 2);
+  nmpc::Ddp ddp(3, 2, 10);
+  const nmpc::DdpResult cold = ddp.solve(p, VectorXd::Ones(3), [] { return false; });
+  nmpc::Ddp late(3, 2, 10);
+  const nmpc::DdpResult r = late.solve(p, VectorXd::Ones(3), [] { return true; });
+  EXPECT_EQ(r.iterations, 1) << "one iteration whatever the budget";
+  EXPECT_TRUE(r.stoppedByDeadline);
+  EXPECT_TRUE(cold.converged) << "without a deadline it goes on to its convergence test";
+  EXPECT_FALSE(r.converged);
+  // On a linear-quadratic problem the first full step is already the optimum.
+  EXPECT_NEAR(r.cost, cold.cost, 1e-9 * std::max(1.0, std::abs(cold.cost)));
+}
+}  // namespace

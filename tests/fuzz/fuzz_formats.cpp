@@ -284,6 +284,17 @@ std::vector<Format> formats(const fs::path& dir) {
   "seed": 7,
   "spheres": [{"centre": [0.35, -0.1, 0.05], "radius": 0.04, "colour": [40, 40, 220]}],
   "boxes": [{"centre": [0.3, 0.2, 0.03], "half_size": [0.03, 0.03, 0.03], "colour": [200, 60, 30]}]
+})",
+                R"({
+  "robot": "rv2f",
+  "light": [-0.6, 0.3, 0.75],
+  "ambient": 0.3,
+  "shadows": true,
+  "table": true,
+  "table_colour": [128, 128, 128],
+  "blur": 0.6,
+  "gain_drift": 0.05,
+  "spheres": [{"centre": [0.45, -0.25, 0.04], "radius": 0.04, "colour": [40, 40, 200]}]
 })"},
                [](const std::string& p) { (void)vision::loadSceneFile(p); }});
   {

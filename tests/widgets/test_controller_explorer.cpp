@@ -102,6 +102,10 @@ class TestControllerExplorer : public QObject {
     panel.resize(1300, 640);
     panel.show();
     panel.setRobot(QStringLiteral("puma560"));  // with motors and friction: the held-target NMPC fails here
+    auto* list = panel.findChild<QComboBox*>(QStringLiteral("explorerController"));
+    QVERIFY(list);
+    QCOMPARE(list->count(), 12);
+    QCOMPARE(list->itemText(11), QStringLiteral("nmpc-ddp"));
     panel.setController(QStringLiteral("nmpc-ddp"));
     auto* horizon = panel.findChild<QComboBox*>(QStringLiteral("explorerHorizon"));
     QVERIFY(horizon);
@@ -116,6 +120,8 @@ class TestControllerExplorer : public QObject {
     QCOMPARE(run.cost.size(), run.result.t.size());
     const QByteArray shots = qgetenv("WB_SCREENSHOT_DIR");
     if (!shots.isEmpty()) panel.grab().save(QString::fromLocal8Bit(shots) + QStringLiteral("/controller-explorer-ddp.png"));
+    panel.setController(QStringLiteral("nmpc-lm"));
+    QCOMPARE(horizon->currentData().toString(), QStringLiteral("20ms"));  // back to the held target's own horizon
   }
 
   void badSphereIsRefusedAndChangesNothing() {

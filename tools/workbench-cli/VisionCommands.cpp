@@ -80,10 +80,7 @@ void runSynth(const Output& out, const SynthArgs& a) {
   std::error_code ec;
   fs::create_directories(a.out, ec);
   if (!fs::is_directory(a.out)) throw UsageError("--out: " + a.out + ": cannot create the folder");
-  vision::SceneOptions so;
-  so.noise = sf.noise;
-  so.gain = sf.gain;
-  vision::SyntheticScene scene(m, so, sf.seed);
+  vision::SyntheticScene scene(m, sf.options(), sf.seed);
   if (!sf.q.empty()) scene.setPose(Eigen::Map<const Eigen::VectorXd>(sf.q.data(), m.dof()));
   json cams = json::array();
   std::ostringstream t;
@@ -168,6 +165,7 @@ void runDetect(const Output& out, const DetectArgs& a) {
                       {"mask", st.mask * 1e3},
                       {"background", st.edges * 1e3},
                       {"change", st.difference * 1e3},
+                      {"shadows", st.shadows * 1e3},
                       {"blobs", st.blobs * 1e3}}}});
     t << rig[c].name << ": " << views.back().blobs.size() << " blobs, " << st.total() * 1e3 << " ms\n";
   }
@@ -193,6 +191,7 @@ struct BenchArgs {
   int frames = 1000;
   double seconds = 5;
   std::string method = "scharr-diff";
+  bool lit = false;
 };
 
 json toJson(const util::Percentiles& s) { return {{"median", s.p50}, {"p99", s.p99}, {"mean", s.mean}, {"max", s.max}}; }
@@ -241,6 +240,10 @@ void runBench(const Output& out, const BenchArgs& a) {
     vision::scaleCamera(rig[0], size.width, size.height, cam);
     vision::SceneOptions so;
     so.noise = 2.0;
+    if (a.lit) {  // the harder cell: shading, highlights, shadows, a soft lens
+      so.lighting.enabled = true;
+      so.blur = 0.6;
+    }
     vision::SyntheticScene scene(m, so, 7);
     const cv::Mat bg = scene.render(cam), mask = scene.armMask(cam);
     // A sphere moving over the table: 50 distinct frames, processed in turn.
@@ -252,7 +255,7 @@ void runBench(const Output& out, const BenchArgs& a) {
     vision::ScenePipeline p(po);
     p.setBackground(bg, mask);
     p.setWorkspace(vision::workspaceRegion(cam, cell.tableCentre, cell.tableHalfX, cell.tableHalfY, 0.5));
-    std::vector<double> table, msk, back, change, blobs, total;
+    std::vector<double> table, msk, back, change, shadows, blobs, total;
     std::size_t found = 0;
     for (int i = 0; i < a.frames; ++i) {
       found += p.process(frames[static_cast<std::size_t>(i) % frames.size()], mask).size();
@@ -261,6 +264,7 @@ void runBench(const Output& out, const BenchArgs& a) {
       msk.push_back(s.mask * 1e3);
       back.push_back(s.edges * 1e3);
       change.push_back(s.difference * 1e3);
+      shadows.push_back(s.shadows * 1e3);
       blobs.push_back(s.blobs * 1e3);
       total.push_back(s.total() * 1e3);
     }
@@ -274,6 +278,7 @@ void runBench(const Output& out, const BenchArgs& a) {
                        {"mask", toJson(util::percentiles(msk))},
                        {"background", toJson(util::percentiles(back))},
                        {"change", toJson(util::percentiles(change))},
+                       {"shadows", toJson(util::percentiles(shadows))},
                        {"blobs", toJson(util::percentiles(blobs))}}},
                      {"total_ms", toJson(tot)}});
     t << size.width << "x" << size.height << ": pipeline median " << tot.p50 << " ms, p99 " << tot.p99 << " ms over " << a.frames
@@ -600,6 +605,7 @@ void addVisionCommands(CLI::App& app, const Output& out, std::function<void()>& 
       ->capture_default_str()
       ->check(CLI::Range(0.0, 600.0));
   b->add_option("--method", ba->method, "background method: scharr-diff, diff, running-average or mog2")->capture_default_str();
+  b->add_flag("--lit", ba->lit, "time the lit cell (shading, highlights, shadows, blur) instead of the flat one");
   b->callback([&out, &action, ba] { action = [&out, ba] { runBench(out, *ba); }; });
 
   auto oa = std::make_shared<OperatorArgs>();
