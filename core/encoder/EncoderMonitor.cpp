@@ -173,16 +173,19 @@ void EncoderMonitor::runSerial() {
   std::vector<pollfd> fds(n);
   std::uint8_t buf[256];
   double next = t0, lastPublish = -1;
-  bool askId = true;
+  long round = 0;
   std::vector<bool> done(n, false);
   while (!stop_) {
     sleepUntil(next);
     next += src_.requestPeriod;
     const double start = nowS();
     if (start > next) next = start + src_.requestPeriod;  // fell behind: rejoin, do not burst
-    // One request on every bus (the ID once, at the start), then the replies.
-    const std::uint8_t cmd = askId ? kCommandId : kCommandPulse;
-    askId = false;
+    // One request on every bus, then the replies. The ID at the start, and again every 50th
+    // round while an axis has not answered it (a reply lost under load is not the last word).
+    bool idMissing = false;
+    for (const Axis& a : axes_) idMissing = idMissing || !a.reading.haveId;
+    const std::uint8_t cmd = idMissing && round % 50 == 0 ? kCommandId : kCommandPulse;
+    ++round;
     for (std::size_t i = 0; i < n; ++i) {
       Axis& a = axes_[i];
       a.parser.poll(start - t0);
