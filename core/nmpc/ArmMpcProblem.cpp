@@ -66,21 +66,23 @@ ArmMpcProblem::ArmMpcProblem(const model::RobotModel& m, const ArmMpcOptions& op
     Aq_ = (-wn2_).asDiagonal();
     Av_ = (-damp_).asDiagonal();
     Au_ = wn2_.asDiagonal();
-    for (int s = 0; s < sub_; ++s) {
-      // The substep's Jacobian: v' = v + hs a, q' = q + hs v'.
-      As_.setIdentity();
-      As_.block(n_, 0, n_, n_) = hs_ * Aq_;
-      As_.block(n_, n_, n_, n_) += hs_ * Av_;
-      As_.block(0, 0, n_, n_) += hs_ * As_.block(n_, 0, n_, n_);
-      As_.block(0, n_, n_, n_) = hs_ * As_.block(n_, n_, n_, n_);
-      Bs_.bottomRows(n_) = hs_ * Au_;
-      Bs_.topRows(n_) = hs_ * Bs_.bottomRows(n_);
-      tmpA_.noalias() = As_ * servoA_;
-      servoA_ = tmpA_;
-      tmpB_.noalias() = As_ * servoB_;
-      servoB_ = tmpB_ + Bs_;
-    }
+    for (int s = 0; s < sub_; ++s) chainSubstep(servoA_, servoB_);
   }
+}
+
+void ArmMpcProblem::chainSubstep(Eigen::MatrixXd& A, Eigen::MatrixXd& B) noexcept {
+  // The substep's Jacobian from qdd's (Aq_, Av_, Au_): v' = v + hs a, q' = q + hs v'.
+  As_.setIdentity();
+  As_.block(n_, 0, n_, n_) = hs_ * Aq_;
+  As_.block(n_, n_, n_, n_) += hs_ * Av_;
+  As_.block(0, 0, n_, n_) += hs_ * As_.block(n_, 0, n_, n_);
+  As_.block(0, n_, n_, n_) = hs_ * As_.block(n_, n_, n_, n_);
+  Bs_.bottomRows(n_) = hs_ * Au_;
+  Bs_.topRows(n_) = hs_ * Bs_.bottomRows(n_);
+  tmpA_.noalias() = As_ * A;
+  A = tmpA_;
+  tmpB_.noalias() = As_ * B;
+  B = tmpB_ + Bs_;
 }
 
 void ArmMpcProblem::setReference(const trajectory::JointTrajectory& ref, double t) noexcept {
@@ -138,17 +140,7 @@ void ArmMpcProblem::dynamicsDerivatives(int, const Eigen::VectorXd& x, const Eig
   for (int s = 0; s < sub_; ++s) {
     if (!dynamics::forwardDynamicsDerivatives(m_, q_, qd_, u, opt_.dynamics, dws_, qdd_, Aq_, Av_, Au_))
       qdd_.setZero(), Aq_.setZero(), Av_.setZero(), Au_.setZero();
-    As_.setIdentity();
-    As_.block(n_, 0, n_, n_) = hs_ * Aq_;
-    As_.block(n_, n_, n_, n_) += hs_ * Av_;
-    As_.block(0, 0, n_, n_) += hs_ * As_.block(n_, 0, n_, n_);
-    As_.block(0, n_, n_, n_) = hs_ * As_.block(n_, n_, n_, n_);
-    Bs_.bottomRows(n_) = hs_ * Au_;
-    Bs_.topRows(n_) = hs_ * Bs_.bottomRows(n_);
-    tmpA_.noalias() = As_ * A_;
-    A_ = tmpA_;
-    tmpB_.noalias() = As_ * B_;
-    B_ = tmpB_ + Bs_;
+    chainSubstep(A_, B_);
     qd_ += hs_ * qdd_;
     q_ += hs_ * qd_;
   }

@@ -95,6 +95,8 @@ class ArmMpcProblem final : public DdpProblem {
   const std::vector<JointBox>& boxes() const { return boxes_; }
 
  private:
+  /// A <- As A, B <- As B + Bs for one substep whose qdd derivatives are Aq_, Av_, Au_.
+  void chainSubstep(Eigen::MatrixXd& A, Eigen::MatrixXd& B) noexcept;
   void acceleration(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& u, Eigen::VectorXd& qdd) noexcept;
   /// Tracking and obstacle terms of state x with weight `scale`; gradient and GN Hessian into
   /// the state parts when lx is not null.
