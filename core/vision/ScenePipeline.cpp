@@ -145,10 +145,10 @@ void ScenePipeline::findShadows(const cv::Mat& bgr) {
     cv::max(b.spread, b.dev, b.spread);
   }
   // Shadow: mean in [low, high] and every channel within spread * mean of it.
-  cv::inRange(b.mean, opt_.shadowLow, opt_.shadowHigh, shadow_);
   cv::addWeighted(b.mean, opt_.shadowSpread, b.spread, -1.0, 0.0, b.dev);
-  cv::compare(b.dev, 0.0, b.lit, cv::CMP_GT);
-  cv::bitwise_and(shadow_, b.lit, shadow_);
+  cv::compare(b.dev, 0.0, b.grey, cv::CMP_GT);  // the same share in every channel
+  cv::inRange(b.mean, opt_.shadowLow, opt_.shadowHigh, shadow_);
+  cv::bitwise_and(shadow_, b.grey, shadow_);
   // One light: every cast shadow darkens by the same share. Take the most common share among
   // the candidates and keep only pixels near it, so that the shaded side of a grey or white
   // object (a smooth range of shares) is not taken for shadow.
@@ -172,6 +172,16 @@ void ScenePipeline::findShadows(const cv::Mat& bgr) {
     const double share = opt_.shadowLow + (peak + 0.5) * (opt_.shadowHigh - opt_.shadowLow) / kBins;
     cv::inRange(b.mean, share - opt_.shadowBand, share + opt_.shadowBand, b.lit);
     cv::bitwise_and(shadow_, b.lit, shadow_);
+    // The penumbra: from the shadow's edge out to the lit floor the share rises from the
+    // shadow's to 1, so the band misses a ring there. Grow the shadow into uncoloured pixels
+    // next to it whose share is in that range, a pixel at a time.
+    cv::inRange(b.mean, share - opt_.shadowBand, opt_.penumbraHigh, b.lit);
+    cv::bitwise_and(b.lit, b.grey, b.lit);
+    const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+    for (int i = 0; i < opt_.penumbraWidth; ++i) {
+      cv::dilate(shadow_, b.dev8, k);
+      cv::bitwise_and(b.dev8, b.lit, shadow_);
+    }
   }
   cv::bitwise_not(shadow_, b.notShadow);
 }

@@ -46,6 +46,8 @@ struct PipelineOptions {
   double shadowLow = 0.2, shadowHigh = 0.9, shadowSpread = 0.12;
   double shadowKeep = 0.3;  ///< a blob is measured without its shadow when this share of it is not shadow
   double shadowBand = 0.06;  ///< a shadow pixel's share lies this close to the frame's most common one
+  int penumbraWidth = 3;       ///< px the shadow grows into darkened, uncoloured pixels next to it
+  double penumbraHigh = 0.98;  ///< up to this share of the background
 };
 
 struct StageTimes {
@@ -82,7 +84,7 @@ class ScenePipeline {
   BackgroundModel background_;
   struct Buffers {  // kept between frames: same size and type, no allocation
     cv::Mat hsv, colour, canny, ignore, filled, labels, stats, centroids, mine, near, lit;
-    cv::Mat frameF, ratio, ch[3], mean, spread, dev, notShadow;
+    cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow;
   } buf_;
   void findShadows(const cv::Mat& bgr);
 

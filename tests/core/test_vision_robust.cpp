@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Vision on the lit cell, where the flat-coloured one hid the hard cases: a sphere lit low
 // from one side, with its own long shadow, on a grey floor without a table, found by every
-// pair of the rig's cameras and by all three (within 2.5 cm today; the goal is 1.5); fusion chooses its cameras by consistency (a view
+// pair of the rig's cameras and by all three within 1.5 cm; fusion chooses its cameras by consistency (a view
 // whose centroid is off is left out, and the report says why; a partial view does not steer
 // the centre); blobs next to the arm or at the border are marked partial; the arm's moving
 // shadow makes no phantom obstacle; and a grid of lights, tables, colours and sizes keeps its
@@ -69,10 +69,10 @@ TEST(RobustVision, ASphereLitFromOneSideOnABareFloorByEveryPairAndAllThree) {
     vision::Fusion fusion;
     const auto& objs = fusion.update(look(cell, scene, {red}, cams), 0.0);
     ASSERT_EQ(objs.size(), 1u) << cams.size() << " cameras from " << cams[0];
-    // The goal is 1.5 cm. Measured today: 22.6 mm (cameras 0 and 1), 17.2 (0, 2), 11.5 (1, 2),
-    // 16.6 with all three - the low light's long shadow still biases the view from above.
-    // This bound guards what holds now.
-    EXPECT_LT(nearest(objs, red.centre), 0.025) << "cameras " << cams[0] << "," << cams[1];
+    // Measured: 2.8 mm (cameras 0 and 1), 3.7 (0, 2), 2.8 (1, 2), 2.6 with all three. Before
+    // the shadow took in its penumbra, the ring left round the long shadow pulled the view
+    // from above 5 px along it: 11-23 mm.
+    EXPECT_LT(nearest(objs, red.centre), 0.015) << "cameras " << cams[0] << "," << cams[1];
     EXPECT_NEAR(objs[0].radius, red.radius, 0.3 * red.radius);
     RecordProperty("error_mm_" + std::to_string(cams[0]) + std::to_string(cams[1]) + std::to_string(cams.size()), std::to_string(nearest(objs, red.centre) * 1e3));
   }
