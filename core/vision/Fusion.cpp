@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 
+#include "vision/SilhouetteSphere.hpp"
 #include "vision/Triangulation.hpp"
 
 namespace wb::vision {
@@ -16,7 +17,13 @@ struct Member {
   std::size_t view, blob;
 };
 
-double colourDistance(const Blob& a, const Blob& b) { return cv::norm(a.meanBgr - b.meanBgr); }
+/// The same object's colour in two views: chromaticity within `tolerance`, brightness within
+/// a factor `ratio`.
+bool sameColour(const Blob& a, const Blob& b, double tolerance, double ratio) {
+  const double sa = a.meanBgr[0] + a.meanBgr[1] + a.meanBgr[2] + 1.0, sb = b.meanBgr[0] + b.meanBgr[1] + b.meanBgr[2] + 1.0;
+  if (sa > ratio * sb || sb > ratio * sa) return false;
+  return cv::norm(a.meanBgr * (1.0 / sa) - b.meanBgr * (1.0 / sb)) <= tolerance;
+}
 
 /// The blob's radius in the world at point X [m].
 double worldRadius(const CameraBlobs& v, const Blob& b, const Eigen::Vector3d& X) {
@@ -78,7 +85,7 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
     return std::max(opt_.maxGap, opt_.gapScale * worldRadius(views[m.view], views[m.view].blobs[m.blob], X));
   };
   auto colourOk = [&](const Blob& a, const Blob& b) {
-    return opt_.colourTolerance < 0 || colourDistance(a, b) <= opt_.colourTolerance;
+    return opt_.colourTolerance < 0 || sameColour(a, b, opt_.colourTolerance, opt_.brightnessRatio);
   };
   // Triangulate a group: on its whole blobs when two or more are whole, else on all.
   auto evaluate = [&](const std::vector<Member>& g) -> std::optional<Trial> {
@@ -175,6 +182,21 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
       else whole = std::min(whole, r);
     }
     o.radius = whole < 1e9 ? std::max(whole, partial) : partial;
+    // The largest sphere every whole silhouette holds, where it agrees with the extents:
+    // silhouettes that lack part of the object (a dark side taken for shadow) hold a smaller
+    // one, and two views' cones alone a larger one.
+    std::vector<SilhouetteView> sil;
+    for (const auto& m : tr.group) {
+      const Blob& b = views[m.view].blobs[m.blob];
+      if (!b.partial && !b.silhouette.empty()) sil.push_back({views[m.view].camera, b.silhouette, b.silhouetteBox});
+    }
+    if (sil.size() >= 2) {
+      const auto s = fitSphereToSilhouettes(sil, t.midpoint, std::clamp(2 * o.radius, 0.02, 0.12));
+      if (s && s->radius >= (1 - opt_.silhouetteAgreement) * o.radius && s->radius <= (1 + opt_.silhouetteAgreement) * o.radius) {
+        o.radius = s->radius;
+        o.silhouetteRadius = true;
+      }
+    }
     // Why the other cameras are not in the group.
     for (std::size_t k = 0; k < views.size(); ++k) {
       bool in = false;

@@ -9,8 +9,10 @@
 // most blobs, whose reprojection error stays within bounds (the lowest error among equals). Partial blobs (touching the arm or the image
 // border) take no part in the centroid when two whole ones are there. The cameras used are
 // reported, and for each other camera why it was left out. Each group is triangulated
-// (pairwise midpoints and DLT); its radius is the largest sphere consistent with every whole
-// blob (the smallest of their extents in the world).
+// (pairwise midpoints and DLT); its radius is that of the largest sphere every whole view's
+// silhouette holds (SilhouetteSphere), when that agrees with the blobs' extents, else the
+// smallest of their extents in the world. Colours agree by chromaticity, with a loose
+// brightness ratio: the lit and the dark side of one ball differ in brightness, not colour.
 // An object that fewer than two cameras see now (occluded by the arm) keeps its last fused
 // position for holdTime and is marked stale; after that it is dropped.
 #include <Eigen/Core>
@@ -32,7 +34,10 @@ struct CameraBlobs {
 struct FusedObject {
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< m (pairwise-midpoint estimate)
   Eigen::Vector3d dlt = Eigen::Vector3d::Zero();     ///< m (least-squares estimate)
-  double radius = 0;                                 ///< m, from the blobs' extents and depths
+  /// m: the largest sphere every whole silhouette holds (SilhouetteSphere), when it agrees
+  /// with the blobs' extents; else the smallest whole extent at the centre's depth.
+  double radius = 0;
+  bool silhouetteRadius = false;  ///< the radius is the silhouettes' sphere's
   double stamp = 0;                                  ///< s, when it was last seen by two or more cameras
   int cameras = 0;                                   ///< how many saw it then
   double confidence = 0;                             ///< cameras / cameras in the rig, 0 when stale
@@ -53,11 +58,17 @@ struct FusionOptions {
   double gapScale = 0.75;        ///< the gate is also this share of the blob's radius in the world
   double maxReprojection = 3.0;  ///< px, a group stays within this (at least)
   double reprojectionScale = 0.3;  ///< the bound is also this share of the blobs' mean radius [px]
-  double colourTolerance = 60;   ///< BGR distance between a group's blobs; < 0: colour not used
+  /// A group's blobs agree in chromaticity (B, G, R over their sum) within this, and in
+  /// brightness within brightnessRatio (shading makes one ball's lit and dark sides differ by
+  /// that much, not its colour); < 0: colour not used.
+  double colourTolerance = 0.08;
+  double brightnessRatio = 3.0;
   double holdTime = 0.5;         ///< s an unseen object is kept (stale)
   /// The table's surface [m]: an object whose centre is less than half its radius above it is
   /// flat (a shadow, a mark) and no obstacle. NaN: no such test.
   double floorZ = 0.0;
+  /// The silhouettes' sphere gives the radius when within this share of the extents'.
+  double silhouetteAgreement = 0.25;
   double matchDistance = 0.08;   ///< m, the same object from one update to the next
 };
 

@@ -68,17 +68,21 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
   change_ = background_.apply(bgr);
   times_.edges = since(t0);
 
+  // The shading test: shadows, and the colour and brightness cue (what the edges miss: a
+  // white ball's dark side, barely darker than a grey floor, has no strong outline).
   t0 = Clock::now();
+  const bool shading = opt_.suppressShadows && backgroundF_.size() == bgr.size();
+  if (shading) findShadows(bgr);
+  else shadow_.release();
+  times_.shadows = since(t0);
+
+  t0 = Clock::now();
+  if (shading && opt_.colourCue) cv::bitwise_or(change_, buf_.recoloured, change_);
   cv::bitwise_and(change_, workspace_.empty() ? tableRegion_ : workspace_, change_);
   change_.setTo(0, ignore);
   const cv::Mat k = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(opt_.closeSize, opt_.closeSize));
   cv::morphologyEx(change_, change_, cv::MORPH_CLOSE, k);
   times_.difference = since(t0);
-
-  t0 = Clock::now();
-  if (opt_.suppressShadows && backgroundF_.size() == bgr.size()) findShadows(bgr);
-  else shadow_.release();
-  times_.shadows = since(t0);
 
   t0 = Clock::now();
   // Outlines to areas: fill each outer contour.
@@ -100,12 +104,22 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
                      stats.at<int>(i, cv::CC_STAT_HEIGHT));
     b.area = area;
     cv::compare(labels, cv::Scalar(i), buf_.mine, cv::CMP_EQ);
+    b.silhouetteBox = b.box;
+    b.silhouette = buf_.mine(b.box).clone();
     if (!shadow_.empty()) {  // the object without its shadow, when enough of it is not shadow
       const cv::Rect old = b.box;
       cv::Mat roi = buf_.mine(old);  // a view: writing it edits buf_.mine
-      cv::bitwise_and(roi, buf_.notShadow(old), buf_.lit);
-      const cv::Moments mo = cv::moments(buf_.lit, true);
-      if (mo.m00 < area && mo.m00 >= std::max(opt_.minArea, opt_.shadowKeep * area)) {
+      const double keep = std::max(opt_.minArea, opt_.shadowKeep * area);
+      // An object whose colour differs from what it hides is its recoloured pixels: a shadow
+      // only darkens. A grey or white one on a grey floor is what is not shadow.
+      cv::bitwise_not(buf_.grey(old), buf_.lit);
+      cv::bitwise_and(roi, buf_.lit, buf_.lit);
+      cv::Moments mo = cv::moments(buf_.lit, true);
+      if (mo.m00 < keep) {
+        cv::bitwise_and(roi, buf_.notShadow(old), buf_.lit);
+        mo = cv::moments(buf_.lit, true);
+      }
+      if (mo.m00 < area && mo.m00 >= keep) {
         b.centroid = {old.x + mo.m10 / mo.m00, old.y + mo.m01 / mo.m00};
         b.area = mo.m00;
         b.box = cv::boundingRect(buf_.lit) + old.tl();
@@ -130,6 +144,20 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
   return out;
 }
 
+namespace {
+/// The share below which `fraction` of the histogram's count lies.
+double quantile(const int* hist, int bins, double low, double high, double fraction) {
+  long total = 0;
+  for (int i = 0; i < bins; ++i) total += hist[i];
+  long seen = 0;
+  for (int i = 0; i < bins; ++i) {
+    seen += hist[i];
+    if (static_cast<double>(seen) >= fraction * static_cast<double>(total)) return low + (i + 0.5) * (high - low) / bins;
+  }
+  return high;
+}
+}  // namespace
+
 void ScenePipeline::findShadows(const cv::Mat& bgr) {
   Buffers& b = buf_;
   cv::blur(bgr, b.frameF, cv::Size(3, 3));
@@ -138,20 +166,31 @@ void ScenePipeline::findShadows(const cv::Mat& bgr) {
   cv::split(b.ratio, b.ch);
   cv::add(b.ch[0], b.ch[1], b.mean);
   cv::add(b.mean, b.ch[2], b.mean);
-  b.mean.convertTo(b.mean, -1, 1.0 / 3.0);
+  // The exposure: most of the frame is the empty scene, so the median share is the camera's
+  // gain against the background's. Shares are taken relative to it.
+  constexpr int kGainBins = 256;
+  constexpr double kGainLow = 0.0, kGainHigh = 6.0;  // the sum of three shares
+  int gainHist[kGainBins] = {};
+  for (int y = 0; y < b.mean.rows; y += 4) {
+    const float* m = b.mean.ptr<float>(y);
+    for (int x = 0; x < b.mean.cols; x += 4)
+      ++gainHist[std::clamp(static_cast<int>((m[x] - kGainLow) / (kGainHigh - kGainLow) * kGainBins), 0, kGainBins - 1)];
+  }
+  const double gain = std::max(0.05, quantile(gainHist, kGainBins, kGainLow, kGainHigh, 0.5));
+  b.mean.convertTo(b.mean, -1, 1.0 / gain);
+  for (auto& c : b.ch) c.convertTo(c, -1, 3.0 / gain);  // each channel's share, relative to the gain
   cv::absdiff(b.ch[0], b.mean, b.spread);
   for (int c = 1; c < 3; ++c) {
     cv::absdiff(b.ch[c], b.mean, b.dev);
     cv::max(b.spread, b.dev, b.spread);
   }
-  // Shadow: mean in [low, high] and every channel within spread * mean of it.
   cv::addWeighted(b.mean, opt_.shadowSpread, b.spread, -1.0, 0.0, b.dev);
   cv::compare(b.dev, 0.0, b.grey, cv::CMP_GT);  // the same share in every channel
   cv::inRange(b.mean, opt_.shadowLow, opt_.shadowHigh, shadow_);
   cv::bitwise_and(shadow_, b.grey, shadow_);
   // One light: every cast shadow darkens by the same share. Take the most common share among
-  // the candidates and keep only pixels near it, so that the shaded side of a grey or white
-  // object (a smooth range of shares) is not taken for shadow.
+  // the candidates (none when too few agree) and keep only pixels near it, so that the shaded
+  // side of a grey or white object (a smooth range of shares) is not taken for shadow.
   constexpr int kBins = 64;
   int hist[kBins] = {};
   int candidates = 0;
@@ -165,11 +204,19 @@ void ScenePipeline::findShadows(const cv::Mat& bgr) {
         ++candidates;
       }
   }
-  if (candidates < opt_.minArea) {
+  double share = 0;
+  int peak = -1;
+  if (candidates >= opt_.minArea) {
+    int smooth[kBins] = {};
+    for (int i = 0; i < kBins; ++i)
+      smooth[i] = hist[i] + (i > 0 ? hist[i - 1] : 0) + (i + 1 < kBins ? hist[i + 1] : 0);
+    peak = static_cast<int>(std::max_element(smooth, smooth + kBins) - smooth);
+    if (smooth[peak] < opt_.minArea) peak = -1;  // scattered: no shadow, only noise and shading
+  }
+  if (peak < 0) {
     shadow_.setTo(0);
   } else {
-    const int peak = static_cast<int>(std::max_element(hist, hist + kBins) - hist);
-    const double share = opt_.shadowLow + (peak + 0.5) * (opt_.shadowHigh - opt_.shadowLow) / kBins;
+    share = opt_.shadowLow + (peak + 0.5) * (opt_.shadowHigh - opt_.shadowLow) / kBins;
     cv::inRange(b.mean, share - opt_.shadowBand, share + opt_.shadowBand, b.lit);
     cv::bitwise_and(shadow_, b.lit, shadow_);
     // The penumbra: from the shadow's edge out to the lit floor the share rises from the
@@ -184,6 +231,19 @@ void ScenePipeline::findShadows(const cv::Mat& bgr) {
     }
   }
   cv::bitwise_not(shadow_, b.notShadow);
+  // The colour and brightness cue: recoloured, or brighter or darker than the exposure
+  // explains, and not shadow.
+  if (opt_.colourCue) {
+    cv::inRange(b.mean, 1.0 - opt_.colourBand, 1.0 + opt_.colourBand, b.recoloured);
+    cv::bitwise_and(b.recoloured, b.grey, b.recoloured);  // unchanged: same share, same colour
+    cv::bitwise_not(b.recoloured, b.recoloured);
+    cv::bitwise_and(b.recoloured, b.notShadow, b.recoloured);
+    if (share > 0) {  // where a shadow was and is not now (the arm moved): lit again, no colour
+      cv::inRange(b.mean, 1.0 / (share + opt_.shadowBand), 1.0 / std::max(0.05, share - opt_.shadowBand), b.lit);
+      cv::bitwise_and(b.lit, b.grey, b.lit);
+      b.recoloured.setTo(0, b.lit);
+    }
+  }
 }
 
 cv::Mat workspaceRegion(const Camera& c, const Eigen::Vector3d& centre, double hx, double hy, double height) {

@@ -4,15 +4,20 @@
 //   1. table: its colour in HSV, the Canny contour of that mask, the hull's bounding lines;
 //   2. robot: masked out using the arm's known pose (now and in the background);
 //   3. moving objects: Scharr edges (horizontal and vertical, summed with weights 0.5) of the
-//      frame against those of the background (or another background method), kept over the table (inside the workspace
-//      region when one is set: the table's volume as the calibrated camera sees it, which
-//      also holds what stands on the table in a side view);
-//   4. blobs: centroid and extent of each object in the image, without its shadow: a pixel
-//      the frame only darkens against the background, by the same share in every channel (a
-//      shadow changes brightness, not chromaticity), is shadow; a blob with enough pixels that
-//      are not is measured on those alone (a blob that is all "shadow" - a shadow, or a grey
-//      object on a grey floor - is kept whole, and the cameras' geometry decides); a blob at
-//      the image border or next to the arm is marked partial.
+//      frame against those of the background (or another background method), together with
+//      a colour and brightness cue (a pixel whose colour, or whose brightness beyond the
+//      camera's exposure, differs from the background's and is not shadow: a white ball's
+//      dark side on a grey floor has almost no outline), kept over the table (inside the
+//      workspace region when one is set: the table's volume as the calibrated camera sees it,
+//      which also holds what stands on the table in a side view);
+//   4. blobs: centroid and extent of each object in the image, without its shadow. A shadow
+//      only darkens, by the same share in every channel (it changes brightness, not
+//      chromaticity), and with one light by the same share everywhere: the most common such
+//      share, with the penumbra round it. An object whose colour differs from what it hides
+//      is measured on its recoloured pixels; a grey or white one on what is not shadow (a blob
+//      that is all "shadow" - a shadow, or a grey object on a grey floor - is kept whole, and
+//      the cameras' geometry decides). A blob at the image border or next to the arm is
+//      marked partial.
 // Every stage times itself.
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -31,6 +36,10 @@ struct Blob {
   /// The blob touches the arm's mask or the image border: part of the object may be hidden,
   /// so its centroid is not trusted for triangulation (its extent still bounds the object).
   bool partial = false;
+  /// The whole changed region (its shadow included) over `box` before the shadow was taken
+  /// off: the silhouette that must hold the object (255 inside).
+  cv::Mat silhouette;
+  cv::Rect silhouetteBox;
 };
 
 struct PipelineOptions {
@@ -43,11 +52,16 @@ struct PipelineOptions {
   bool suppressShadows = true;
   /// A shadow darkens to between these shares of the background, with the three channels'
   /// ratios within shadowSpread (relative) of their mean.
-  double shadowLow = 0.2, shadowHigh = 0.9, shadowSpread = 0.12;
+  double shadowLow = 0.28, shadowHigh = 0.75, shadowSpread = 0.12;
   double shadowKeep = 0.3;  ///< a blob is measured without its shadow when this share of it is not shadow
   double shadowBand = 0.06;  ///< a shadow pixel's share lies this close to the frame's most common one
   int penumbraWidth = 3;       ///< px the shadow grows into darkened, uncoloured pixels next to it
   double penumbraHigh = 0.98;  ///< up to this share of the background
+  /// With the shadow test: a pixel also changed when its colour, or its brightness by more than
+  /// colourBand (relative, after the exposure), differs from the background's, and it is not
+  /// shadow.
+  bool colourCue = true;
+  double colourBand = 0.12;
 };
 
 struct StageTimes {
@@ -84,7 +98,7 @@ class ScenePipeline {
   BackgroundModel background_;
   struct Buffers {  // kept between frames: same size and type, no allocation
     cv::Mat hsv, colour, canny, ignore, filled, labels, stats, centroids, mine, near, lit;
-    cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow;
+    cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow, recoloured;
   } buf_;
   void findShadows(const cv::Mat& bgr);
 

@@ -8,7 +8,9 @@
 // detection rate (the numbers are in the README).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include <opencv2/imgproc.hpp>
 
@@ -78,6 +80,73 @@ TEST(RobustVision, ASphereLitFromOneSideOnABareFloorByEveryPairAndAllThree) {
   }
 }
 
+TEST(RobustVision, AWhiteBallsDarkSideOnAGreyFloorIsPartOfItsBlob) {
+  // Lit from behind as camera 1 sees it: its dark side is barely darker than the floor, with
+  // no strong outline for the edges; the colour and brightness cue finds it.
+  Cell cell;
+  vision::SyntheticScene scene(cell.m, lit(Eigen::Vector3d(0.5, 0.5, 0.7), false), 3);
+  const Eigen::Vector3d X(0.45, -0.25, 0.04);
+  const auto& cam = cell.rig[1];
+  Eigen::Vector2d truth;
+  ASSERT_TRUE(cam.project(X, truth));
+  const double expected = cam.K(0, 0) * 0.04 / (cam.R * X + cam.t).z();
+  auto blobs = [&](bool cue) {
+    vision::PipelineOptions po;
+    po.colourCue = cue;
+    vision::ScenePipeline pipe(po);
+    scene.spheres().clear();
+    pipe.setBackground(scene.render(cam), scene.armMask(cam));
+    const auto& o = scene.options();
+    pipe.setWorkspace(vision::workspaceRegion(cam, o.tableCentre, o.tableHalfX, o.tableHalfY, 0.5));
+    scene.spheres().push_back({X, 0.04, cv::Scalar(240, 240, 240)});
+    return pipe.process(scene.render(cam), scene.armMask(cam));
+  };
+  const auto with = blobs(true);
+  ASSERT_EQ(with.size(), 1u);
+  EXPECT_LT((with[0].centroid - truth).norm(), 2.0);
+  EXPECT_NEAR(with[0].radius, expected, 0.3 * expected) << "the blob's extent against the sphere's at that depth";
+  const auto without = blobs(false);  // edges alone: the lit rim and the shadow's outline
+  double off = 0;
+  for (const auto& b : without) off = std::max(off, (b.centroid - truth).norm());
+  EXPECT_TRUE(without.size() != 1 || off > 4.0) << without.size() << " blobs, " << off << " px off";
+}
+
+TEST(RobustVision, AnExposureChangeIsNoObjectForTheColourCue) {
+  Cell cell;
+  vision::SyntheticScene scene(cell.m, lit(Eigen::Vector3d(-0.6, 0.3, 0.75)), 5);
+  const auto& o = scene.options();
+  for (const auto& cam : cell.rig) {
+    vision::ScenePipeline pipe;
+    scene.options().gain = 1.0;
+    pipe.setBackground(scene.render(cam), scene.armMask(cam));
+    pipe.setWorkspace(vision::workspaceRegion(cam, o.tableCentre, o.tableHalfX, o.tableHalfY, 0.5));
+    scene.options().gain = 1.15;  // every grey level 15 % up: the cue compares after the exposure
+    EXPECT_TRUE(pipe.process(scene.render(cam), scene.armMask(cam)).empty()) << cam.name;
+  }
+}
+
+TEST(RobustVision, OneBallsLitAndDarkSidesAreOneColourForFusion) {
+  // The views from the light's side and from behind see one red ball at different brightness;
+  // fusion pairs them by chromaticity. A blue one and a black one are other objects.
+  Cell cell;
+  const Eigen::Vector3d X(0.5, 0.1, 0.05);
+  auto viewsOf = [&](const cv::Vec3d& first, const cv::Vec3d& second) {
+    std::vector<vision::CameraBlobs> views;
+    for (std::size_t c = 0; c < 2; ++c) {
+      vision::Blob b;
+      EXPECT_TRUE(cell.rig[c].project(X, b.centroid));
+      b.radius = cell.rig[c].K(0, 0) * 0.04 / (cell.rig[c].R * X + cell.rig[c].t).z();
+      b.meanBgr = c == 0 ? first : second;
+      views.push_back({&cell.rig[c], {b}, static_cast<int>(c)});
+    }
+    return vision::Fusion().update(views, 0.0).size();
+  };
+  EXPECT_EQ(viewsOf({66, 66, 153}, {40, 40, 90}), 1u) << "lit and dark red";
+  EXPECT_EQ(viewsOf({66, 66, 153}, {150, 60, 40}), 0u) << "red and blue";
+  EXPECT_EQ(viewsOf({240, 240, 240}, {25, 25, 25}), 0u) << "white and black";
+  EXPECT_EQ(viewsOf({240, 240, 240}, {110, 110, 110}), 1u) << "a white ball's lit and shaded sides";
+}
+
 TEST(RobustVision, FusionLeavesOutTheInconsistentViewAndSaysWhy) {
   Cell cell;
   const Eigen::Vector3d X(0.5, 0.1, 0.05);
@@ -143,38 +212,81 @@ TEST(RobustVision, TheArmsMovingShadowIsNoObstacle) {
   EXPECT_TRUE(fusion.update(views, 0.0).empty()) << "no phantom from a shadow";
 }
 
-// Every fourth case of the grid (WB_FULL_GRID=1: all 576, 40 s here). Left out of the ASan leg.
+/// Cameras that see all of the sphere (X, r): in front, in the image, and not behind the arm.
+int clearViews(const Cell& cell, const vision::SyntheticScene& scene, const Eigen::Vector3d& X, double r) {
+  int clear = 0;
+  for (const auto& c : cell.rig) {
+    Eigen::Vector2d p;
+    if (!c.project(X, p) || !c.inImage(p)) continue;
+    cv::Mat disc = cv::Mat::zeros(c.height, c.width, CV_8UC1);
+    cv::circle(disc, cv::Point(cvRound(p.x()), cvRound(p.y())), cvRound(c.K(0, 0) * r / (c.R * X + c.t).z() + 2),
+               cv::Scalar(255), cv::FILLED);
+    cv::bitwise_and(disc, scene.armMask(c, 0), disc);
+    clear += cv::countNonZero(disc) == 0 ? 1 : 0;
+  }
+  return clear;
+}
+
+// Every fourth case of the grid (WB_FULL_GRID=1: all 576, 40 s here). Left out of the ASan
+// leg. Prints the detection rate per table and object colour (the README's table).
 TEST(VisionGrid, LightsTablesColoursAndSizesKeepTheirRate) {
   const int every = std::getenv("WB_FULL_GRID") ? 1 : 4;
   int index = 0;
   Cell cell;
-  const std::vector<cv::Scalar> tables = {cv::Scalar(70, 150, 60), cv::Scalar(128, 128, 128), cv::Scalar(235, 235, 235)};
-  const std::vector<cv::Scalar> colours = {cv::Scalar(40, 40, 200), cv::Scalar(200, 60, 40), cv::Scalar(25, 25, 25),
-                                           cv::Scalar(240, 240, 240)};
+  const std::vector<std::pair<const char*, cv::Scalar>> tables = {
+      {"green", cv::Scalar(70, 150, 60)}, {"grey", cv::Scalar(128, 128, 128)}, {"white", cv::Scalar(235, 235, 235)}, {"none", {}}};
+  const std::vector<std::pair<const char*, cv::Scalar>> colours = {{"red", cv::Scalar(40, 40, 200)},
+                                                                   {"blue", cv::Scalar(200, 60, 40)},
+                                                                   {"black", cv::Scalar(25, 25, 25)},
+                                                                   {"white", cv::Scalar(240, 240, 240)}};
   const std::vector<Eigen::Vector3d> lights = {{-0.6, 0.3, 0.75}, {0.5, 0.5, 0.7}, {0.0, -0.7, 0.7}};
   const std::vector<Eigen::Vector2d> places = {{0.45, -0.25}, {0.55, 0.25}, {0.3, 0.3}, {0.62, -0.05}};
-  int cases = 0, found = 0, phantoms = 0;
-  for (int t = 0; t <= static_cast<int>(tables.size()); ++t)  // the last: no table
-    for (const auto& colour : colours)
-      for (const auto& light : lights)
+  int cases = 0, found = 0, phantoms = 0, cases4 = 0, found4 = 0;
+  std::string misses4, table = "table \\ object: found of cases\n";
+  for (const auto& [tableName, tableColour] : tables) {
+    table += std::string(tableName) + ":";
+    for (const auto& [colourName, colour] : colours) {
+      int n = 0, f = 0;
+      for (std::size_t li = 0; li < lights.size(); ++li)
         for (double r : {0.02, 0.04, 0.08}) {
-          vision::SceneOptions o = lit(light, t < static_cast<int>(tables.size()));
-          if (o.table) o.tableColour = tables[static_cast<std::size_t>(t)];
+          vision::SceneOptions o = lit(lights[li], std::string(tableName) != "none");
+          if (o.table) o.tableColour = tableColour;
           for (const auto& p : places) {
             if (index++ % every != 0) continue;
             vision::SyntheticScene scene(cell.m, o, 3);
             const Eigen::Vector3d X(p.x(), p.y(), r);
             vision::Fusion fusion;
             const auto& objs = fusion.update(look(cell, scene, {{X, r, colour}}, {0, 1, 2}), 0.0);
-            ++cases;
-            found += nearest(objs, X) < 0.015 + 0.5 * std::max(0.0, r - 0.04) ? 1 : 0;
+            const double error = nearest(objs, X);
+            const bool ok = error < 0.015 + 0.5 * std::max(0.0, r - 0.04);
+            ++n, ++cases;
+            f += ok ? 1 : 0;
             phantoms += std::max(0, static_cast<int>(objs.size()) - 1);
+            if (r == 0.04 && clearViews(cell, scene, X, r) >= 2) {
+              ++cases4;
+              found4 += ok ? 1 : 0;
+              char line[160];
+              std::snprintf(line, sizeof line, " %s on %s, light %zu at (%.2f, %.2f): %.0f mm;", colourName, tableName, li,
+                            p.x(), p.y(), std::min(error, 9.999) * 1e3);
+              if (!ok) misses4 += line;
+            }
           }
         }
+      found += f;
+      table += " " + std::string(colourName) + " " + std::to_string(f) + "/" + std::to_string(n);
+    }
+    table += "\n";
+  }
+  std::printf("%s4 cm spheres with two or more clear views: %d of %d within 1.5 cm;%s\n", table.c_str(), found4, cases4,
+              misses4.c_str());
   RecordProperty("found", found);
   RecordProperty("cases", cases);
-  // Measured 507 of 576 with the shadow test and fusion by consistency (461 before them);
-  // and 133 of the 144 the suite runs.
-  EXPECT_GE(found, every == 1 ? 500 : 130) << found << " of " << cases;
+  // Measured over all 576: 564 found (about 500 before the penumbra, the colour cue and
+  // fusion's chromaticity; 461 before the shadow test), and 4 cm spheres seen whole by two or
+  // more cameras 187 of 192 within 1.5 cm: the misses are white balls on a grey or white
+  // table lit from behind, whose dark side takes the shadow's share of the table (see the
+  // README). Of the 144 the suite runs: 143, and 48 of 48.
+  EXPECT_GE(found, every == 1 ? 562 : 141);
+  EXPECT_GE(found4, cases4 - (every == 1 ? 5 : 1)) << misses4;
   EXPECT_EQ(phantoms, 0);
 }
