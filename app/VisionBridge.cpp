@@ -156,7 +156,7 @@ bool VisionBridge::start(const QVector<widgets::CameraChoice>& requested, QStrin
     spec.robot = robot_.get();
     spec.scene = rig->scene();
     spec.camera = rigCameras_[static_cast<std::size_t>(i)];
-    spec.sceneOptions.noise = 2.0;  // a camera's sensor noise
+    spec.sceneOptions = vision::litCell();  // shading, shadows, noise, a drifting exposure
     spec.seed = static_cast<unsigned>(i + 1);
     std::string e;
     auto source = f->create(spec, e);

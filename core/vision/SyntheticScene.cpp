@@ -27,6 +27,16 @@ void fillProjected(const Camera& c, cv::Mat& img, const std::vector<Eigen::Vecto
 double pixelRadius(const Camera& c, double r, double depth) { return c.K(0, 0) * r / std::max(depth, 1e-6); }
 }  // namespace
 
+SceneOptions litCell() {
+  SceneOptions o;
+  o.lighting.enabled = true;
+  o.lighting.toLight = Eigen::Vector3d(-0.6, 0.3, 0.75);
+  o.noise = 2.0;
+  o.blur = 0.6;
+  o.gainDrift = 0.03;
+  return o;
+}
+
 SyntheticScene::SyntheticScene(const model::RobotModel& m, SceneOptions opt, unsigned seed)
     : m_(m), opt_(std::move(opt)), rng_(seed == 0 ? 1 : seed), ws_(m), q_(m.readyPose()) {}
 

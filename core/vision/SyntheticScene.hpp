@@ -47,6 +47,11 @@ struct SceneOptions {
   double gainDrift = 0.0;
 };
 
+/// The cell the workbench's synthetic cameras show: lit from one side and above, with shading,
+/// highlights and shadows, sensor noise (2 grey levels), a slightly soft lens and an
+/// auto-exposure that drifts by 3 %: what the pipeline meets in a lab, not flat colours.
+SceneOptions litCell();
+
 class SyntheticScene {
  public:
   SyntheticScene(const model::RobotModel& m, SceneOptions opt = {}, unsigned seed = 1);
