@@ -232,6 +232,74 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
     fresh.push_back(std::move(o));
   }
 
+  // An object that touches or overlaps another in every view but one: a whole blob is left
+  // over in one camera, and in the others a blob that holds more than one object. Such a
+  // blob's silhouette still holds each of them, so the sphere that the leftover blob's and
+  // those silhouettes hold is the object, when it agrees with the leftover blob.
+  for (std::size_t i = 0; i < views.size(); ++i)
+    for (std::size_t a = 0; a < views[i].blobs.size(); ++a) {
+      const Blob& ba = views[i].blobs[a];
+      if (used[i][a] || ba.partial || ba.silhouette.empty()) continue;
+      const Ray ra = views[i].camera->ray(ba.centroid);
+      // Its ray through an object found already: that object's view, left out of its group.
+      bool known = false;
+      for (const auto& f : fresh) {
+        const Eigen::Vector3d w = f.centre - ra.origin;
+        known = known || (w - w.dot(ra.dir) * ra.dir).norm() < std::max(f.radius, opt_.maxGap);
+      }
+      if (known) continue;
+      std::vector<SilhouetteView> sil{{views[i].camera, ba.silhouette, ba.silhouetteBox}};
+      std::vector<std::size_t> cams{i};
+      std::optional<Eigen::Vector3d> start;
+      for (std::size_t k = 0; k < views.size(); ++k) {
+        if (k == i) continue;
+        double nearest = 1e9;
+        std::size_t pick = 0;
+        Eigen::Vector3d at;
+        for (std::size_t c = 0; c < views[k].blobs.size(); ++c) {
+          const Blob& bc = views[k].blobs[c];
+          if (!colourOk(ba, bc) || bc.silhouette.empty()) continue;
+          const auto mp = midpoint(ra, views[k].camera->ray(bc.centroid));
+          if (!mp) continue;
+          const Camera& ck = *views[k].camera;
+          const double depth = std::max((ck.R * mp->point + ck.t).z(), 1e-6);
+          const double extent = 0.5 * std::max(bc.box.width, bc.box.height) * depth / ck.K(0, 0);  // m
+          if (extent < opt_.mergedExtent * worldRadius(views[i], ba, mp->point) || mp->gap > extent) continue;
+          if (mp->gap < nearest) nearest = mp->gap, pick = c, at = mp->point;
+        }
+        if (nearest >= 1e9) continue;
+        const Blob& bc = views[k].blobs[pick];
+        sil.push_back({views[k].camera, bc.silhouette, bc.silhouetteBox});
+        cams.push_back(k);
+        if (!start) start = at;
+      }
+      if (sil.size() < 2) continue;
+      const auto fit = fitSphereToSilhouettes(sil, *start, std::clamp(4 * worldRadius(views[i], ba, *start), 0.02, 0.12));
+      if (!fit) continue;
+      const double own = worldRadius(views[i], ba, fit->centre);
+      Eigen::Vector2d px;
+      if (fit->radius < (1 - opt_.silhouetteAgreement) * own || fit->radius > (1 + opt_.silhouetteAgreement) * own ||
+          !views[i].camera->project(fit->centre, px) || (px - ba.centroid).norm() > 0.5 * ba.radius)
+        continue;
+      if (std::isfinite(opt_.floorZ) && fit->centre.z() - opt_.floorZ < 0.5 * fit->radius) continue;
+      used[i][a] = true;
+      FusedObject o;
+      o.centre = o.dlt = fit->centre;
+      o.radius = fit->radius;
+      o.silhouetteRadius = true;
+      o.stamp = now;
+      o.cameras = static_cast<int>(cams.size());
+      o.confidence = static_cast<double>(cams.size()) / static_cast<double>(views.size());
+      o.reprojection = o.dltReprojection = (px - ba.centroid).norm();
+      for (std::size_t k : cams) o.views.push_back(cameraNumber(views, k));
+      std::sort(o.views.begin(), o.views.end());
+      for (std::size_t k = 0; k < views.size(); ++k)
+        if (std::find(cams.begin(), cams.end(), k) == cams.end())
+          o.leftOut.push_back({cameraNumber(views, k), "no blob of its colour holds it"});
+      o.merged = true;
+      fresh.push_back(std::move(o));
+    }
+
   // Keep what is no longer seen for a while, marked stale.
   std::vector<FusedObject> next = fresh;
   for (const auto& old : objects_) {

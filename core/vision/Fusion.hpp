@@ -13,6 +13,8 @@
 // silhouette holds (SilhouetteSphere), when that agrees with the blobs' extents, else the
 // smallest of their extents in the world. Colours agree by chromaticity, with a loose
 // brightness ratio: the lit and the dark side of one ball differ in brightness, not colour.
+// An object that touches or overlaps another in all views but one (their blobs merged) is
+// found from its one whole blob and the merged blobs' silhouettes, which hold it too.
 // An object that fewer than two cameras see now (occluded by the arm) keeps its last fused
 // position for holdTime and is marked stale; after that it is dropped.
 #include <Eigen/Core>
@@ -38,6 +40,10 @@ struct FusedObject {
   /// with the blobs' extents; else the smallest whole extent at the centre's depth.
   double radius = 0;
   bool silhouetteRadius = false;  ///< the radius is the silhouettes' sphere's
+  /// Seen whole by one camera only, the others' blobs holding it together with another
+  /// object: centre and radius are the silhouettes' sphere, `reprojection` its distance from
+  /// the whole blob's centroid [px].
+  bool merged = false;
   double stamp = 0;                                  ///< s, when it was last seen by two or more cameras
   int cameras = 0;                                   ///< how many saw it then
   double confidence = 0;                             ///< cameras / cameras in the rig, 0 when stale
@@ -69,6 +75,9 @@ struct FusionOptions {
   double floorZ = 0.0;
   /// The silhouettes' sphere gives the radius when within this share of the extents'.
   double silhouetteAgreement = 0.25;
+  /// A blob holds more than one object when half its larger side is this many times the
+  /// object's radius.
+  double mergedExtent = 1.3;
   double matchDistance = 0.08;   ///< m, the same object from one update to the next
 };
 

@@ -147,6 +147,30 @@ TEST(RobustVision, OneBallsLitAndDarkSidesAreOneColourForFusion) {
   EXPECT_EQ(viewsOf({240, 240, 240}, {110, 110, 110}), 1u) << "a white ball's lit and shaded sides";
 }
 
+TEST(RobustVision, ACrowdedTableOfOneColourIsSeparatedByTheOtherViews) {
+  // Eight 3 cm balls, all blue: the low side cameras see several of them merged into one
+  // blob. An object whose whole blob only the camera above has is found from the merged
+  // blobs' silhouettes, which hold it too.
+  Cell cell;
+  vision::SyntheticScene scene(cell.m, vision::litCell(), 11);
+  const double places[8][2] = {{0.45, -0.25}, {0.55, 0.25}, {0.3, 0.3},  {0.35, -0.1},
+                               {0.62, 0.02},  {0.25, -0.32}, {0.7, -0.25}, {0.45, 0.1}};
+  std::vector<vision::SceneSphere> balls;
+  for (const auto& p : places) balls.push_back({Eigen::Vector3d(p[0], p[1], 0.03), 0.03, cv::Scalar(200, 60, 40)});
+  vision::Fusion fusion;
+  const auto& objs = fusion.update(look(cell, scene, balls, {0, 1, 2}), 0.0);
+  int found = 0, merged = 0;
+  for (const auto& b : balls) found += nearest(objs, b.centre) < 0.01 ? 1 : 0;
+  for (const auto& o : objs) merged += o.merged ? 1 : 0;
+  // Measured: 7 of 8 within 1 cm, 2 of them through merged blobs (5 without); the eighth is
+  // hidden behind another in one side view and at the other's border.
+  RecordProperty("found", found);
+  RecordProperty("merged", merged);
+  EXPECT_GE(found, 7);
+  EXPECT_GE(merged, 1);
+  EXPECT_LE(objs.size(), balls.size()) << "no phantom";
+}
+
 TEST(RobustVision, FusionLeavesOutTheInconsistentViewAndSaysWhy) {
   Cell cell;
   const Eigen::Vector3d X(0.5, 0.1, 0.05);
@@ -242,7 +266,7 @@ TEST(VisionGrid, LightsTablesColoursAndSizesKeepTheirRate) {
   const std::vector<Eigen::Vector3d> lights = {{-0.6, 0.3, 0.75}, {0.5, 0.5, 0.7}, {0.0, -0.7, 0.7}};
   const std::vector<Eigen::Vector2d> places = {{0.45, -0.25}, {0.55, 0.25}, {0.3, 0.3}, {0.62, -0.05}};
   int cases = 0, found = 0, phantoms = 0, cases4 = 0, found4 = 0;
-  std::string misses4, table = "table \\ object: found of cases\n";
+  std::string misses4, phantomCases, table = "table \\ object: found of cases\n";
   for (const auto& [tableName, tableColour] : tables) {
     table += std::string(tableName) + ":";
     for (const auto& [colourName, colour] : colours) {
@@ -262,6 +286,12 @@ TEST(VisionGrid, LightsTablesColoursAndSizesKeepTheirRate) {
             ++n, ++cases;
             f += ok ? 1 : 0;
             phantoms += std::max(0, static_cast<int>(objs.size()) - 1);
+            if (objs.size() > 1) {
+              char line[160];
+              std::snprintf(line, sizeof line, " %s on %s, light %zu, r %.2f at (%.2f, %.2f);", colourName, tableName, li, r,
+                            p.x(), p.y());
+              phantomCases += line;
+            }
             if (r == 0.04 && clearViews(cell, scene, X, r) >= 2) {
               ++cases4;
               found4 += ok ? 1 : 0;
@@ -288,5 +318,5 @@ TEST(VisionGrid, LightsTablesColoursAndSizesKeepTheirRate) {
   // README). Of the 144 the suite runs: 143, and 48 of 48.
   EXPECT_GE(found, every == 1 ? 562 : 141);
   EXPECT_GE(found4, cases4 - (every == 1 ? 5 : 1)) << misses4;
-  EXPECT_EQ(phantoms, 0);
+  EXPECT_EQ(phantoms, 0) << phantomCases;
 }

@@ -240,10 +240,7 @@ void runBench(const Output& out, const BenchArgs& a) {
     vision::scaleCamera(rig[0], size.width, size.height, cam);
     vision::SceneOptions so;
     so.noise = 2.0;
-    if (a.lit) {  // the harder cell: shading, highlights, shadows, a soft lens
-      so.lighting.enabled = true;
-      so.blur = 0.6;
-    }
+    if (a.lit) so = vision::litCell();  // the harder cell: shading, highlights, shadows, a soft lens
     vision::SyntheticScene scene(m, so, 7);
     const cv::Mat bg = scene.render(cam), mask = scene.armMask(cam);
     // A sphere moving over the table: 50 distinct frames, processed in turn.
@@ -283,6 +280,45 @@ void runBench(const Output& out, const BenchArgs& a) {
                      {"total_ms", toJson(tot)}});
     t << size.width << "x" << size.height << ": pipeline median " << tot.p50 << " ms, p99 " << tot.p99 << " ms over " << a.frames
       << " frames (" << static_cast<double>(found) / a.frames << " objects per frame)\n";
+  }
+
+  // Fusion over the rig's three cameras, with more and more spheres of one colour on the
+  // table: the hypotheses grow with the blobs, and each keeps its silhouettes' sphere.
+  json fusionRows = json::array();
+  for (int objects : {1, 4, 8}) {
+    vision::SceneOptions so;
+    so.noise = 2.0;
+    if (a.lit) so = vision::litCell();
+    vision::SyntheticScene scene(m, so, 11);
+    std::vector<vision::ScenePipeline> pipes;
+    for (std::size_t c = 0; c < rig.size(); ++c) {
+      pipes.emplace_back(po);
+      pipes[c].setBackground(scene.render(rig[c]), scene.armMask(rig[c]));
+      pipes[c].setWorkspace(vision::workspaceRegion(rig[c], cell.tableCentre, cell.tableHalfX, cell.tableHalfY, 0.5));
+    }
+    // 3 cm balls over the table; the side cameras see several of the eight merged.
+    const double places[8][2] = {{0.45, -0.25}, {0.55, 0.25}, {0.3, 0.3},  {0.35, -0.1},
+                                 {0.62, 0.02},  {0.25, -0.32}, {0.7, -0.25}, {0.45, 0.1}};
+    for (int k = 0; k < objects; ++k) scene.spheres().push_back({Eigen::Vector3d(places[k][0], places[k][1], 0.03), 0.03});
+    std::vector<vision::CameraBlobs> views;
+    std::size_t blobs = 0;
+    for (std::size_t c = 0; c < rig.size(); ++c) {
+      views.push_back({&rig[c], pipes[c].process(scene.render(rig[c]), scene.armMask(rig[c])), static_cast<int>(c)});
+      blobs += views.back().blobs.size();
+    }
+    std::vector<double> ms;
+    std::size_t fused = 0;
+    const int rounds = std::max(20, a.frames / 10);
+    for (int i = 0; i < rounds; ++i) {
+      vision::Fusion fusion;
+      const auto t0 = std::chrono::steady_clock::now();
+      fused = fusion.update(views, 0.0).size();
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    const util::Percentiles f = util::percentiles(ms);
+    fusionRows.push_back({{"spheres", objects}, {"blobs", blobs}, {"fused", fused}, {"rounds", rounds}, {"fusion_ms", toJson(f)}});
+    t << "fusion of " << objects << " spheres (" << blobs << " blobs in 3 cameras, " << fused << " fused): median " << f.p50
+      << " ms, p99 " << f.p99 << " ms\n";
   }
 
   // Two cameras at 50 fps in parallel threads: how regular is each camera's task?
@@ -353,7 +389,8 @@ void runBench(const Output& out, const BenchArgs& a) {
     }
     for (auto& w : workers) w->stop();
   }
-  emit(out, {{"command", "vision bench"}, {"method", a.method}, {"modes", modes}, {"two_cameras", jitter}}, t.str());
+  emit(out, {{"command", "vision bench"}, {"method", a.method}, {"modes", modes}, {"fusion", fusionRows}, {"two_cameras", jitter}},
+       t.str());
 }
 
 // ---------------------------------------------------------------- operators
@@ -598,8 +635,9 @@ void addVisionCommands(CLI::App& app, const Output& out, std::function<void()>& 
 
   auto ba = std::make_shared<BenchArgs>();
   CLI::App* b = v->add_subcommand("bench",
-                                  "Per-stage time per frame at 320x240 and 160x120 (median, p99) and the jitter of\n"
-                                  "two cameras' tasks at 50 fps in parallel threads.");
+                                  "Per-stage time per frame at 320x240 and 160x120 (median, p99), fusion's time over\n"
+                                  "three cameras with 1, 4 and 8 spheres, and the jitter of two cameras' tasks at 50 fps\n"
+                                  "in parallel threads.");
   b->add_option("--frames", ba->frames, "frames per mode")->capture_default_str()->check(CLI::Range(10, 1000000));
   b->add_option("--seconds", ba->seconds, "how long the two-camera run lasts [s] (0: skip it)")
       ->capture_default_str()
