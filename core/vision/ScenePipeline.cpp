@@ -219,6 +219,9 @@ void ScenePipeline::findShadows(const cv::Mat& bgr) {
     share = opt_.shadowLow + (peak + 0.5) * (opt_.shadowHigh - opt_.shadowLow) / kBins;
     cv::inRange(b.mean, share - opt_.shadowBand, share + opt_.shadowBand, b.lit);
     cv::bitwise_and(shadow_, b.lit, shadow_);
+    // A cast shadow is a patch; a thin line at the shadow's share is the blurred outline of a
+    // dark object crossing it, which the penumbra must not grow from.
+    cv::morphologyEx(shadow_, shadow_, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
     // The penumbra: from the shadow's edge out to the lit floor the share rises from the
     // shadow's to 1, so the band misses a ring there. Grow the shadow into uncoloured pixels
     // next to it whose share is in that range, a pixel at a time.

@@ -311,12 +311,12 @@ TEST(VisionGrid, LightsTablesColoursAndSizesKeepTheirRate) {
               misses4.c_str());
   RecordProperty("found", found);
   RecordProperty("cases", cases);
-  // Measured over all 576: 564 found (about 500 before the penumbra, the colour cue and
+  // Measured over all 576: 565 found (about 500 before the penumbra, the colour cue and
   // fusion's chromaticity; 461 before the shadow test), and 4 cm spheres seen whole by two or
-  // more cameras 187 of 192 within 1.5 cm: the misses are white balls on a grey or white
-  // table lit from behind, whose dark side takes the shadow's share of the table (see the
-  // README). Of the 144 the suite runs: 143, and 48 of 48.
-  EXPECT_GE(found, every == 1 ? 562 : 141);
-  EXPECT_GE(found4, cases4 - (every == 1 ? 5 : 1)) << misses4;
+  // more cameras 189 of 192 within 1.5 cm: the misses are white balls on a grey or white
+  // table lit from behind, whose dark side takes about the shadow's share of the table (see
+  // the README). Of the 144 the suite runs: 141, and 48 of 48.
+  EXPECT_GE(found, every == 1 ? 563 : 140);
+  EXPECT_GE(found4, cases4 - (every == 1 ? 3 : 1)) << misses4;
   EXPECT_EQ(phantoms, 0) << phantomCases;
 }
