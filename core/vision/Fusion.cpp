@@ -87,17 +87,48 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
   auto colourOk = [&](const Blob& a, const Blob& b) {
     return opt_.colourTolerance < 0 || sameColour(a, b, opt_.colourTolerance, opt_.brightnessRatio);
   };
-  // Triangulate a group: on its whole blobs when two or more are whole, else on all.
+  // Half the blob's larger side in the world at X [m]: its extent, which a merged blob or an
+  // untaken shadow stretches more than its area.
+  auto extent = [&](const Member& m, const Eigen::Vector3d& X) {
+    const Camera& c = *views[m.view].camera;
+    const cv::Rect& box = views[m.view].blobs[m.blob].box;
+    return 0.5 * std::max(box.width, box.height) * std::max((c.R * X + c.t).z(), 1e-6) / c.K(0, 0);
+  };
+  // Triangulate a group: on its trusted blobs when two or more are, else on all. Partial blobs
+  // are not trusted, nor, with two others left, a whole blob whose extent at the point is
+  // mergedExtent times the others' median radius (it holds more than the object).
   auto evaluate = [&](const std::vector<Member>& g) -> std::optional<Trial> {
-    std::vector<Observation> obs = observations(g, true);
-    if (obs.size() < 2) obs = observations(g, false);
-    const auto t = triangulate(obs);
+    std::vector<char> trusted(g.size());
+    for (std::size_t k = 0; k < g.size(); ++k) trusted[k] = views[g[k].view].blobs[g[k].blob].partial ? 0 : 1;
+    auto solve = [&]() {
+      std::vector<Observation> obs;
+      for (std::size_t k = 0; k < g.size(); ++k)
+        if (trusted[k]) obs.push_back({views[g[k].view].camera, views[g[k].view].blobs[g[k].blob].centroid});
+      if (obs.size() < 2) obs = observations(g, false);
+      return triangulate(obs);
+    };
+    auto t = solve();
     if (!t) return std::nullopt;
+    if (std::count(trusted.begin(), trusted.end(), 1) >= 3) {
+      std::vector<double> radii;
+      for (std::size_t k = 0; k < g.size(); ++k)
+        if (trusted[k]) radii.push_back(worldRadius(views[g[k].view], views[g[k].view].blobs[g[k].blob], t->midpoint));
+      std::nth_element(radii.begin(), radii.begin() + static_cast<long>(radii.size() / 2), radii.end());
+      const double median = radii[radii.size() / 2];
+      std::vector<char> kept = trusted;
+      for (std::size_t k = 0; k < g.size(); ++k)
+        if (kept[k] && extent(g[k], t->midpoint) > opt_.mergedExtent * median) kept[k] = 0;
+      if (std::count(kept.begin(), kept.end(), 1) >= 2 && kept != trusted) {
+        trusted = kept;
+        t = solve();
+        if (!t) return std::nullopt;
+      }
+    }
     double meanRadius = 0;
     for (const auto& m : g) meanRadius += views[m.view].blobs[m.blob].radius;
     meanRadius /= static_cast<double>(g.size());
     Trial tr{g, *t, std::max(opt_.maxReprojection, opt_.reprojectionScale * meanRadius), 0};
-    for (const auto& m : g) tr.whole += views[m.view].blobs[m.blob].partial ? 0 : 1;
+    tr.whole = static_cast<int>(std::count(trusted.begin(), trusted.end(), 1));
     // Every member's ray, partial ones too, passes within its gate of the point.
     for (const auto& m : g)
       if (rayDistance(views[m.view], views[m.view].blobs[m.blob], t->midpoint) > gate(m, t->midpoint)) return std::nullopt;

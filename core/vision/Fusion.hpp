@@ -7,7 +7,9 @@
 // camera offers the blobs whose rays pass within the gate of it; every subset of two or more
 // cameras is triangulated, and the subset kept is the one with the most whole blobs, then the
 // most blobs, whose reprojection error stays within bounds (the lowest error among equals). Partial blobs (touching the arm or the image
-// border) take no part in the centroid when two whole ones are there. The cameras used are
+// border) take no part in the centroid when two whole ones are there, nor, with two others
+// left, a whole blob whose extent at the point is much larger than the others' radius (it
+// holds another object, or a shadow that was not taken off). The cameras used are
 // reported, and for each other camera why it was left out. Each group is triangulated
 // (pairwise midpoints and DLT); its radius is that of the largest sphere every whole view's
 // silhouette holds (SilhouetteSphere), when that agrees with the blobs' extents, else the
@@ -34,7 +36,7 @@ struct CameraBlobs {
 };
 
 struct FusedObject {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< m (pairwise-midpoint estimate)
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< m (pairwise-midpoint estimate; a merged one's: the silhouettes' sphere)
   Eigen::Vector3d dlt = Eigen::Vector3d::Zero();     ///< m (least-squares estimate)
   /// m: the largest sphere every whole silhouette holds (SilhouetteSphere), when it agrees
   /// with the blobs' extents; else the smallest whole extent at the centre's depth.

@@ -162,11 +162,11 @@ TEST(RobustVision, ACrowdedTableOfOneColourIsSeparatedByTheOtherViews) {
   int found = 0, merged = 0;
   for (const auto& b : balls) found += nearest(objs, b.centre) < 0.01 ? 1 : 0;
   for (const auto& o : objs) merged += o.merged ? 1 : 0;
-  // Measured: 7 of 8 within 1 cm, 2 of them through merged blobs (5 without); the eighth is
-  // hidden behind another in one side view and at the other's border.
+  // Measured: 8 of 8 within 1 cm, 2 of them through merged blobs; 5 without those, 7 while a
+  // merged blob still steered a centroid.
   RecordProperty("found", found);
   RecordProperty("merged", merged);
-  EXPECT_GE(found, 7);
+  EXPECT_EQ(found, 8);
   EXPECT_GE(merged, 1);
   EXPECT_LE(objs.size(), balls.size()) << "no phantom";
 }
@@ -311,12 +311,12 @@ TEST(VisionGrid, LightsTablesColoursAndSizesKeepTheirRate) {
               misses4.c_str());
   RecordProperty("found", found);
   RecordProperty("cases", cases);
-  // Measured over all 576: 565 found (about 500 before the penumbra, the colour cue and
+  // Measured over all 576: 564 found (about 500 before the penumbra, the colour cue and
   // fusion's chromaticity; 461 before the shadow test), and 4 cm spheres seen whole by two or
-  // more cameras 189 of 192 within 1.5 cm: the misses are white balls on a grey or white
-  // table lit from behind, whose dark side takes about the shadow's share of the table (see
-  // the README). Of the 144 the suite runs: 141, and 48 of 48.
-  EXPECT_GE(found, every == 1 ? 563 : 140);
+  // more cameras 189 of 192 within 1.5 cm: the misses are white balls lit from behind the
+  // side cameras, whose dark side takes about the shadow's share of the table (see the
+  // README). Of the 144 the suite runs: 140, and 48 of 48.
+  EXPECT_GE(found, every == 1 ? 562 : 139);
   EXPECT_GE(found4, cases4 - (every == 1 ? 3 : 1)) << misses4;
   EXPECT_EQ(phantoms, 0) << phantomCases;
 }

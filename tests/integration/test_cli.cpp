@@ -742,6 +742,39 @@ TEST(CliVision, SynthThenDetectFindsTheScenesSpheresWithEveryMethod) {
   }
 }
 
+TEST(CliVision, DetectSaysWhichCamerasWereLeftOutAndWhatWasMerged) {
+  // Three blue balls in the lit cell: the camera behind sees two of them as one blob.
+  const std::string d = visionDir("merged");
+  {
+    std::ofstream scene(d + "/scene.json");
+    scene << R"({"light": [-0.6, 0.3, 0.75], "noise": 2, "blur": 0.6,
+                 "spheres": [{"centre": [0.45, -0.25, 0.03], "radius": 0.03, "colour": [200, 60, 40]},
+                             {"centre": [0.70, -0.25, 0.03], "radius": 0.03, "colour": [200, 60, 40]},
+                             {"centre": [0.62, 0.02, 0.03], "radius": 0.03, "colour": [200, 60, 40]}]})";
+  }
+  ASSERT_EQ(cli("vision synth --scene " + d + "/scene.json --out " + d + "/img").code, 0);
+  const CliRun r =
+      cli("vision detect --background " + list(d + "/img", "-background.png") + " --frames " + list(d + "/img", "-frame.png") + " --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json j = parse(r);
+  ASSERT_EQ(j["obstacles"].size(), 3u) << j.dump();
+  int merged = 0, leftOut = 0;
+  for (const auto& o : j["obstacles"]) {
+    merged += o["merged"].get<bool>() ? 1 : 0;
+    for (const auto& l : o["left_out"]) {
+      ++leftOut;
+      EXPECT_FALSE(l["why"].get<std::string>().empty());
+      EXPECT_EQ(std::find(o["cameras"].begin(), o["cameras"].end(), l["camera"]), o["cameras"].end()) << "left out, not used";
+    }
+    EXPECT_EQ(o["cameras"].size() + o["left_out"].size(), 3u) << "every camera is used or said why not";
+  }
+  EXPECT_EQ(merged, 1);
+  EXPECT_GE(leftOut, 2);
+  const CliRun text =
+      cli("vision detect --background " + list(d + "/img", "-background.png") + " --frames " + list(d + "/img", "-frame.png"));
+  EXPECT_NE(text.out.find("left out: "), std::string::npos) << text.out;
+}
+
 TEST(CliVision, BadInputIsNamed) {
   const std::string d = visionDir("bad");
   {

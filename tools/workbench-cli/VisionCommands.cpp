@@ -172,16 +172,26 @@ void runDetect(const Output& out, const DetectArgs& a) {
   vision::Fusion fusion;
   json obstacles = json::array();
   for (const auto& f : fusion.update(views, 0.0)) {
+    json leftOut = json::array();
+    for (const auto& l : f.leftOut) leftOut.push_back({{"camera", l.camera}, {"why", l.why}});
     obstacles.push_back({{"position", vec3(f.centre)},
                          {"radius", f.radius},
+                         {"radius_from_silhouettes", f.silhouetteRadius},
                          {"cameras", f.views},
+                         {"left_out", leftOut},
+                         {"merged", f.merged},
                          {"residual", f.gap},
                          {"reprojection_px", f.reprojection},
                          {"dlt_position", vec3(f.dlt)},
                          {"dlt_reprojection_px", f.dltReprojection}});
     t << "obstacle at (" << f.centre.x() << ", " << f.centre.y() << ", " << f.centre.z() << ") m, radius " << f.radius
       << " m, cameras " << f.views.size() << ", ray gap " << f.gap * 1e3 << " mm, reprojection " << f.reprojection << " px; DLT ("
-      << f.dlt.x() << ", " << f.dlt.y() << ", " << f.dlt.z() << ") m, " << f.dltReprojection << " px\n";
+      << f.dlt.x() << ", " << f.dlt.y() << ", " << f.dlt.z() << ") m, " << f.dltReprojection << " px"
+      << (f.merged ? "; merged with another object in the other views" : "") << "\n";
+    for (const auto& l : f.leftOut)
+      t << "  camera " << (l.camera >= 0 && l.camera < static_cast<int>(rig.size()) ? rig[static_cast<std::size_t>(l.camera)].name
+                                                                                       : std::to_string(l.camera))
+        << " left out: " << l.why << "\n";
   }
   emit(out, {{"command", "vision detect"}, {"method", a.method}, {"obstacles", obstacles}, {"cameras", cams}}, t.str());
 }
