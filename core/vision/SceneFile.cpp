@@ -98,6 +98,7 @@ SceneFile parseSceneFile(const std::string& text, const std::string& name) {
     holder["colour"] = j["table_colour"];
     s.tableColour = r.colour(holder, "/table_colour", s.tableColour);
   }
+  if (j.contains("table_texture")) s.tableTexture = number("table_texture", 0, 60, "want a grain of 0..60 grey levels");
   if (j.contains("blur")) s.blur = number("blur", 0, 10, "want a blur of 0..10 px");
   if (j.contains("gain_drift")) s.gainDrift = number("gain_drift", 0, 0.5, "want a drift of 0..0.5 of the gain");
   const json& spheres = r.array(j, "spheres");
@@ -138,6 +139,7 @@ SceneOptions SceneFile::options() const {
   o.tableColour = tableColour;
   o.blur = blur;
   o.gainDrift = gainDrift;
+  o.tableTexture = tableTexture;
   return o;
 }
 

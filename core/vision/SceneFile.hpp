@@ -6,7 +6,8 @@
 //    "spheres": [{"centre": [x, y, z] m, "radius": m, "colour": [b, g, r]}],
 //    "boxes": [{"centre": [x, y, z] m, "half_size": [hx, hy, hz] m, "colour": [b, g, r]}],
 //    "light": [x, y, z] towards the light (lit cell: shading and shadows), "ambient": 0..1,
-//    "shadows": bool, "table": bool, "table_colour": [b, g, r], "blur": px, "gain_drift": 0..0.5}
+//    "shadows": bool, "table": bool, "table_colour": [b, g, r], "table_texture": grey levels, "blur": px,
+//    "gain_drift": 0..0.5}
 // Every key is optional. A bad file throws SceneFileError naming the file, the JSON path and
 // the reason.
 #include <string>
@@ -31,7 +32,7 @@ struct SceneFile {
   Lighting lighting;  ///< enabled by "light"
   bool table = true;
   cv::Scalar tableColour = SceneOptions().tableColour;
-  double blur = 0, gainDrift = 0;
+  double blur = 0, gainDrift = 0, tableTexture = 0;
   /// The rendering options this file asks for.
   SceneOptions options() const;
 };

@@ -34,6 +34,7 @@ SceneOptions litCell() {
   o.noise = 2.0;
   o.blur = 0.6;
   o.gainDrift = 0.03;
+  o.tableTexture = 6.0;
   return o;
 }
 
@@ -58,6 +59,59 @@ void SyntheticScene::drawArm(const Camera& c, cv::Mat& img, const cv::Scalar& co
   }
 }
 
+void SyntheticScene::addGrain(const Camera& c, cv::Mat& img, double plane) {
+  constexpr int kSize = 360;  // texels over the table top: 2.5 mm each on the default table
+  if (grain_.empty()) {
+    cv::RNG rng(20261222);  // one table for every camera and seed
+    grain_.create(kSize, kSize, CV_32F);
+    rng.fill(grain_, cv::RNG::NORMAL, 0.0, 1.0);
+    // Grains of about 2 cm, drawn out along x as in wood or a laminate.
+    cv::GaussianBlur(grain_, grain_, cv::Size(), 12.0, 3.0);
+    cv::Scalar mean, sd;
+    cv::meanStdDev(grain_, mean, sd);
+    grain_ = (grain_ - mean[0]) / std::max(sd[0], 1e-9);
+  }
+  // The camera and the table stand still: each camera's warped grain is made once.
+  const double amplitude = opt_.tableTexture * plane;  // a change of albedo, lit like the table
+  auto same = [&](const GrainView& g) {
+    return g.K == c.K && g.R == c.R && g.t == c.t && g.up.size() == img.size() && g.amplitude == amplitude &&
+           g.centre == opt_.tableCentre && g.halfX == opt_.tableHalfX && g.halfY == opt_.tableHalfY;
+  };
+  auto it = std::find_if(grainViews_.begin(), grainViews_.end(), same);
+  if (it == grainViews_.end()) {
+    GrainView g{c.K, c.R, c.t, amplitude, opt_.tableCentre, opt_.tableHalfX, opt_.tableHalfY, {}, {}};
+    // The table top is a plane: a perspective warp carries the texture into the image.
+    const Eigen::Vector3d& tc = opt_.tableCentre;
+    std::vector<cv::Point2f> from = {{0, 0}, {kSize, 0}, {kSize, kSize}, {0, kSize}}, to;
+    for (const Eigen::Vector3d& corner :
+         {Eigen::Vector3d(-opt_.tableHalfX, -opt_.tableHalfY, 0), Eigen::Vector3d(opt_.tableHalfX, -opt_.tableHalfY, 0),
+          Eigen::Vector3d(opt_.tableHalfX, opt_.tableHalfY, 0), Eigen::Vector3d(-opt_.tableHalfX, opt_.tableHalfY, 0)}) {
+      Eigen::Vector2d px;
+      if (!c.project(tc + corner, px)) break;  // the table crosses the camera's plane: left plain
+      to.emplace_back(static_cast<float>(px.x()), static_cast<float>(px.y()));
+    }
+    g.up = cv::Mat::zeros(img.size(), CV_8UC3);
+    g.down = cv::Mat::zeros(img.size(), CV_8UC3);
+    if (to.size() == 4) {
+      cv::Mat warped;
+      cv::warpPerspective(grain_, warped, cv::getPerspectiveTransform(from, to), img.size(), cv::INTER_LINEAR,
+                          cv::BORDER_CONSTANT, cv::Scalar(0));
+      warped *= amplitude;
+      cv::Mat up, down;
+      cv::max(warped, 0.0, up);
+      cv::max(-warped, 0.0, down);
+      up.convertTo(up, CV_8U);
+      down.convertTo(down, CV_8U);
+      cv::cvtColor(up, g.up, cv::COLOR_GRAY2BGR);
+      cv::cvtColor(down, g.down, cv::COLOR_GRAY2BGR);
+    }
+    grainViews_.push_back(std::move(g));
+    it = std::prev(grainViews_.end());
+  }
+  cv::add(img, it->up, img);  // saturating, as the sensor does
+  cv::subtract(img, it->down, img);
+}
+
 cv::Mat SyntheticScene::render(const Camera& c) {
   const Lighting& light = opt_.lighting;
   const double plane = light.enabled ? lambert(light, Eigen::Vector3d::UnitZ()) : 1.0;
@@ -71,6 +125,7 @@ cv::Mat SyntheticScene::render(const Camera& c) {
                    tc + Eigen::Vector3d(opt_.tableHalfX, opt_.tableHalfY, 0),
                    tc + Eigen::Vector3d(-opt_.tableHalfX, opt_.tableHalfY, 0)},
                   lit(opt_.tableColour, plane));
+  if (opt_.table && opt_.tableTexture > 0) addGrain(c, img, plane);
   kinematics::forwardKinematics(m_, q_, ws_, true);
   if (light.enabled && light.shadows) {
     std::vector<Caster> casters;

@@ -40,6 +40,9 @@ struct SceneOptions {
   double noise = 0.0;                               ///< std dev of Gaussian pixel noise [grey levels]
   double gain = 1.0;                                ///< lighting: every pixel times this
   bool table = true;                                ///< false: the floor only
+  /// Grey levels (std dev) of the table's grain: a fixed pattern on the table top, 2 cm
+  /// grains stretched along x, the same for every camera and seed (0: a plain table).
+  double tableTexture = 0.0;
   Lighting lighting;                                ///< off by default: flat colours
   double blur = 0.0;                                ///< px, Gaussian sigma of the lens's softness (0: none)
   /// Auto-exposure that drifts: frame k's gain is gain (1 + gainDrift sin(0.9 k)), k counted
@@ -48,8 +51,9 @@ struct SceneOptions {
 };
 
 /// The cell the workbench's synthetic cameras show: lit from one side and above, with shading,
-/// highlights and shadows, sensor noise (2 grey levels), a slightly soft lens and an
-/// auto-exposure that drifts by 3 %: what the pipeline meets in a lab, not flat colours.
+/// highlights and shadows, a table with a grain (6 grey levels), sensor noise (2 grey levels),
+/// a slightly soft lens and an auto-exposure that drifts by 3 %: what the pipeline meets in a
+/// lab, not flat colours.
 SceneOptions litCell();
 
 class SyntheticScene {
@@ -67,6 +71,7 @@ class SyntheticScene {
 
  private:
   void drawArm(const Camera& c, cv::Mat& img, const cv::Scalar& colour, int extraPx) const;
+  void addGrain(const Camera& c, cv::Mat& img, double plane);
 
   const model::RobotModel& m_;
   SceneOptions opt_;
@@ -76,6 +81,16 @@ class SyntheticScene {
   Eigen::VectorXd q_;
   std::vector<SceneSphere> spheres_;
   std::vector<SceneBox> boxes_;
+  cv::Mat grain_;  // the table's grain over its top, unit std dev (CV_32F), made on first use
+  struct GrainView {  // the grain as one camera sees it: added (up) and taken (down) levels
+    Eigen::Matrix3d K, R;
+    Eigen::Vector3d t;
+    double amplitude;
+    Eigen::Vector3d centre;
+    double halfX, halfY;
+    cv::Mat up, down;
+  };
+  std::vector<GrainView> grainViews_;
 };
 
 }  // namespace wb::vision

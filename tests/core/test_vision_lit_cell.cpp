@@ -3,13 +3,15 @@
 // its far side, with a highlight; the table under a sphere is darkened to the ambient share
 // exactly where the sphere's shadow falls (checked against a ray cast written here); box faces
 // are shaded by their normals; the table can be any colour or absent; blur softens edges;
-// the exposure drifts from frame to frame; all of it seeded and deterministic; and a scene
+// the exposure drifts from frame to frame; the table's grain is fixed to the table, the same in
+// every camera and no object once learnt; all of it seeded and deterministic; and a scene
 // file asks for it by name and refuses what it cannot use.
 #include <gtest/gtest.h>
 
 #include "model/RobotLoader.hpp"
 #include "vision/CameraFile.hpp"
 #include "vision/SceneFile.hpp"
+#include "vision/ScenePipeline.hpp"
 #include "vision/SyntheticScene.hpp"
 
 using namespace wb;
@@ -150,10 +152,63 @@ TEST(LitCell, BoxFacesAnyTableNoTableBlurDriftAndDeterminism) {
   EXPECT_GT(std::abs(cv::mean(f1)[0] - cv::mean(f2)[0]), 5) << "the gain drifted";
 }
 
+TEST(LitCell, TheTablesGrainIsFixedToTheTableAndTheSameInEveryCamera) {
+  Cell cell;
+  vision::SceneOptions plain = litOptions();
+  plain.lighting.shadows = false;  // the arm's shadow would scale the grain where it falls
+  vision::SceneOptions grained = plain;
+  grained.tableTexture = 8;
+  vision::SyntheticScene a(cell.m, plain, 3), b(cell.m, grained, 3), c(cell.m, grained, 9);
+  // Table points in the open (no arm in front) that the cameras see: the grain each camera
+  // adds there is one pattern (correlated with the camera above's), not each its own. A
+  // camera that sees the table at a grazing angle averages it over its longer footprint.
+  std::vector<cv::Mat> without, with, otherSeed;
+  for (const auto& cam : cell.rig) {
+    without.push_back(a.render(cam));
+    with.push_back(b.render(cam));
+    otherSeed.push_back(c.render(cam));
+  }
+  auto grainAt = [&](std::size_t k, const Eigen::Vector3d& X, double& g) {
+    Eigen::Vector2d px;
+    if (!cell.rig[k].project(X, px) || !cell.rig[k].inImage(px) ||
+        b.armMask(cell.rig[k]).at<unsigned char>(cvRound(px.y()), cvRound(px.x())))
+      return false;
+    g = grey(with[k], px) - grey(without[k], px);
+    EXPECT_EQ(grey(with[k], px), grey(otherSeed[k], px)) << "one table for every seed";
+    return true;
+  };
+  for (std::size_t k = 1; k < cell.rig.size(); ++k) {
+    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0, shiftedXy = 0;
+    int n = 0;
+    for (double x = 0.3; x <= 0.7; x += 0.01)
+      for (double y = -0.38; y <= -0.1; y += 0.01) {
+        double g0, gk, gs;
+        if (!grainAt(0, Eigen::Vector3d(x, y, 0), g0) || !grainAt(k, Eigen::Vector3d(x, y, 0), gk) ||
+            !grainAt(k, Eigen::Vector3d(x, y + 0.05, 0), gs))
+          continue;
+        ++n, sx += g0, sy += gk, sxx += g0 * g0, syy += gk * gk, sxy += g0 * gk, shiftedXy += g0 * gs;
+      }
+    ASSERT_GT(n, 200) << cell.rig[k].name;
+    const double vx = sxx / n - sx * sx / n / n, vy = syy / n - sy * sy / n / n;
+    const double corr = (sxy / n - sx * sy / n / n) / std::sqrt(vx * vy);
+    EXPECT_GT(std::sqrt(vx), 3.0) << "a grain, not a plain table";
+    EXPECT_GT(corr, 0.7) << cell.rig[k].name << ": the same grain at the same point of the table";
+    EXPECT_LT(std::abs((shiftedXy / n - sx * sy / n / n) / std::sqrt(vx * vy)), 0.4) << "and another 5 cm away";
+  }
+  // Learnt in the background, the grain is no object.
+  const auto& o = b.options();
+  for (const auto& cam : cell.rig) {
+    vision::ScenePipeline pipe;
+    pipe.setBackground(b.render(cam), b.armMask(cam));
+    pipe.setWorkspace(vision::workspaceRegion(cam, o.tableCentre, o.tableHalfX, o.tableHalfY, 0.5));
+    EXPECT_TRUE(pipe.process(b.render(cam), b.armMask(cam)).empty()) << cam.name;
+  }
+}
+
 TEST(LitCell, ASceneFileAsksForItAndRefusesWhatItCannotUse) {
   const auto s = vision::parseSceneFile(
       R"({"light": [-1, 0, 1], "ambient": 0.4, "shadows": false, "table": false, "table_colour": [250, 250, 250],
-          "blur": 0.8, "gain_drift": 0.1})",
+          "blur": 0.8, "gain_drift": 0.1, "table_texture": 5})",
       "cell.json");
   const vision::SceneOptions o = s.options();
   EXPECT_TRUE(o.lighting.enabled);
@@ -163,9 +218,10 @@ TEST(LitCell, ASceneFileAsksForItAndRefusesWhatItCannotUse) {
   EXPECT_EQ(o.tableColour, cv::Scalar(250, 250, 250));
   EXPECT_DOUBLE_EQ(o.blur, 0.8);
   EXPECT_DOUBLE_EQ(o.gainDrift, 0.1);
+  EXPECT_DOUBLE_EQ(o.tableTexture, 5);
   EXPECT_FALSE(vision::parseSceneFile("{}", "cell.json").options().lighting.enabled) << "flat unless asked";
   for (const char* bad : {R"({"light": [0, 0, -1]})", R"({"light": [1, 2]})", R"({"ambient": 2})", R"({"table": 1})",
-                          R"({"blur": -1})", R"({"gain_drift": 0.9})", R"({"table_colour": [0, 0, 300]})"}) {
+                          R"({"blur": -1})", R"({"gain_drift": 0.9})", R"({"table_texture": -2})", R"({"table_colour": [0, 0, 300]})"}) {
     try {
       (void)vision::parseSceneFile(bad, "cell.json");
       ADD_FAILURE() << "accepted " << bad;

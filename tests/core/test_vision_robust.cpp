@@ -171,6 +171,34 @@ TEST(RobustVision, ACrowdedTableOfOneColourIsSeparatedByTheOtherViews) {
   EXPECT_LE(objs.size(), balls.size()) << "no phantom";
 }
 
+TEST(RobustVision, BallsOnAGrainedTableAreFoundAsOnAPlainOne) {
+  // The grain is learnt with the background: 4 cm balls of every colour at the grid's places,
+  // under each light, on a grey table with a 6-level grain.
+  Cell cell;
+  const std::vector<cv::Scalar> colours = {cv::Scalar(40, 40, 200), cv::Scalar(200, 60, 40), cv::Scalar(25, 25, 25),
+                                           cv::Scalar(240, 240, 240)};
+  const std::vector<Eigen::Vector3d> lights = {{-0.6, 0.3, 0.75}, {0.5, 0.5, 0.7}, {0.0, -0.7, 0.7}};
+  int found = 0, cases = 0, phantoms = 0;
+  for (const auto& light : lights)
+    for (const auto& colour : colours)
+      for (const Eigen::Vector2d& p : {Eigen::Vector2d(0.45, -0.25), Eigen::Vector2d(0.55, 0.25), Eigen::Vector2d(0.3, 0.3)}) {
+        vision::SceneOptions o = lit(light);
+        o.tableColour = cv::Scalar(128, 128, 128);
+        o.tableTexture = 6;
+        vision::SyntheticScene scene(cell.m, o, 3);
+        const Eigen::Vector3d X(p.x(), p.y(), 0.04);
+        vision::Fusion fusion;
+        const auto& objs = fusion.update(look(cell, scene, {{X, 0.04, colour}}, {0, 1, 2}), 0.0);
+        ++cases;
+        found += nearest(objs, X) < 0.015 ? 1 : 0;
+        phantoms += std::max(0, static_cast<int>(objs.size()) - 1);
+      }
+  RecordProperty("found", found);
+  // Measured: 34 of 36 (on the plain grey table: 35).
+  EXPECT_GE(found, cases - 2);
+  EXPECT_EQ(phantoms, 0);
+}
+
 TEST(RobustVision, FusionLeavesOutTheInconsistentViewAndSaysWhy) {
   Cell cell;
   const Eigen::Vector3d X(0.5, 0.1, 0.05);

@@ -292,6 +292,7 @@ std::vector<Format> formats(const fs::path& dir) {
   "shadows": true,
   "table": true,
   "table_colour": [128, 128, 128],
+  "table_texture": 6,
   "blur": 0.6,
   "gain_drift": 0.05,
   "spheres": [{"centre": [0.45, -0.25, 0.04], "radius": 0.04, "colour": [40, 40, 200]}]
