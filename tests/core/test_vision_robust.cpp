@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 // Vision on the lit cell, where the flat-coloured one hid the hard cases: a sphere lit low
 // from one side, with its own long shadow, on a grey floor without a table, found by every
-// pair of the rig's cameras and by all three within 1.5 cm; fusion chooses its cameras by consistency (a view
-// whose centroid is off is left out, and the report says why; a partial view does not steer
-// the centre); blobs next to the arm or at the border are marked partial; the arm's moving
-// shadow makes no phantom obstacle; and a grid of lights, tables, colours and sizes keeps its
-// detection rate (the numbers are in the README).
+// pair of the rig's cameras and by all three within 1.5 cm; a white ball's dark side on a grey
+// floor is part of its blob (the colour cue), an exposure change is no object, one ball's lit
+// and dark sides pair up by chromaticity; a crowded table of one colour is separated by the
+// other views, and a grained table changes little; fusion chooses its cameras by consistency
+// (a view whose centroid is off is left out, and the report says why; a partial view does not
+// steer the centre); blobs next to the arm or at the border are marked partial; the arm's
+// moving shadow makes no phantom obstacle; and a grid of lights, tables, colours and sizes
+// keeps its detection rate (the numbers are in the README).
 #include <gtest/gtest.h>
 
 #include <cstdio>
