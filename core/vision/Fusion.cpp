@@ -58,7 +58,8 @@ struct Trial {
   std::vector<Member> group;
   Triangulation t;
   double bound = 0;  ///< px, the reprojection it had to stay within
-  int whole = 0;     ///< members whose blob is not partial
+  int whole = 0;     ///< members trusted for the centre: not partial, not oversized
+  std::vector<char> trusted;  ///< per member of `group`
 };
 
 /// The better of two groups: more whole blobs, then more blobs, then a lower error.
@@ -110,14 +111,16 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
     auto t = solve();
     if (!t) return std::nullopt;
     if (std::count(trusted.begin(), trusted.end(), 1) >= 3) {
-      std::vector<double> radii;
-      for (std::size_t k = 0; k < g.size(); ++k)
-        if (trusted[k]) radii.push_back(worldRadius(views[g[k].view], views[g[k].view].blobs[g[k].blob], t->midpoint));
-      std::nth_element(radii.begin(), radii.begin() + static_cast<long>(radii.size() / 2), radii.end());
-      const double median = radii[radii.size() / 2];
       std::vector<char> kept = trusted;
-      for (std::size_t k = 0; k < g.size(); ++k)
-        if (kept[k] && extent(g[k], t->midpoint) > opt_.mergedExtent * median) kept[k] = 0;
+      std::vector<double> radii;
+      for (std::size_t k = 0; k < g.size(); ++k) {
+        if (!trusted[k]) continue;
+        radii.clear();  // the others' median radius
+        for (std::size_t o = 0; o < g.size(); ++o)
+          if (o != k && trusted[o]) radii.push_back(worldRadius(views[g[o].view], views[g[o].view].blobs[g[o].blob], t->midpoint));
+        std::nth_element(radii.begin(), radii.begin() + static_cast<long>(radii.size() / 2), radii.end());
+        if (extent(g[k], t->midpoint) > opt_.mergedExtent * radii[radii.size() / 2]) kept[k] = 0;
+      }
       if (std::count(kept.begin(), kept.end(), 1) >= 2 && kept != trusted) {
         trusted = kept;
         t = solve();
@@ -127,7 +130,7 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
     double meanRadius = 0;
     for (const auto& m : g) meanRadius += views[m.view].blobs[m.blob].radius;
     meanRadius /= static_cast<double>(g.size());
-    Trial tr{g, *t, std::max(opt_.maxReprojection, opt_.reprojectionScale * meanRadius), 0};
+    Trial tr{g, *t, std::max(opt_.maxReprojection, opt_.reprojectionScale * meanRadius), 0, trusted};
     tr.whole = static_cast<int>(std::count(trusted.begin(), trusted.end(), 1));
     // Every member's ray, partial ones too, passes within its gate of the point.
     for (const auto& m : g)
@@ -184,8 +187,10 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
     for (const auto& m : tr.group) free = free && !used[m.view][m.blob];
     if (!free) continue;
     if (std::isfinite(opt_.floorZ)) {  // flat on the table: a shadow or a mark, not an obstacle
-      double r = 0;
-      for (const auto& m : tr.group) r = std::max(r, worldRadius(views[m.view], views[m.view].blobs[m.blob], tr.t.midpoint));
+      double r = 0;  // of the blobs trusted for the centre: a merged one is larger than the object
+      for (std::size_t k = 0; k < tr.group.size(); ++k)
+        if (tr.trusted[k] || tr.whole == 0)
+          r = std::max(r, worldRadius(views[tr.group[k].view], views[tr.group[k].view].blobs[tr.group[k].blob], tr.t.midpoint));
       if (tr.t.midpoint.z() - opt_.floorZ < 0.5 * r) {
         for (const auto& m : tr.group) used[m.view][m.blob] = true;
         continue;
@@ -276,7 +281,7 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
       bool known = false;
       for (const auto& f : fresh) {
         const Eigen::Vector3d w = f.centre - ra.origin;
-        known = known || (w - w.dot(ra.dir) * ra.dir).norm() < std::max(f.radius, opt_.maxGap);
+        known = known || (w - w.dot(ra.dir) * ra.dir).norm() < f.radius;
       }
       if (known) continue;
       std::vector<SilhouetteView> sil{{views[i].camera, ba.silhouette, ba.silhouetteBox}};
@@ -289,7 +294,7 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
         Eigen::Vector3d at;
         for (std::size_t c = 0; c < views[k].blobs.size(); ++c) {
           const Blob& bc = views[k].blobs[c];
-          if (!colourOk(ba, bc) || bc.silhouette.empty()) continue;
+          if (!colourOk(ba, bc) || bc.silhouette.empty() || bc.partial) continue;  // a cut silhouette may not hold it
           const auto mp = midpoint(ra, views[k].camera->ray(bc.centroid));
           if (!mp) continue;
           const Camera& ck = *views[k].camera;
@@ -326,7 +331,7 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
       std::sort(o.views.begin(), o.views.end());
       for (std::size_t k = 0; k < views.size(); ++k)
         if (std::find(cams.begin(), cams.end(), k) == cams.end())
-          o.leftOut.push_back({cameraNumber(views, k), "no blob of its colour holds it"});
+          o.leftOut.push_back({cameraNumber(views, k), "none of its blobs holds it with another object"});
       o.merged = true;
       fresh.push_back(std::move(o));
     }

@@ -8,15 +8,17 @@
 // cameras is triangulated, and the subset kept is the one with the most whole blobs, then the
 // most blobs, whose reprojection error stays within bounds (the lowest error among equals). Partial blobs (touching the arm or the image
 // border) take no part in the centroid when two whole ones are there, nor, with two others
-// left, a whole blob whose extent at the point is much larger than the others' radius (it
+// left, a whole blob whose extent at the point is much larger than the others' median radius (it
 // holds another object, or a shadow that was not taken off). The cameras used are
 // reported, and for each other camera why it was left out. Each group is triangulated
 // (pairwise midpoints and DLT); its radius is that of the largest sphere every whole view's
 // silhouette holds (SilhouetteSphere), when that agrees with the blobs' extents, else the
 // smallest of their extents in the world. Colours agree by chromaticity, with a loose
 // brightness ratio: the lit and the dark side of one ball differ in brightness, not colour.
-// An object that touches or overlaps another in all views but one (their blobs merged) is
-// found from its one whole blob and the merged blobs' silhouettes, which hold it too.
+// An object that only one camera sees whole, the others' blobs holding it merged with another
+// object, is found from that blob and the merged blobs' silhouettes, which hold it too. With
+// a single merged view, its depth rests on that view alone: a second object on the same
+// epipolar line there can mislead it.
 // An object that fewer than two cameras see now (occluded by the arm) keeps its last fused
 // position for holdTime and is marked stale; after that it is dropped.
 #include <Eigen/Core>

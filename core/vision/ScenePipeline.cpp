@@ -14,7 +14,8 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
 
-ScenePipeline::ScenePipeline(PipelineOptions opt) : opt_(opt), background_(opt.background) {}
+ScenePipeline::ScenePipeline(PipelineOptions opt)
+    : opt_(opt), background_(opt.background), square3_(cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3))) {}
 
 void ScenePipeline::findTable(const cv::Mat& bgr) {
   cv::Mat& hsv = buf_.hsv;
@@ -112,18 +113,18 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
       const double keep = std::max(opt_.minArea, opt_.shadowKeep * area);
       // An object whose colour differs from what it hides is its recoloured pixels: a shadow
       // only darkens. A grey or white one on a grey floor is what is not shadow.
-      cv::bitwise_not(buf_.grey(old), buf_.lit);
-      cv::bitwise_and(roi, buf_.lit, buf_.lit);
-      cv::Moments mo = cv::moments(buf_.lit, true);
+      cv::bitwise_not(buf_.grey(old), buf_.litRoi);
+      cv::bitwise_and(roi, buf_.litRoi, buf_.litRoi);
+      cv::Moments mo = cv::moments(buf_.litRoi, true);
       if (mo.m00 < keep) {
-        cv::bitwise_and(roi, buf_.notShadow(old), buf_.lit);
-        mo = cv::moments(buf_.lit, true);
+        cv::bitwise_and(roi, buf_.notShadow(old), buf_.litRoi);
+        mo = cv::moments(buf_.litRoi, true);
       }
       if (mo.m00 < area && mo.m00 >= keep) {
         b.centroid = {old.x + mo.m10 / mo.m00, old.y + mo.m01 / mo.m00};
         b.area = mo.m00;
-        b.box = cv::boundingRect(buf_.lit) + old.tl();
-        buf_.lit.copyTo(roi);
+        b.box = cv::boundingRect(buf_.litRoi) + old.tl();
+        buf_.litRoi.copyTo(roi);
       }
     }
     b.radius = std::sqrt(b.area / M_PI);
@@ -221,15 +222,14 @@ void ScenePipeline::findShadows(const cv::Mat& bgr) {
     cv::bitwise_and(shadow_, b.lit, shadow_);
     // A cast shadow is a patch; a thin line at the shadow's share is the blurred outline of a
     // dark object crossing it, which the penumbra must not grow from.
-    cv::morphologyEx(shadow_, shadow_, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+    cv::morphologyEx(shadow_, shadow_, cv::MORPH_OPEN, square3_);
     // The penumbra: from the shadow's edge out to the lit floor the share rises from the
     // shadow's to 1, so the band misses a ring there. Grow the shadow into uncoloured pixels
     // next to it whose share is in that range, a pixel at a time.
     cv::inRange(b.mean, share - opt_.shadowBand, opt_.penumbraHigh, b.lit);
     cv::bitwise_and(b.lit, b.grey, b.lit);
-    const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
     for (int i = 0; i < opt_.penumbraWidth; ++i) {
-      cv::dilate(shadow_, b.dev8, k);
+      cv::dilate(shadow_, b.dev8, square3_);
       cv::bitwise_and(b.dev8, b.lit, shadow_);
     }
   }

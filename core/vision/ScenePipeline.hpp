@@ -96,13 +96,13 @@ class ScenePipeline {
 
   PipelineOptions opt_;
   BackgroundModel background_;
-  struct Buffers {  // kept between frames: same size and type, no allocation
+  struct Buffers {  // kept between frames: same size and type, no allocation (a blob's silhouette is its own)
     cv::Mat hsv, colour, canny, ignore, filled, labels, stats, centroids, mine, near, lit;
-    cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow, recoloured;
+    cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow, recoloured, litRoi;
   } buf_;
   void findShadows(const cv::Mat& bgr);
 
-  cv::Mat bgArm_, tableRegion_, change_, workspace_, shadow_, backgroundF_;
+  cv::Mat bgArm_, tableRegion_, change_, workspace_, shadow_, backgroundF_, square3_;
   std::vector<cv::Vec4i> tableLines_;
   StageTimes times_;
 };

@@ -28,8 +28,9 @@ struct FittedSphere {
   double radius = 0;                                 ///< m
 };
 
-/// The sphere, searched within `reach` [m] of `start`; nullopt with fewer than two views or
-/// when no sphere fits.
+/// The sphere, searched from `start` on lattices of spacing reach / 3 and finer, each around
+/// the best point so far (so within about 2 reach of start); nullopt with fewer than two
+/// views or when no sphere fits.
 std::optional<FittedSphere> fitSphereToSilhouettes(const std::vector<SilhouetteView>& views, const Eigen::Vector3d& start,
                                                    double reach);
 

@@ -74,12 +74,13 @@ void SyntheticScene::addGrain(const Camera& c, cv::Mat& img, double plane) {
   // The camera and the table stand still: each camera's warped grain is made once.
   const double amplitude = opt_.tableTexture * plane;  // a change of albedo, lit like the table
   auto same = [&](const GrainView& g) {
-    return g.K == c.K && g.R == c.R && g.t == c.t && g.up.size() == img.size() && g.amplitude == amplitude &&
+    return g.K == c.K && g.R == c.R && g.t == c.t && g.dist == c.dist && g.up.size() == img.size() && g.amplitude == amplitude &&
            g.centre == opt_.tableCentre && g.halfX == opt_.tableHalfX && g.halfY == opt_.tableHalfY;
   };
   auto it = std::find_if(grainViews_.begin(), grainViews_.end(), same);
   if (it == grainViews_.end()) {
-    GrainView g{c.K, c.R, c.t, amplitude, opt_.tableCentre, opt_.tableHalfX, opt_.tableHalfY, {}, {}};
+    if (grainViews_.size() >= 8) grainViews_.erase(grainViews_.begin());  // a moving camera: keep the latest
+    GrainView g{c.K, c.R, c.t, c.dist, amplitude, opt_.tableCentre, opt_.tableHalfX, opt_.tableHalfY, {}, {}};
     // The table top is a plane: a perspective warp carries the texture into the image.
     const Eigen::Vector3d& tc = opt_.tableCentre;
     std::vector<cv::Point2f> from = {{0, 0}, {kSize, 0}, {kSize, kSize}, {0, kSize}}, to;

@@ -85,6 +85,7 @@ class SyntheticScene {
   struct GrainView {  // the grain as one camera sees it: added (up) and taken (down) levels
     Eigen::Matrix3d K, R;
     Eigen::Vector3d t;
+    Eigen::Matrix<double, 5, 1> dist;
     double amplitude;
     Eigen::Vector3d centre;
     double halfX, halfY;

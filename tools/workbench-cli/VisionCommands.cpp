@@ -340,6 +340,7 @@ void runBench(const Output& out, const BenchArgs& a) {
     for (int c = 0; c < 2; ++c) {
       vision::SceneOptions so;
       so.noise = 2.0;
+      if (a.lit) so = vision::litCell();
       vision::SyntheticScene s(m, so, static_cast<unsigned>(c + 3));
       const cv::Mat bg = s.render(rig[static_cast<std::size_t>(c)]);
       std::vector<cv::Mat> frames;
