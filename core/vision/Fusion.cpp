@@ -297,10 +297,8 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
           if (!colourOk(ba, bc) || bc.silhouette.empty() || bc.partial) continue;  // a cut silhouette may not hold it
           const auto mp = midpoint(ra, views[k].camera->ray(bc.centroid));
           if (!mp) continue;
-          const Camera& ck = *views[k].camera;
-          const double depth = std::max((ck.R * mp->point + ck.t).z(), 1e-6);
-          const double extent = 0.5 * std::max(bc.box.width, bc.box.height) * depth / ck.K(0, 0);  // m
-          if (extent < opt_.mergedExtent * worldRadius(views[i], ba, mp->point) || mp->gap > extent) continue;
+          const double size = extent({k, c}, mp->point);
+          if (size < opt_.mergedExtent * worldRadius(views[i], ba, mp->point) || mp->gap > size) continue;
           if (mp->gap < nearest) nearest = mp->gap, pick = c, at = mp->point;
         }
         if (nearest >= 1e9) continue;

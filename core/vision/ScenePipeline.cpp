@@ -73,7 +73,7 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
   // white ball's dark side, barely darker than a grey floor, has no strong outline).
   t0 = Clock::now();
   const bool shading = opt_.suppressShadows && backgroundF_.size() == bgr.size();
-  if (shading) findShadows(bgr);
+  if (shading) findShading(bgr);
   else shadow_.release();
   times_.shadows = since(t0);
 
@@ -159,7 +159,7 @@ double quantile(const int* hist, int bins, double low, double high, double fract
 }
 }  // namespace
 
-void ScenePipeline::findShadows(const cv::Mat& bgr) {
+void ScenePipeline::findShading(const cv::Mat& bgr) {
   Buffers& b = buf_;
   cv::blur(bgr, b.frameF, cv::Size(3, 3));
   b.frameF.convertTo(b.frameF, CV_32FC3, 1.0, 1.0);
