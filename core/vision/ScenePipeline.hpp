@@ -101,7 +101,7 @@ class ScenePipeline {
     cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow, recoloured, litRoi;
   } buf_;
   /// Shadows with their penumbra, the exposure, and the colour and brightness cue.
-  void findShading(const cv::Mat  void findShading(const cv::Mat& bgr); bgr);
+  void findShading(const cv::Mat& bgr);
 
   cv::Mat bgArm_, tableRegion_, change_, workspace_, shadow_, backgroundF_, square3_;
   std::vector<cv::Vec4i> tableLines_;
