@@ -97,7 +97,7 @@ target_link_libraries(wb_ident PUBLIC wb_control wb_link PRIVATE nlohmann_json::
 
 # ---- vision: the only part of core that links OpenCV
 wb_core_library(vision vision/Camera.cpp vision/CameraFile.cpp vision/Triangulation.cpp vision/SyntheticScene.cpp
-  vision/ScenePipeline.cpp vision/SilhouetteSphere.cpp vision/Fusion.cpp vision/Background.cpp vision/Calibration.cpp vision/CameraSource.cpp
+  vision/ScenePipeline.cpp vision/OutlineCircle.cpp vision/SilhouetteSphere.cpp vision/Fusion.cpp vision/Background.cpp vision/Calibration.cpp vision/CameraSource.cpp
   vision/Operators.cpp vision/Surf.cpp vision/CameraWorker.cpp vision/VisionRig.cpp vision/SceneFile.cpp
   vision/SceneLighting.cpp)
 target_include_directories(wb_vision PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -15,7 +15,8 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 }  // namespace
 
 ScenePipeline::ScenePipeline(PipelineOptions opt)
-    : opt_(opt), background_(opt.background), square3_(cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3))) {}
+    : opt_(opt), background_(opt.background), square3_(cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3))),
+      square5_(cv::getStructuringElement(cv::MORPH_RECT, cv::Size(5, 5))) {}
 
 void ScenePipeline::findTable(const cv::Mat& bgr) {
   cv::Mat& hsv = buf_.hsv;
@@ -93,6 +94,10 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
   filled.create(change_.size(), CV_8UC1);
   filled.setTo(0);
   cv::drawContours(filled, contours, -1, cv::Scalar(255), cv::FILLED);
+  if (shading && opt_.ownShade) {  // an object's shaded side joins its lit parts
+    cv::bitwise_and(shadow_, workspace_.empty() ? tableRegion_ : workspace_, buf_.dev8);
+    cv::bitwise_or(filled, buf_.dev8, filled);
+  }
   filled.setTo(0, ignore);
   cv::Mat &labels = buf_.labels, &stats = buf_.stats, &centroids = buf_.centroids;
   const int n = cv::connectedComponentsWithStats(filled, labels, stats, centroids, 8, CV_32S);
@@ -107,26 +112,45 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
     cv::compare(labels, cv::Scalar(i), buf_.mine, cv::CMP_EQ);
     b.silhouetteBox = b.box;
     b.silhouette = buf_.mine(b.box).clone();
+    const cv::Rect old = b.box;
+    cv::Mat roi = buf_.mine(old);  // a view: writing it edits buf_.mine
+    bool cut = false;              // measured on part of the blob (buf_.litRoi)
     if (!shadow_.empty()) {  // the object without its shadow, when enough of it is not shadow
-      const cv::Rect old = b.box;
-      cv::Mat roi = buf_.mine(old);  // a view: writing it edits buf_.mine
       const double keep = std::max(opt_.minArea, opt_.shadowKeep * area);
       // An object whose colour differs from what it hides is its recoloured pixels: a shadow
-      // only darkens. A grey or white one on a grey floor is what is not shadow.
+      // only darkens. A grey or white one on a grey floor is what is not shadow (nor the
+      // shadow's own outline).
       cv::bitwise_not(buf_.grey(old), buf_.litRoi);
       cv::bitwise_and(roi, buf_.litRoi, buf_.litRoi);
       cv::Moments mo = cv::moments(buf_.litRoi, true);
       if (mo.m00 < keep) {
         cv::bitwise_and(roi, buf_.notShadow(old), buf_.litRoi);
+        if (opt_.colourCue && share_ > 0) buf_.litRoi.setTo(0, buf_.shadowOutline(old));
         mo = cv::moments(buf_.litRoi, true);
       }
       if (mo.m00 < area && mo.m00 >= keep) {
         b.centroid = {old.x + mo.m10 / mo.m00, old.y + mo.m01 / mo.m00};
         b.area = mo.m00;
         b.box = cv::boundingRect(buf_.litRoi) + old.tl();
-        buf_.litRoi.copyTo(roi);
+        cut = true;
+      }
+      // A sphere whose shaded side was taken for shadow is a crescent; one whose colour is
+      // the floor's where the floor shows behind it is recoloured only in part. The circle
+      // through the outline of what is not shadow is the sphere.
+      if (opt_.outlineCircle && mo.m00 >= opt_.minArea && mo.m00 < area) {
+        cv::bitwise_and(roi, buf_.notShadow(old), buf_.fitRoi);
+        if (opt_.colourCue && share_ > 0) buf_.fitRoi.setTo(0, buf_.shadowOutline(old));
+        if (const auto k = circle_.fit(buf_.fitRoi, b.silhouette, old, ignore, bgr.size())) {
+          b.centroid = k->centre;
+          b.area = M_PI * k->radius * k->radius;
+          const int r = static_cast<int>(std::ceil(k->radius));
+          b.box = cv::Rect(cvRound(k->centre.x()) - r, cvRound(k->centre.y()) - r, 2 * r + 1, 2 * r + 1) & old;
+          b.outlineCircle = true;
+          cut = true;
+        }
       }
     }
+    if (cut) buf_.litRoi.copyTo(roi);
     b.radius = std::sqrt(b.area / M_PI);
     const cv::Scalar mean = cv::mean(bgr, buf_.mine);
     b.meanBgr = cv::Vec3d(mean[0], mean[1], mean[2]);
@@ -205,7 +229,8 @@ void ScenePipeline::findShading(const cv::Mat& bgr) {
         ++candidates;
       }
   }
-  double share = 0;
+  double& share = share_;
+  share = 0;
   int peak = -1;
   if (candidates >= opt_.minArea) {
     int smooth[kBins] = {};
@@ -239,6 +264,10 @@ void ScenePipeline::findShading(const cv::Mat& bgr) {
   if (opt_.colourCue) {
     cv::inRange(b.mean, 1.0 - opt_.colourBand, 1.0 + opt_.colourBand, b.recoloured);
     cv::bitwise_and(b.recoloured, b.grey, b.recoloured);  // unchanged: same share, same colour
+    // A shadow's outline: edges next to it where nothing else changed.
+    cv::dilate(shadow_, b.shadowOutline, square5_);
+    cv::bitwise_and(b.shadowOutline, b.recoloured, b.shadowOutline);
+    cv::bitwise_and(b.shadowOutline, b.notShadow, b.shadowOutline);
     cv::bitwise_not(b.recoloured, b.recoloured);
     cv::bitwise_and(b.recoloured, b.notShadow, b.recoloured);
     if (share > 0) {  // where a shadow was and is not now (the arm moved): lit again, no colour

@@ -16,14 +16,17 @@
 //      share, with the penumbra round it. An object whose colour differs from what it hides
 //      is measured on its recoloured pixels; a grey or white one on what is not shadow (a blob
 //      that is all "shadow" - a shadow, or a grey object on a grey floor - is kept whole, and
-//      the cameras' geometry decides). A blob at the image border or next to the arm is
-//      marked partial.
+//      the cameras' geometry decides). An object's shaded side at the shadow's share joins
+//      its lit parts in one blob, and a blob measured on part of it (a sphere's lit crescent)
+//      is the circle through that part's outline where the outline holds one
+//      (OutlineCircle). A blob at the image border or next to the arm is marked partial.
 // Every stage times itself.
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <vector>
 
 #include "vision/Background.hpp"
+#include "vision/OutlineCircle.hpp"
 
 namespace wb::vision {
 
@@ -40,6 +43,9 @@ struct Blob {
   /// off: the silhouette that must hold the object (255 inside).
   cv::Mat silhouette;
   cv::Rect silhouetteBox;
+  /// Centre and radius are the circle through the outline of the part measured (a sphere's
+  /// lit crescent), not its centroid and area.
+  bool outlineCircle = false;
 };
 
 struct PipelineOptions {
@@ -57,6 +63,10 @@ struct PipelineOptions {
   double shadowBand = 0.06;  ///< a shadow pixel's share lies this close to the frame's most common one
   int penumbraWidth = 3;       ///< px the shadow grows into darkened, uncoloured pixels next to it
   double penumbraHigh = 0.98;  ///< up to this share of the background
+  /// With the shadow test: an object's shaded side joins its lit parts in one blob, and a
+  /// blob measured on part of it is the circle through that part's outline (OutlineCircle).
+  bool ownShade = true;
+  bool outlineCircle = true;
   /// With the shadow test: a pixel also changed when its colour, or its brightness by more than
   /// colourBand (relative, after the exposure), differs from the background's, and it is not
   /// shadow.
@@ -98,12 +108,14 @@ class ScenePipeline {
   BackgroundModel background_;
   struct Buffers {  // kept between frames: same size and type, no allocation (a blob's silhouette is its own)
     cv::Mat hsv, colour, canny, ignore, filled, labels, stats, centroids, mine, near, lit;
-    cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow, recoloured, litRoi;
+    cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow, recoloured, litRoi, fitRoi, shadowOutline;
   } buf_;
   /// Shadows with their penumbra, the exposure, and the colour and brightness cue.
   void findShading(const cv::Mat& bgr);
 
-  cv::Mat bgArm_, tableRegion_, change_, workspace_, shadow_, backgroundF_, square3_;
+  OutlineCircle circle_;
+  cv::Mat bgArm_, tableRegion_, change_, workspace_, shadow_, backgroundF_, square3_, square5_;
+  double share_ = 0;  ///< the shadow's share in the last frame (0: none)
   std::vector<cv::Vec4i> tableLines_;
   StageTimes times_;
 };

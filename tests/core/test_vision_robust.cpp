@@ -2,7 +2,8 @@
 // Vision on the lit cell, where the flat-coloured one hid the hard cases: a sphere lit low
 // from one side, with its own long shadow, on a grey floor without a table, found by every
 // pair of the rig's cameras and by all three within 1.5 cm; a white ball's dark side on a grey
-// floor is part of its blob (the colour cue), an exposure change is no object, one ball's lit
+// floor is part of its blob (the colour cue), a white ball lit from behind a side camera is
+// the circle through its lit rim there, an exposure change is no object, one ball's lit
 // and dark sides pair up by chromaticity; a crowded table of one colour is separated by the
 // other views, and a grained table changes little; fusion chooses its cameras by consistency
 // (a view whose centroid is off is left out, and the report says why; a partial view does not
@@ -11,9 +12,12 @@
 // keeps its detection rate (the numbers are in the README).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <string>
+#include <vector>
 
 #include <opencv2/imgproc.hpp>
 
@@ -44,11 +48,11 @@ vision::SceneOptions lit(const Eigen::Vector3d& light, bool table = true) {
 /// Learn the empty cell, place the spheres, and return each camera's blobs.
 std::vector<vision::CameraBlobs> look(const Cell& cell, vision::SyntheticScene& scene,
                                       const std::vector<vision::SceneSphere>& spheres,
-                                      const std::vector<std::size_t>& cameras) {
+                                      const std::vector<std::size_t>& cameras, const vision::PipelineOptions& po = {}) {
   const auto& o = scene.options();
   std::vector<vision::CameraBlobs> views;
   for (std::size_t c : cameras) {
-    vision::ScenePipeline pipe;
+    vision::ScenePipeline pipe(po);
     scene.spheres().clear();
     pipe.setBackground(scene.render(cell.rig[c]), scene.armMask(cell.rig[c]));
     pipe.setWorkspace(vision::workspaceRegion(cell.rig[c], o.tableCentre, o.tableHalfX, o.tableHalfY, 0.5));
@@ -74,7 +78,7 @@ TEST(RobustVision, ASphereLitFromOneSideOnABareFloorByEveryPairAndAllThree) {
     vision::Fusion fusion;
     const auto& objs = fusion.update(look(cell, scene, {red}, cams), 0.0);
     ASSERT_EQ(objs.size(), 1u) << cams.size() << " cameras from " << cams[0];
-    // Measured: 2.8 mm (cameras 0 and 1), 3.7 (0, 2), 2.8 (1, 2), 2.6 with all three. Before
+    // Measured: 3.3 mm (cameras 0 and 1), 2.7 (0, 2), 3.0 (1, 2), 2.4 with all three. Before
     // the shadow took in its penumbra, the ring left round the long shadow pulled the view
     // from above 5 px along it: 11-23 mm.
     EXPECT_LT(nearest(objs, red.centre), 0.015) << "cameras " << cams[0] << "," << cams[1];
@@ -112,6 +116,44 @@ TEST(RobustVision, AWhiteBallsDarkSideOnAGreyFloorIsPartOfItsBlob) {
   double off = 0;
   for (const auto& b : without) off = std::max(off, (b.centroid - truth).norm());
   EXPECT_TRUE(without.size() != 1 || off > 4.0) << without.size() << " blobs, " << off << " px off";
+}
+
+TEST(RobustVision, AWhiteBallLitFromBehindTheSideCamerasIsTheCircleThroughItsRim) {
+  // Camera 1 sees the ball's unlit face, which darkens the floor by about the cast shadow's
+  // share and is taken for shadow: only the lit rim is left, whose centroid lies 6 px high.
+  // The face joins the rim in one blob, and the circle through the rim's outline is the ball.
+  Cell cell;
+  vision::SceneOptions o = lit(Eigen::Vector3d(0.5, 0.5, 0.7));
+  o.tableColour = cv::Scalar(128, 128, 128);
+  vision::SyntheticScene scene(cell.m, o, 3);
+  const vision::SceneSphere white{Eigen::Vector3d(0.30, 0.30, 0.04), 0.04, cv::Scalar(240, 240, 240)};
+  const auto behind = look(cell, scene, {white}, {1});
+  ASSERT_FALSE(behind[0].blobs.empty());
+  Eigen::Vector2d truth;
+  ASSERT_TRUE(cell.rig[1].project(white.centre, truth));
+  const auto& rim = behind[0].blobs[0];
+  EXPECT_TRUE(rim.outlineCircle);
+  RecordProperty("circle_px", std::to_string((rim.centroid - truth).norm()));
+  EXPECT_LT((rim.centroid - truth).norm(), 3.5) << rim.centroid.transpose() << " against " << truth.transpose();
+  for (const std::vector<std::size_t>& cams : {std::vector<std::size_t>{0, 1}, {0, 2}, {1, 2}, {0, 1, 2}}) {
+    vision::Fusion fusion;
+    const auto& objs = fusion.update(look(cell, scene, {white}, cams), 0.0);
+    EXPECT_LT(nearest(objs, white.centre), 0.015) << cams.size() << " cameras from " << cams[0] << "," << cams[1];
+    RecordProperty("error_mm_" + std::to_string(cams[0]) + std::to_string(cams[1]) + std::to_string(cams.size()),
+                   std::to_string(nearest(objs, white.centre) * 1e3));
+  }
+  // Without the outline circle (and the face joining the rim) the rim's centroid is used.
+  vision::PipelineOptions off;
+  off.outlineCircle = false;
+  off.ownShade = false;
+  const auto rimOnly = look(cell, scene, {white}, {1}, off);
+  ASSERT_FALSE(rimOnly[0].blobs.empty());
+  RecordProperty("rim_centroid_px", std::to_string((rimOnly[0].blobs[0].centroid - truth).norm()));
+  EXPECT_GT((rimOnly[0].blobs[0].centroid - truth).norm(), 5.0) << rimOnly[0].blobs[0].centroid.transpose();
+  vision::Fusion fusion;
+  const double without = nearest(fusion.update(look(cell, scene, {white}, {0, 1, 2}, off), 0.0), white.centre);
+  RecordProperty("without_mm", std::to_string(without * 1e3));
+  EXPECT_GT(without, 0.015);
 }
 
 TEST(RobustVision, AnExposureChangeIsNoObjectForTheColourCue) {
@@ -197,8 +239,8 @@ TEST(RobustVision, BallsOnAGrainedTableAreFoundAsOnAPlainOne) {
         phantoms += std::max(0, static_cast<int>(objs.size()) - 1);
       }
   RecordProperty("found", found);
-  // Measured: 34 of 36 (on the plain grey table: 35).
-  EXPECT_GE(found, cases - 2);
+  // Measured: 36 of 36 (34 before the outline circle).
+  EXPECT_GE(found, cases - 1);
   EXPECT_EQ(phantoms, 0);
 }
 
@@ -297,7 +339,8 @@ TEST(VisionGrid, LightsTablesColoursAndSizesKeepTheirRate) {
   const std::vector<Eigen::Vector3d> lights = {{-0.6, 0.3, 0.75}, {0.5, 0.5, 0.7}, {0.0, -0.7, 0.7}};
   const std::vector<Eigen::Vector2d> places = {{0.45, -0.25}, {0.55, 0.25}, {0.3, 0.3}, {0.62, -0.05}};
   int cases = 0, found = 0, phantoms = 0, cases4 = 0, found4 = 0;
-  std::string misses4, phantomCases, table = "table \\ object: found of cases\n";
+  std::map<double, std::vector<double>> errors;  // by radius
+  std::string misses, misses4, phantomCases, table = "table \\ object: found of cases\n";
   for (const auto& [tableName, tableColour] : tables) {
     table += std::string(tableName) + ":";
     for (const auto& [colourName, colour] : colours) {
@@ -313,10 +356,17 @@ TEST(VisionGrid, LightsTablesColoursAndSizesKeepTheirRate) {
             vision::Fusion fusion;
             const auto& objs = fusion.update(look(cell, scene, {{X, r, colour}}, {0, 1, 2}), 0.0);
             const double error = nearest(objs, X);
+            errors[r].push_back(error);
             const bool ok = error < 0.015 + 0.5 * std::max(0.0, r - 0.04);
             ++n, ++cases;
             f += ok ? 1 : 0;
             phantoms += std::max(0, static_cast<int>(objs.size()) - 1);
+            if (!ok) {
+              char line[160];
+              std::snprintf(line, sizeof line, " %s on %s, light %zu, r %.2f at (%.2f, %.2f): %s;", colourName, tableName, li, r,
+                            p.x(), p.y(), objs.empty() ? "none" : (std::to_string(cvRound(error * 1e3)) + " mm").c_str());
+              misses += line;
+            }
             if (objs.size() > 1) {
               char line[160];
               std::snprintf(line, sizeof line, " %s on %s, light %zu, r %.2f at (%.2f, %.2f);", colourName, tableName, li, r,
@@ -338,16 +388,21 @@ TEST(VisionGrid, LightsTablesColoursAndSizesKeepTheirRate) {
     }
     table += "\n";
   }
-  std::printf("%s4 cm spheres with two or more clear views: %d of %d within 1.5 cm;%s\n", table.c_str(), found4, cases4,
-              misses4.c_str());
+  std::printf("%smissed:%s\n4 cm spheres with two or more clear views: %d of %d within 1.5 cm;%s\n", table.c_str(),
+              misses.c_str(), found4, cases4, misses4.c_str());
+  for (auto& [r, e] : errors) {
+    std::sort(e.begin(), e.end());
+    std::printf("%.0f cm: centre error median %.1f mm, 90th percentile %.1f mm\n", r * 100, e[e.size() / 2] * 1e3,
+                std::min(e[e.size() * 9 / 10], 9.999) * 1e3);
+  }
   RecordProperty("found", found);
   RecordProperty("cases", cases);
-  // Measured over all 576: 564 found (about 500 before the penumbra, the colour cue and
-  // fusion's chromaticity; 461 before the shadow test), and 4 cm spheres seen whole by two or
-  // more cameras 189 of 192 within 1.5 cm: the misses are white balls lit from behind the
-  // side cameras, whose dark side takes about the shadow's share of the table (see the
-  // README). Of the 144 the suite runs: 140, and 48 of 48.
-  EXPECT_GE(found, every == 1 ? 562 : 139);
-  EXPECT_GE(found4, cases4 - (every == 1 ? 3 : 1)) << misses4;
+  // Measured over all 576: 569 found (564 before the outline circle, about 500 before the
+  // penumbra, the colour cue and fusion's chromaticity; 461 before the shadow test), and every
+  // 4 cm sphere seen whole by two or more cameras within 1.5 cm (189 of 192 before the outline
+  // circle: white balls lit from behind the side cameras, whose dark side takes about the
+  // shadow's share). Of the 144 the suite runs: 142, and 48 of 48.
+  EXPECT_GE(found, every == 1 ? 568 : 141) << misses;
+  EXPECT_EQ(found4, cases4) << misses4;
   EXPECT_EQ(phantoms, 0) << phantomCases;
 }
