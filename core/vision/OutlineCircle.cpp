@@ -60,8 +60,9 @@ void refine(const std::vector<Eigen::Vector2d>& pts, double tol, double from, do
 
 }  // namespace
 
-std::optional<Circle> OutlineCircle::fit(const cv::Mat& measured, const cv::Mat& region, const cv::Rect& box,
-                                         const cv::Mat& ignore, const cv::Size& frame) {
+const std::vector<Circle>& OutlineCircle::fit(const cv::Mat& measured, const cv::Mat& region, const cv::Rect& box,
+                                              const cv::Mat& ignore, const cv::Size& frame) {
+  circles_.clear();
   // The outline: the measured part's edge where the region ends (not where it meets its own
   // shade or shadow), away from the arm and the image border.
   ignore_ = &ignore;
@@ -89,14 +90,21 @@ std::optional<Circle> OutlineCircle::fit(const cv::Mat& measured, const cv::Mat&
       if (!occluded) points_.emplace_back(fx, fy);
     }
   const auto first = circleOf(points_, region, box, 2.0, opt_.minSpan);
-  if (!first) return std::nullopt;
-  // Two balls in one blob: the outline beyond the first circle holds a second one. Such a
-  // blob stays whole (fusion separates it with the other views).
-  rest_.clear();
-  for (const auto& p : points_)
-    if ((p - first->centre).norm() > first->radius + opt_.tolerance) rest_.push_back(p);
-  if (circleOf(rest_, region, box, std::max(3.0, 0.5 * first->radius), opt_.secondSpan)) return std::nullopt;
-  return first;
+  if (!first) return circles_;
+  circles_.push_back(*first);
+  // More balls in one blob: the outline beyond the circles found holds another one.
+  while (static_cast<int>(circles_.size()) < opt_.maxCircles) {
+    rest_.clear();
+    for (const auto& p : points_) {
+      bool beyond = true;
+      for (const auto& c : circles_) beyond = beyond && (p - c.centre).norm() > c.radius + opt_.tolerance;
+      if (beyond) rest_.push_back(p);
+    }
+    const auto next = circleOf(rest_, region, box, std::max(3.0, 0.5 * first->radius), opt_.secondSpan);
+    if (!next) break;
+    circles_.push_back(*next);
+  }
+  return circles_;
 }
 
 void OutlineCircle::longestArc(const std::vector<Eigen::Vector2d>& pts, Circle& k, double& from) {
@@ -147,13 +155,33 @@ void OutlineCircle::longestArc(const std::vector<Eigen::Vector2d>& pts, Circle& 
   }
 }
 
+bool OutlineCircle::holds(const cv::Mat& region, const cv::Rect& box, const Circle& k) const {
+  // The disc must be the blob's: inside its region (a pixel's slack for the outline), or
+  // hidden (behind the arm, beyond the image border).
+  const auto inRegion = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < region.cols && y < region.rows && region.at<unsigned char>(y, x) != 0;
+  };
+  const int r = static_cast<int>(std::ceil(k.radius));
+  const double cx = k.centre.x() - box.x, cy = k.centre.y() - box.y;
+  int total = 0, inside = 0;
+  for (int y = cvRound(cy) - r; y <= cvRound(cy) + r; ++y)
+    for (int x = cvRound(cx) - r; x <= cvRound(cx) + r; ++x) {
+      if ((x - cx) * (x - cx) + (y - cy) * (y - cy) > k.radius * k.radius) continue;
+      ++total;
+      const int fx = x + box.x, fy = y + box.y;
+      bool in = fx < 0 || fy < 0 || fx >= frame_.width || fy >= frame_.height ||
+                (!ignore_->empty() && ignore_->at<unsigned char>(fy, fx) != 0);
+      for (int ky = -1; ky <= 1 && !in; ++ky)
+        for (int kx = -1; kx <= 1 && !in; ++kx) in = inRegion(x + kx, y + ky);
+      inside += in ? 1 : 0;
+    }
+  return total > 0 && inside >= opt_.inside * total;
+}
+
 std::optional<Circle> OutlineCircle::circleOf(const std::vector<Eigen::Vector2d>& pts, const cv::Mat& region,
                                               const cv::Rect& box, double smallest, double minSpan) {
   const int n = static_cast<int>(pts.size());
   if (n < opt_.minInliers) return std::nullopt;
-  const auto inRegion = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < region.cols && y < region.rows && region.at<unsigned char>(y, x) != 0;
-  };
   // A circle larger than the region could hold is a straight edge's.
   const double largest = 0.5 * std::max(box.width, box.height) + opt_.tolerance;
   std::uint32_t state = 0x9E3779B9u ^ static_cast<std::uint32_t>(n);  // the same draws for the same blob
@@ -175,32 +203,14 @@ std::optional<Circle> OutlineCircle::circleOf(const std::vector<Eigen::Vector2d>
     }
     double from = 0;
     longestArc(pts, *c, from);
-    if (!best || c->inliers > best->inliers) best = c, bestFrom = from;
+    if ((!best || c->inliers > best->inliers) && holds(region, box, *c)) best = c, bestFrom = from;
   }
   if (!best || best->inliers < 3) return std::nullopt;
   refine(pts, opt_.tolerance, bestFrom, best->span, *best);
   if (!(best->radius >= smallest && best->radius <= largest)) return std::nullopt;
   double from = 0;
   longestArc(pts, *best, from);
-  if (best->inliers < opt_.minInliers || best->span < minSpan) return std::nullopt;
-
-  // The disc must be the blob's: inside its region (a pixel's slack for the outline), or
-  // hidden (behind the arm, beyond the image border).
-  const int r = static_cast<int>(std::ceil(best->radius));
-  const double cx = best->centre.x() - box.x, cy = best->centre.y() - box.y;
-  int total = 0, inside = 0;
-  for (int y = cvRound(cy) - r; y <= cvRound(cy) + r; ++y)
-    for (int x = cvRound(cx) - r; x <= cvRound(cx) + r; ++x) {
-      if ((x - cx) * (x - cx) + (y - cy) * (y - cy) > best->radius * best->radius) continue;
-      ++total;
-      const int fx = x + box.x, fy = y + box.y;
-      bool in = fx < 0 || fy < 0 || fx >= frame_.width || fy >= frame_.height ||
-                (!ignore_->empty() && ignore_->at<unsigned char>(fy, fx) != 0);
-      for (int ky = -1; ky <= 1 && !in; ++ky)
-        for (int kx = -1; kx <= 1 && !in; ++kx) in = inRegion(x + kx, y + ky);
-      inside += in ? 1 : 0;
-    }
-  if (total == 0 || inside < opt_.inside * total) return std::nullopt;
+  if (best->inliers < opt_.minInliers || best->span < minSpan || !holds(region, box, *best)) return std::nullopt;
   return best;
 }
 

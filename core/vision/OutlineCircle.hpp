@@ -29,6 +29,7 @@ struct OutlineCircleOptions {
   int minInliers = 10;         ///< outline points on the circle
   double inside = 0.9;         ///< share of the disc that must lie in the blob's region
   int iterations = 64;         ///< RANSAC draws
+  int maxCircles = 4;          ///< balls looked for in one region
 };
 
 class OutlineCircle {
@@ -36,14 +37,18 @@ class OutlineCircle {
   explicit OutlineCircle(OutlineCircleOptions opt = {}) : opt_(opt) {}
   /// measured: the pixels that are the object (255) over `box`; region: the blob's whole
   /// region there (the object, its shade and its shadow); ignore: the frame's occluders (the
-  /// arm, 255), full size, may be empty; frame: the image's size. None when the outline does
-  /// not hold a circle that the region contains.
-  std::optional<Circle> fit(const cv::Mat& measured, const cv::Mat& region, const cv::Rect& box, const cv::Mat& ignore,
-                            const cv::Size& frame);
+  /// arm, 255), full size, may be empty; frame: the image's size. The circles the outline
+  /// holds, the best first: none when it holds no circle the region contains; more than one
+  /// when the region holds several balls (each further one on the outline beyond the ones
+  /// before, with at least secondSpan of its arc there).
+  const std::vector<Circle>& fit(const cv::Mat& measured, const cv::Mat& region, const cv::Rect& box,
+                                 const cv::Mat& ignore, const cv::Size& frame);
 
  private:
   /// k's longest run of inliers with no gap over maxGap: k.inliers, k.span, and where it starts.
   void longestArc(const std::vector<Eigen::Vector2d>& pts, Circle& k, double& from);
+  /// The disc of k lies in the region (or is hidden by the arm or the image border).
+  bool holds(const cv::Mat& region, const cv::Rect& box, const Circle& k) const;
   /// The best circle of radius [smallest, the box's] through pts that passes the checks.
   std::optional<Circle> circleOf(const std::vector<Eigen::Vector2d>& pts, const cv::Mat& region, const cv::Rect& box,
                                  double smallest, double minSpan);
@@ -52,6 +57,7 @@ class OutlineCircle {
   // Kept between calls: no allocation once they have grown.
   std::vector<std::vector<cv::Point>> contours_;
   std::vector<Eigen::Vector2d> points_, rest_;
+  std::vector<Circle> circles_;
   std::vector<double> angles_;
   const cv::Mat* ignore_ = nullptr;  // this call's occluders and frame size
   cv::Size frame_;

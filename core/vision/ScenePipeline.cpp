@@ -101,6 +101,23 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
   filled.setTo(0, ignore);
   cv::Mat &labels = buf_.labels, &stats = buf_.stats, &centroids = buf_.centroids;
   const int n = cv::connectedComponentsWithStats(filled, labels, stats, centroids, 8, CV_32S);
+  const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
+  // The tail of every blob: its colour and whether it is partial, over buf_.mine (what it is
+  // measured on).
+  const auto finish = [&](Blob& b) {
+    b.radius = std::sqrt(b.area / M_PI);
+    const cv::Scalar mean = cv::mean(bgr, buf_.mine);
+    b.meanBgr = cv::Vec3d(mean[0], mean[1], mean[2]);
+    // Partial: at the image border, or next to the arm (hidden behind it, or cut by its mask).
+    b.partial = b.box.x <= 0 || b.box.y <= 0 || b.box.x + b.box.width >= bgr.cols || b.box.y + b.box.height >= bgr.rows;
+    if (!b.partial && !ignore.empty()) {
+      const cv::Rect near = (b.box + cv::Size(8, 8) - cv::Point(4, 4)) & frame;
+      cv::dilate(buf_.mine(near), buf_.near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(7, 7)));
+      cv::bitwise_and(buf_.near, ignore(near), buf_.near);
+      b.partial = cv::countNonZero(buf_.near) > 0;
+    }
+    out.push_back(b);
+  };
   for (int i = 1; i < n; ++i) {
     const double area = stats.at<int>(i, cv::CC_STAT_AREA);
     if (area < opt_.minArea) continue;
@@ -115,6 +132,7 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
     const cv::Rect old = b.box;
     cv::Mat roi = buf_.mine(old);  // a view: writing it edits buf_.mine
     bool cut = false;              // measured on part of the blob (buf_.litRoi)
+    bool shaded = false;           // part of the blob is shadow-like (its shadow, or its own shade)
     if (!shadow_.empty()) {  // the object without its shadow, when enough of it is not shadow
       const double keep = std::max(opt_.minArea, opt_.shadowKeep * area);
       // An object whose colour differs from what it hides is its recoloured pixels: a shadow
@@ -128,45 +146,80 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
         if (opt_.colourCue && share_ > 0) buf_.litRoi.setTo(0, buf_.shadowOutline(old));
         mo = cv::moments(buf_.litRoi, true);
       }
+      shaded = mo.m00 < area;
       if (mo.m00 < area && mo.m00 >= keep) {
         b.centroid = {old.x + mo.m10 / mo.m00, old.y + mo.m01 / mo.m00};
         b.area = mo.m00;
         b.box = cv::boundingRect(buf_.litRoi) + old.tl();
         cut = true;
       }
-      // A sphere whose shaded side was taken for shadow is a crescent; one whose colour is
-      // the floor's where the floor shows behind it is recoloured only in part. The circle
-      // through the outline of what is not shadow is the sphere.
-      if (opt_.outlineCircle && mo.m00 >= opt_.minArea && mo.m00 < area) {
-        cv::bitwise_and(roi, buf_.notShadow(old), buf_.fitRoi);
-        if (opt_.colourCue && share_ > 0) buf_.fitRoi.setTo(0, buf_.shadowOutline(old));
-        if (const auto k = circle_.fit(buf_.fitRoi, b.silhouette, old, ignore, bgr.size())) {
-          b.centroid = k->centre;
-          b.area = M_PI * k->radius * k->radius;
-          const int r = static_cast<int>(std::ceil(k->radius));
-          b.box = cv::Rect(cvRound(k->centre.x()) - r, cvRound(k->centre.y()) - r, 2 * r + 1, 2 * r + 1) & old;
-          b.outlineCircle = true;
-          cut = true;
-        }
-      }
     }
     if (cut) buf_.litRoi.copyTo(roi);
-    b.radius = std::sqrt(b.area / M_PI);
-    const cv::Scalar mean = cv::mean(bgr, buf_.mine);
-    b.meanBgr = cv::Vec3d(mean[0], mean[1], mean[2]);
-    // Partial: at the image border, or next to the arm (hidden behind it, or cut by its mask).
-    const cv::Rect frame(0, 0, bgr.cols, bgr.rows);
-    b.partial = b.box.x <= 0 || b.box.y <= 0 || b.box.x + b.box.width >= bgr.cols || b.box.y + b.box.height >= bgr.rows;
-    if (!b.partial && !ignore.empty()) {
-      const cv::Rect roi = (b.box + cv::Size(8, 8) - cv::Point(4, 4)) & frame;
-      cv::dilate(buf_.mine(roi), buf_.near, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(7, 7)));
-      cv::bitwise_and(buf_.near, ignore(roi), buf_.near);
-      b.partial = cv::countNonZero(buf_.near) > 0;
+    // The balls in the blob: the circles through the outline of what is not shadow. Several:
+    // balls touching in this view, one blob each. One, where part of the blob is shadow-like:
+    // a sphere whose shaded side was taken for shadow is a crescent, and one whose colour
+    // is the floor's where the floor shows behind it is recoloured only in part.
+    if (opt_.outlineCircle) {
+      b.silhouette.copyTo(buf_.fitRoi);
+      if (shading) {
+        buf_.fitRoi.setTo(0, shadow_(old));
+        if (opt_.colourCue && share_ > 0) buf_.fitRoi.setTo(0, buf_.shadowOutline(old));
+      }
+      const auto& circles = cv::countNonZero(buf_.fitRoi) >= opt_.minArea
+                                ? circle_.fit(buf_.fitRoi, b.silhouette, old, ignore, bgr.size())
+                                : noCircles_;
+      // A circle that is mostly shadow-like (darkened, uncoloured) is an untaken shadow, not
+      // a ball; one too small to tell is no second ball.
+      kept_.clear();
+      bool shadowDropped = false;
+      for (const auto& k : circles) {
+        if (circles.size() >= 2 && k.radius < opt_.splitRadius) continue;
+        if (shading && circles.size() >= 2 && shadowLike(k, old, b.silhouette) >= opt_.shadowLikeCircle) {
+          shadowDropped = true;
+          continue;
+        }
+        kept_.push_back(k);
+      }
+      if (kept_.size() >= 2 || (kept_.size() == 1 && (shaded || shadowDropped))) {
+        roi.copyTo(buf_.measured);
+        for (const auto& k : kept_) {
+          Blob one = b;
+          one.centroid = k.centre;
+          one.area = M_PI * k.radius * k.radius;
+          const int r = static_cast<int>(std::ceil(k.radius));
+          one.box = cv::Rect(cvRound(k.centre.x()) - r, cvRound(k.centre.y()) - r, 2 * r + 1, 2 * r + 1) & old;
+          one.outlineCircle = true;
+          one.split = kept_.size() >= 2;
+          // Measured on the pixels of the blob inside the circle.
+          roi.setTo(0);
+          cv::circle(roi, cv::Point(cvRound((k.centre.x() - old.x) * 16), cvRound((k.centre.y() - old.y) * 16)),
+                     cvRound(k.radius * 16), cv::Scalar(255), cv::FILLED, cv::LINE_8, 4);
+          cv::bitwise_and(roi, buf_.measured, roi);
+          if (cv::countNonZero(roi) == 0) buf_.measured.copyTo(roi);
+          finish(one);
+        }
+        continue;
+      }
     }
-    out.push_back(b);
+    finish(b);
   }
   times_.blobs = since(t0);
   return out;
+}
+
+double ScenePipeline::shadowLike(const Circle& k, const cv::Rect& box, const cv::Mat& region) const {
+  if (buf_.candidate.empty()) return 0.0;
+  const int r = static_cast<int>(std::ceil(k.radius));
+  int total = 0, dark = 0;
+  for (int y = cvRound(k.centre.y()) - r; y <= cvRound(k.centre.y()) + r; ++y)
+    for (int x = cvRound(k.centre.x()) - r; x <= cvRound(k.centre.x()) + r; ++x) {
+      const int rx = x - box.x, ry = y - box.y;
+      if (rx < 0 || ry < 0 || rx >= region.cols || ry >= region.rows || !region.at<unsigned char>(ry, rx)) continue;
+      if ((x - k.centre.x()) * (x - k.centre.x()) + (y - k.centre.y()) * (y - k.centre.y()) > k.radius * k.radius) continue;
+      ++total;
+      dark += buf_.candidate.at<unsigned char>(y, x) ? 1 : 0;
+    }
+  return total > 0 ? static_cast<double>(dark) / total : 0.0;
 }
 
 namespace {
@@ -213,6 +266,7 @@ void ScenePipeline::findShading(const cv::Mat& bgr) {
   cv::compare(b.dev, 0.0, b.grey, cv::CMP_GT);  // the same share in every channel
   cv::inRange(b.mean, opt_.shadowLow, opt_.shadowHigh, shadow_);
   cv::bitwise_and(shadow_, b.grey, shadow_);
+  shadow_.copyTo(b.candidate);
   // One light: every cast shadow darkens by the same share. Take the most common share among
   // the candidates (none when too few agree) and keep only pixels near it, so that the shaded
   // side of a grey or white object (a smooth range of shares) is not taken for shadow.

@@ -17,9 +17,10 @@
 //      is measured on its recoloured pixels; a grey or white one on what is not shadow (a blob
 //      that is all "shadow" - a shadow, or a grey object on a grey floor - is kept whole, and
 //      the cameras' geometry decides). An object's shaded side at the shadow's share joins
-//      its lit parts in one blob, and a blob measured on part of it (a sphere's lit crescent)
-//      is the circle through that part's outline where the outline holds one
-//      (OutlineCircle). A blob at the image border or next to the arm is marked partial.
+//      its lit parts in one blob, and the blob's outline is searched for circles
+//      (OutlineCircle): several are balls touching in this view, one blob each; one is the
+//      blob where part of it is shadow or shade (a sphere's lit crescent). A blob at the
+//      image border or next to the arm is marked partial.
 // Every stage times itself.
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -46,6 +47,8 @@ struct Blob {
   /// Centre and radius are the circle through the outline of the part measured (a sphere's
   /// lit crescent), not its centroid and area.
   bool outlineCircle = false;
+  /// One of several balls found touching in one changed region (each its own circle).
+  bool split = false;
 };
 
 struct PipelineOptions {
@@ -67,6 +70,11 @@ struct PipelineOptions {
   /// blob measured on part of it is the circle through that part's outline (OutlineCircle).
   bool ownShade = true;
   bool outlineCircle = true;
+  /// Balls touching in one blob are split, one blob each, when each circle is at least
+  /// splitRadius px and less than shadowLikeCircle of it is shadow-like (else it is the
+  /// object's untaken shadow).
+  double splitRadius = 6.0;
+  double shadowLikeCircle = 0.6;
   /// With the shadow test: a pixel also changed when its colour, or its brightness by more than
   /// colourBand (relative, after the exposure), differs from the background's, and it is not
   /// shadow.
@@ -108,12 +116,16 @@ class ScenePipeline {
   BackgroundModel background_;
   struct Buffers {  // kept between frames: same size and type, no allocation (a blob's silhouette is its own)
     cv::Mat hsv, colour, canny, ignore, filled, labels, stats, centroids, mine, near, lit;
-    cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow, recoloured, litRoi, fitRoi, shadowOutline;
+    cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow, recoloured, litRoi, fitRoi, measured, shadowOutline, candidate;
   } buf_;
   /// Shadows with their penumbra, the exposure, and the colour and brightness cue.
   void findShading(const cv::Mat& bgr);
+  /// The share of circle k's pixels in the region (over box) that are shadow candidates.
+  double shadowLike(const Circle& k, const cv::Rect& box, const cv::Mat& region) const;
 
   OutlineCircle circle_;
+  const std::vector<Circle> noCircles_;
+  std::vector<Circle> kept_;
   cv::Mat bgArm_, tableRegion_, change_, workspace_, shadow_, backgroundF_, square3_, square5_;
   double share_ = 0;  ///< the shadow's share in the last frame (0: none)
   std::vector<cv::Vec4i> tableLines_;

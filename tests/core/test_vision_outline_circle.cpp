@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// The circle through a blob's outline: a sphere's lit crescent with a cast shadow's straight
+// The circles through a blob's outline: a sphere's lit crescent with a cast shadow's straight
 // edge beside it gives back the sphere's disc (its centroid would not); the arm's edge and the
-// image border are not outline; two balls in one blob, a straight-edged patch and too short
-// an arc give no circle.
+// image border are not outline; two balls in one blob give two circles; a straight-edged
+// patch and too short an arc give none.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,8 +50,9 @@ TEST(OutlineCircle, ACrescentBesideItsShadowGivesTheWholeDisc) {
   const Case k = cut(measured, region);
 
   vision::OutlineCircle fit;
-  const auto c = fit.fit(k.measured, k.region, k.box, {}, kFrame);
-  ASSERT_TRUE(c.has_value());
+  const auto& cs = fit.fit(k.measured, k.region, k.box, {}, kFrame);
+  ASSERT_EQ(cs.size(), 1u);
+  const auto* c = &cs[0];
   EXPECT_LT((c->centre - C).norm(), 0.6) << c->centre.transpose();
   EXPECT_NEAR(c->radius, r, 0.8);
   EXPECT_GT(c->span, 2.1);
@@ -74,9 +75,9 @@ TEST(OutlineCircle, TheArmsEdgeAndTheImageBorderAreNotOutline) {
   measured.rowRange(cvRound(C.y() + 0.5 * r), kFrame.height).setTo(0);
   const Case k = cut(measured, seen);
   vision::OutlineCircle fit;
-  const auto c = fit.fit(k.measured, k.region, k.box, arm, kFrame);
-  ASSERT_TRUE(c.has_value());
-  EXPECT_LT((c->centre - C).norm(), 0.6) << c->centre.transpose();
+  const auto& c = fit.fit(k.measured, k.region, k.box, arm, kFrame);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_LT((c[0].centre - C).norm(), 0.6) << c[0].centre.transpose();
 
   // A ball cut by the image's top border: the border is not outline either.
   const Eigen::Vector2d D(100.2, 4.3);
@@ -85,36 +86,49 @@ TEST(OutlineCircle, TheArmsEdgeAndTheImageBorderAreNotOutline) {
   cv::Mat topMeasured = top.clone();
   topMeasured.colRange(cvRound(D.x() + 0.5 * r), kFrame.width).setTo(0);
   const Case t = cut(topMeasured, top);
-  const auto d = fit.fit(t.measured, t.region, t.box, {}, kFrame);
-  ASSERT_TRUE(d.has_value());
-  EXPECT_LT((d->centre - D).norm(), 0.8) << d->centre.transpose();
+  const auto& d = fit.fit(t.measured, t.region, t.box, {}, kFrame);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_LT((d[0].centre - D).norm(), 0.8) << d[0].centre.transpose();
 }
 
-TEST(OutlineCircle, TwoBallsAStraightPatchAndAShortArcGiveNone) {
+TEST(OutlineCircle, TwoBallsInOneBlobAreTwoCircles) {
   vision::OutlineCircle fit;
-  // Two touching balls in one blob: each holds a circle, so the blob is left whole.
+  // Two touching balls of different sizes, their lower parts taken for shade.
+  const Eigen::Vector2d A(60.2, 50.1), B(78.4, 51.3);
   cv::Mat two = cv::Mat::zeros(kFrame, CV_8UC1);
-  disc(two, {60.2, 50.1}, 9.0);
-  disc(two, {76.7, 51.3}, 9.0);
+  disc(two, A, 9.0);
+  disc(two, B, 10.5);
   cv::Mat measured = two.clone();
   measured.rowRange(58, kFrame.height).setTo(0);
   Case k = cut(measured, two);
-  EXPECT_FALSE(fit.fit(k.measured, k.region, k.box, {}, kFrame).has_value()) << "two balls";
-  // With one of them it is found: the check is what says no above.
+  const auto& cs = fit.fit(k.measured, k.region, k.box, {}, kFrame);
+  ASSERT_EQ(cs.size(), 2u);
+  const bool aFirst = (cs[0].centre - A).norm() < (cs[1].centre - A).norm();
+  const auto& a = cs[aFirst ? 0 : 1];
+  const auto& b = cs[aFirst ? 1 : 0];
+  EXPECT_LT((a.centre - A).norm(), 1.0) << a.centre.transpose();
+  EXPECT_LT((b.centre - B).norm(), 1.0) << b.centre.transpose();
+  EXPECT_NEAR(a.radius, 9.0, 1.0);
+  EXPECT_NEAR(b.radius, 10.5, 1.0);
+  // One of them alone is one circle.
   cv::Mat one = cv::Mat::zeros(kFrame, CV_8UC1);
-  disc(one, {60.2, 50.1}, 9.0);
+  disc(one, A, 9.0);
   cv::Mat oneMeasured = one.clone();
   oneMeasured.rowRange(58, kFrame.height).setTo(0);
   k = cut(oneMeasured, one);
-  EXPECT_TRUE(fit.fit(k.measured, k.region, k.box, {}, kFrame).has_value()) << "one ball";
+  EXPECT_EQ(fit.fit(k.measured, k.region, k.box, {}, kFrame).size(), 1u) << "one ball";
+}
 
+TEST(OutlineCircle, AStraightPatchAndAShortArcGiveNone) {
+  vision::OutlineCircle fit;
+  Case k;
   // A shadow's straight-edged patch.
   cv::Mat patch = cv::Mat::zeros(kFrame, CV_8UC1);
   cv::rectangle(patch, cv::Point(30, 30), cv::Point(70, 45), cv::Scalar(255), cv::FILLED);
   cv::Mat patchMeasured = patch.clone();
   patchMeasured.colRange(50, kFrame.width).setTo(0);
   k = cut(patchMeasured, patch);
-  EXPECT_FALSE(fit.fit(k.measured, k.region, k.box, {}, kFrame).has_value()) << "a straight patch";
+  EXPECT_TRUE(fit.fit(k.measured, k.region, k.box, {}, kFrame).empty()) << "a straight patch";
 
   // A ball of which only a thin cap (well under 120 degrees of its outline) borders the
   // background: the rest of its outline is inside a larger region.
@@ -123,5 +137,5 @@ TEST(OutlineCircle, TwoBallsAStraightPatchAndAShortArcGiveNone) {
   cv::Mat big = ball.clone();
   cv::rectangle(big, cv::Point(60, 54), cv::Point(100, 80), cv::Scalar(255), cv::FILLED);
   k = cut(ball, big);
-  EXPECT_FALSE(fit.fit(k.measured, k.region, k.box, {}, kFrame).has_value()) << "a short arc";
+  EXPECT_TRUE(fit.fit(k.measured, k.region, k.box, {}, kFrame).empty()) << "a short arc";
 }

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -194,26 +195,64 @@ TEST(RobustVision, OneBallsLitAndDarkSidesAreOneColourForFusion) {
 
 TEST(RobustVision, ACrowdedTableOfOneColourIsSeparatedByTheOtherViews) {
   // Eight 3 cm balls, all blue: the low side cameras see several of them merged into one
-  // blob. An object whose whole blob only the camera above has is found from the merged
-  // blobs' silhouettes, which hold it too.
+  // blob. Balls touching in a view are split into their circles there; an object whose whole
+  // blob only the camera above has is found from the merged blobs' silhouettes, which hold it
+  // too.
   Cell cell;
   vision::SyntheticScene scene(cell.m, vision::litCell(), 11);
   const double places[8][2] = {{0.45, -0.25}, {0.55, 0.25}, {0.3, 0.3},  {0.35, -0.1},
                                {0.62, 0.02},  {0.25, -0.32}, {0.7, -0.25}, {0.45, 0.1}};
   std::vector<vision::SceneSphere> balls;
   for (const auto& p : places) balls.push_back({Eigen::Vector3d(p[0], p[1], 0.03), 0.03, cv::Scalar(200, 60, 40)});
+  const auto views = look(cell, scene, balls, {0, 1, 2});
+  int split = 0;
+  for (const auto& v : views)
+    for (const auto& b : v.blobs) split += b.split ? 1 : 0;
   vision::Fusion fusion;
-  const auto& objs = fusion.update(look(cell, scene, balls, {0, 1, 2}), 0.0);
+  const auto& objs = fusion.update(views, 0.0);
   int found = 0, merged = 0;
   for (const auto& b : balls) found += nearest(objs, b.centre) < 0.01 ? 1 : 0;
   for (const auto& o : objs) merged += o.merged ? 1 : 0;
-  // Measured: 8 of 8 within 1 cm, 2 of them through merged blobs; 5 without those, 7 while a
-  // merged blob still steered a centroid.
+  // Measured: 8 of 8 within 1 cm, with 4 blobs split in the side views and 1 object found
+  // through merged blobs (2 before the split); 5 without either, 7 while a merged blob still
+  // steered a centroid.
   RecordProperty("found", found);
   RecordProperty("merged", merged);
+  RecordProperty("split", split);
   EXPECT_EQ(found, 8);
-  EXPECT_GE(merged, 1);
+  EXPECT_GE(split, 2) << "balls touching in a side view";
   EXPECT_LE(objs.size(), balls.size()) << "no phantom";
+}
+
+TEST(RobustVision, TwoTouchingBallsAreSeparated) {
+  // Two 4 cm balls touching, side by side along a diagonal: every view holds them in one
+  // changed region. The circles through its outline are the two balls.
+  Cell cell;
+  vision::SyntheticScene scene(cell.m, vision::litCell(), 3);
+  const Eigen::Vector3d mid(0.35, -0.3, 0.04), d = 0.04 * Eigen::Vector3d(std::sqrt(0.5), std::sqrt(0.5), 0);
+  for (const cv::Scalar& second : {cv::Scalar(40, 40, 200), cv::Scalar(200, 60, 40)}) {
+    const std::vector<vision::SceneSphere> balls = {{mid - d, 0.04, cv::Scalar(40, 40, 200)}, {mid + d, 0.04, second}};
+    const auto views = look(cell, scene, balls, {0, 1, 2});
+    int split = 0;
+    for (const auto& b : views[0].blobs) split += b.split ? 1 : 0;
+    EXPECT_EQ(split, 2) << "the camera above";
+    vision::Fusion fusion;
+    const auto& objs = fusion.update(views, 0.0);
+    EXPECT_EQ(objs.size(), 2u);
+    const std::string what = second[0] > 100 ? "red_and_blue" : "both_red";
+    for (std::size_t i = 0; i < balls.size(); ++i) {
+      EXPECT_LT(nearest(objs, balls[i].centre), 0.015) << what;
+      RecordProperty(what + "_error_mm_" + std::to_string(i), std::to_string(nearest(objs, balls[i].centre) * 1e3));
+    }
+    // Without the circles: one object between them, or none when their colours differ.
+    vision::PipelineOptions off;
+    off.outlineCircle = false;
+    vision::Fusion merged;
+    const auto& one = merged.update(look(cell, scene, balls, {0, 1, 2}, off), 0.0);
+    int found = 0;
+    for (const auto& b : balls) found += nearest(one, b.centre) < 0.015 ? 1 : 0;
+    EXPECT_EQ(found, 0);
+  }
 }
 
 TEST(RobustVision, BallsOnAGrainedTableAreFoundAsOnAPlainOne) {

@@ -743,7 +743,10 @@ TEST(CliVision, SynthThenDetectFindsTheScenesSpheresWithEveryMethod) {
 }
 
 TEST(CliVision, DetectSaysWhichCamerasWereLeftOutAndWhatWasMerged) {
-  // Three blue balls in the lit cell: the camera behind sees two of them as one blob.
+  // Three blue balls in the lit cell: the camera behind sees two of them touching in one
+  // blob, which is split into its two circles (fusion's pass over merged blobs, reported as
+  // "merged", is what finds a ball when no split was possible; RobustVision's crowded table
+  // has one).
   const std::string d = visionDir("merged");
   {
     std::ofstream scene(d + "/scene.json");
@@ -768,8 +771,11 @@ TEST(CliVision, DetectSaysWhichCamerasWereLeftOutAndWhatWasMerged) {
     }
     EXPECT_EQ(o["cameras"].size() + o["left_out"].size(), 3u) << "every camera is used or said why not";
   }
-  EXPECT_EQ(merged, 1);
-  EXPECT_GE(leftOut, 2);
+  EXPECT_LE(merged, 1);
+  EXPECT_GE(leftOut, 1);
+  int split = 0;
+  for (const auto& b : j["cameras"][1]["blobs"]) split += b["split"].get<bool>() ? 1 : 0;
+  EXPECT_EQ(split, 2) << "the camera behind: " << j["cameras"][1].dump();
   const CliRun text =
       cli("vision detect --background " + list(d + "/img", "-background.png") + " --frames " + list(d + "/img", "-frame.png"));
   EXPECT_NE(text.out.find("left out: "), std::string::npos) << text.out;

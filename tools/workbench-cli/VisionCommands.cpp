@@ -156,7 +156,10 @@ void runDetect(const Output& out, const DetectArgs& a) {
       blobs.push_back({{"u", b.centroid.x()},
                        {"v", b.centroid.y()},
                        {"area", b.area},
-                       {"box", {b.box.x, b.box.y, b.box.width, b.box.height}}});
+                       {"box", {b.box.x, b.box.y, b.box.width, b.box.height}},
+                       {"partial", b.partial},
+                       {"outline_circle", b.outlineCircle},
+                       {"split", b.split}});
     cams.push_back({{"name", rig[c].name},
                     {"blobs", blobs},
                     {"ms", st.total() * 1e3},
