@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// A round object's circle in the image from the part of its outline that borders the
+// Round objects' circles in the image from the part of a blob's outline that borders the
 // background. Where a sphere's shaded side is taken for shadow (a white ball lit from behind,
 // a white ball on a white table) only a crescent of it is measured, and the crescent's
 // centroid lies towards the light; the crescent's outer edge is still an arc of the sphere's
-// outline, so a circle through that arc is the whole sphere. A cast shadow's own edge, the arm
-// and the image border are not outline and are left out; a RANSAC over the arc's points keeps
-// a straight shadow edge from pulling the circle.
+// outline, so a circle through that arc is the whole sphere. Two balls that touch are one
+// blob whose outline holds two circles. A cast shadow's own edge, the arm and the image
+// border are not outline and are left out; a RANSAC that scores a circle by its longest
+// unbroken arc keeps a straight shadow edge from pulling it.
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 #include <optional>
