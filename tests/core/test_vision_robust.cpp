@@ -121,7 +121,7 @@ TEST(RobustVision, AWhiteBallsDarkSideOnAGreyFloorIsPartOfItsBlob) {
 
 TEST(RobustVision, AWhiteBallLitFromBehindTheSideCamerasIsTheCircleThroughItsRim) {
   // Camera 1 sees the ball's unlit face, which darkens the floor by about the cast shadow's
-  // share and is taken for shadow: only the lit rim is left, whose centroid lies 6 px high.
+  // share and is taken for shadow: only the lit rim is left, whose centroid lies 7 px high.
   // The face joins the rim in one blob, and the circle through the rim's outline is the ball.
   Cell cell;
   vision::SceneOptions o = lit(Eigen::Vector3d(0.5, 0.5, 0.7));
