@@ -24,6 +24,11 @@ std::optional<Circle> through(const Eigen::Vector2d& a, const Eigen::Vector2d& b
   return k;
 }
 
+/// Pixel (x, y) of a blob's region mask is set (none outside the mask).
+bool inRegion(const cv::Mat& region, int x, int y) {
+  return x >= 0 && y >= 0 && x < region.cols && y < region.rows && region.at<unsigned char>(y, x) != 0;
+}
+
 /// p within tol of circle k; p's angle about k's centre; angle a on the arc [from, from + span].
 bool near(const Eigen::Vector2d& p, const Circle& k, double tol) { return std::abs((p - k.centre).norm() - k.radius) <= tol; }
 double angleOf(const Eigen::Vector2d& p, const Circle& k) { return std::atan2(p.y() - k.centre.y(), p.x() - k.centre.x()); }
@@ -69,16 +74,13 @@ const std::vector<Circle>& OutlineCircle::fit(const cv::Mat& measured, const cv:
   frame_ = frame;
   cv::findContours(measured, contours_, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   points_.clear();
-  const auto inRegion = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < region.cols && y < region.rows && region.at<unsigned char>(y, x) != 0;
-  };
   for (const auto& c : contours_)
     for (const auto& p : c) {
       const int fx = p.x + box.x, fy = p.y + box.y;
       if (fx <= 0 || fy <= 0 || fx >= frame.width - 1 || fy >= frame.height - 1) continue;
       bool edge = false;
       for (int dy = -1; dy <= 1 && !edge; ++dy)
-        for (int dx = -1; dx <= 1 && !edge; ++dx) edge = !inRegion(p.x + dx, p.y + dy);
+        for (int dx = -1; dx <= 1 && !edge; ++dx) edge = !inRegion(region, p.x + dx, p.y + dy);
       if (!edge) continue;
       bool occluded = false;
       if (!ignore.empty())
@@ -158,9 +160,6 @@ void OutlineCircle::longestArc(const std::vector<Eigen::Vector2d>& pts, Circle& 
 bool OutlineCircle::holds(const cv::Mat& region, const cv::Rect& box, const Circle& k) const {
   // The disc must be the blob's: inside its region (a pixel's slack for the outline), or
   // hidden (behind the arm, beyond the image border).
-  const auto inRegion = [&](int x, int y) {
-    return x >= 0 && y >= 0 && x < region.cols && y < region.rows && region.at<unsigned char>(y, x) != 0;
-  };
   const int r = static_cast<int>(std::ceil(k.radius));
   const double cx = k.centre.x() - box.x, cy = k.centre.y() - box.y;
   int total = 0, inside = 0;
@@ -172,7 +171,7 @@ bool OutlineCircle::holds(const cv::Mat& region, const cv::Rect& box, const Circ
       bool in = fx < 0 || fy < 0 || fx >= frame_.width || fy >= frame_.height ||
                 (!ignore_->empty() && ignore_->at<unsigned char>(fy, fx) != 0);
       for (int ky = -1; ky <= 1 && !in; ++ky)
-        for (int kx = -1; kx <= 1 && !in; ++kx) in = inRegion(x + kx, y + ky);
+        for (int kx = -1; kx <= 1 && !in; ++kx) in = inRegion(region, x + kx, y + ky);
       inside += in ? 1 : 0;
     }
   return total > 0 && inside >= opt_.inside * total;

@@ -142,8 +142,7 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
       cv::bitwise_and(roi, buf_.litRoi, buf_.litRoi);
       cv::Moments mo = cv::moments(buf_.litRoi, true);
       if (mo.m00 < keep) {
-        cv::bitwise_and(roi, buf_.notShadow(old), buf_.litRoi);
-        if (opt_.colourCue && share_ > 0) buf_.litRoi.setTo(0, buf_.shadowOutline(old));
+        cv::bitwise_and(roi, buf_.object(old), buf_.litRoi);
         mo = cv::moments(buf_.litRoi, true);
       }
       shaded = mo.m00 < area;
@@ -160,11 +159,8 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
     // a sphere whose shaded side was taken for shadow is a crescent, and one whose colour
     // is the floor's where the floor shows behind it is recoloured only in part.
     if (opt_.outlineCircle) {
-      b.silhouette.copyTo(buf_.fitRoi);
-      if (shading) {
-        buf_.fitRoi.setTo(0, shadow_(old));
-        if (opt_.colourCue && share_ > 0) buf_.fitRoi.setTo(0, buf_.shadowOutline(old));
-      }
+      if (shading) cv::bitwise_and(b.silhouette, buf_.object(old), buf_.fitRoi);
+      else b.silhouette.copyTo(buf_.fitRoi);
       const auto& circles = cv::countNonZero(buf_.fitRoi) >= opt_.minArea
                                 ? circle_.fit(buf_.fitRoi, b.silhouette, old, ignore, bgr.size())
                                 : noCircles_;
@@ -283,8 +279,7 @@ void ScenePipeline::findShading(const cv::Mat& bgr) {
         ++candidates;
       }
   }
-  double& share = share_;
-  share = 0;
+  double share = 0;
   int peak = -1;
   if (candidates >= opt_.minArea) {
     int smooth[kBins] = {};
@@ -313,15 +308,17 @@ void ScenePipeline::findShading(const cv::Mat& bgr) {
     }
   }
   cv::bitwise_not(shadow_, b.notShadow);
+  if (!opt_.colourCue) b.notShadow.copyTo(b.object);
   // The colour and brightness cue: recoloured, or brighter or darker than the exposure
   // explains, and not shadow.
   if (opt_.colourCue) {
     cv::inRange(b.mean, 1.0 - opt_.colourBand, 1.0 + opt_.colourBand, b.recoloured);
     cv::bitwise_and(b.recoloured, b.grey, b.recoloured);  // unchanged: same share, same colour
-    // A shadow's outline: edges next to it where nothing else changed.
+    // A shadow's outline: edges next to it where nothing else changed. No part of an object.
     cv::dilate(shadow_, b.shadowOutline, square5_);
     cv::bitwise_and(b.shadowOutline, b.recoloured, b.shadowOutline);
     cv::bitwise_and(b.shadowOutline, b.notShadow, b.shadowOutline);
+    cv::bitwise_xor(b.notShadow, b.shadowOutline, b.object);  // the outline lies inside notShadow
     cv::bitwise_not(b.recoloured, b.recoloured);
     cv::bitwise_and(b.recoloured, b.notShadow, b.recoloured);
     if (share > 0) {  // where a shadow was and is not now (the arm moved): lit again, no colour

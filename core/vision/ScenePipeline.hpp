@@ -116,7 +116,7 @@ class ScenePipeline {
   BackgroundModel background_;
   struct Buffers {  // kept between frames: same size and type, no allocation (a blob's silhouette is its own)
     cv::Mat hsv, colour, canny, ignore, filled, labels, stats, centroids, mine, near, lit;
-    cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow, recoloured, litRoi, fitRoi, measured, shadowOutline, candidate;
+    cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow, recoloured, litRoi, fitRoi, measured, shadowOutline, object, candidate;
   } buf_;
   /// Shadows with their penumbra, the exposure, and the colour and brightness cue.
   void findShading(const cv::Mat& bgr);
@@ -127,7 +127,6 @@ class ScenePipeline {
   const std::vector<Circle> noCircles_;
   std::vector<Circle> kept_;
   cv::Mat bgArm_, tableRegion_, change_, workspace_, shadow_, backgroundF_, square3_, square5_;
-  double share_ = 0;  ///< the shadow's share in the last frame (0: none)
   std::vector<cv::Vec4i> tableLines_;
   StageTimes times_;
 };
