@@ -69,6 +69,13 @@ bool better(const Trial& x, const Trial& y) {
   return x.t.midpointReprojection < y.t.midpointReprojection;
 }
 
+bool sameGroup(const std::vector<Member>& x, const std::vector<Member>& y) {
+  if (x.size() != y.size()) return false;
+  for (std::size_t k = 0; k < x.size(); ++k)
+    if (x[k].view != y[k].view || x[k].blob != y[k].blob) return false;
+  return true;
+}
+
 }  // namespace
 
 Fusion::Fusion(FusionOptions opt) : opt_(opt) {}
@@ -140,7 +147,11 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
   };
 
   // Hypotheses: pairs of colour-compatible blobs of two cameras whose rays meet within the gate.
-  std::vector<Trial> best;
+  // Each pair offers its best group, and, after those, every group that holds the pair itself:
+  // two balls of one colour on one epipolar line give every pair the same best group, and a
+  // ball that one camera does not see (hidden by the other) shares that camera's blob with
+  // it; the second ball's own pairing must still stand once the first has taken its blobs.
+  std::vector<Trial> best, second;
   for (std::size_t i = 0; i < views.size(); ++i)
     for (std::size_t j = i + 1; j < views.size(); ++j)
       for (std::size_t a = 0; a < views[i].blobs.size(); ++a)
@@ -158,13 +169,21 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
                 offer[k].push_back(c);
             }
           // Every subset: for each camera none or one of its candidates (few cameras, few blobs).
-          std::optional<Trial> top;
+          std::optional<Trial> top;  // the best group
+          std::vector<Trial> own;    // the groups that hold the pair
           std::vector<Member> g;
           std::function<void(std::size_t)> walk = [&](std::size_t k) {
             if (k == views.size()) {
               if (g.size() < 2) return;
               const auto tr = evaluate(g);
-              if (tr && (!top || better(*tr, *top))) top = tr;
+              if (!tr) return;
+              if (!top || better(*tr, *top)) top = tr;
+              bool holdsA = false, holdsB = false;
+              for (const auto& m : g) {
+                holdsA = holdsA || (m.view == i && m.blob == a);
+                holdsB = holdsB || (m.view == j && m.blob == b);
+              }
+              if (holdsA && holdsB) own.push_back(*tr);
               return;
             }
             walk(k + 1);
@@ -176,16 +195,29 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
           };
           walk(0);
           if (top) best.push_back(*top);
+          for (auto& tr : own)
+            if (!sameGroup(tr.group, top->group)) second.push_back(std::move(tr));
         }
   // The strongest hypotheses first (more whole blobs, more cameras, lower error); each blob once.
   std::sort(best.begin(), best.end(), better);
   std::vector<std::vector<bool>> used(views.size());
   for (std::size_t i = 0; i < views.size(); ++i) used[i].assign(views[i].blobs.size(), false);
   std::vector<FusedObject> fresh;
-  for (const auto& tr : best) {
+  // Take a group as an object when its blobs are free. `apart`: only where it does not
+  // overlap an object found already (solid objects do not interpenetrate; a crossed pairing
+  // of two balls lies inside one of them).
+  auto take = [&](const Trial& tr, bool apart) {
     bool free = true;
     for (const auto& m : tr.group) free = free && !used[m.view][m.blob];
-    if (!free) continue;
+    if (!free) return;
+    if (apart) {
+      double r = 1e9;
+      for (std::size_t k = 0; k < tr.group.size(); ++k)
+        if (tr.trusted[k] || tr.whole == 0)
+          r = std::min(r, worldRadius(views[tr.group[k].view], views[tr.group[k].view].blobs[tr.group[k].blob], tr.t.midpoint));
+      for (const auto& f : fresh)
+        if ((f.centre - tr.t.midpoint).norm() < opt_.apart * (f.radius + r)) return;
+    }
     if (std::isfinite(opt_.floorZ)) {  // flat on the table: a shadow or a mark, not an obstacle
       double r = 0;  // of the blobs trusted for the centre: a merged one is larger than the object
       for (std::size_t k = 0; k < tr.group.size(); ++k)
@@ -193,7 +225,7 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
           r = std::max(r, worldRadius(views[tr.group[k].view], views[tr.group[k].view].blobs[tr.group[k].blob], tr.t.midpoint));
       if (tr.t.midpoint.z() - opt_.floorZ < 0.5 * r) {
         for (const auto& m : tr.group) used[m.view][m.blob] = true;
-        continue;
+        return;
       }
     }
     for (const auto& m : tr.group) used[m.view][m.blob] = true;
@@ -266,7 +298,11 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
       o.leftOut.push_back(why);
     }
     fresh.push_back(std::move(o));
-  }
+  };
+  for (const auto& tr : best) take(tr, false);
+  std::sort(second.begin(), second.end(), better);
+  if (opt_.apart > 0)
+    for (const auto& tr : second) take(tr, true);
 
   // An object that touches or overlaps another in every view but one: a whole blob is left
   // over in one camera, and in the others a blob that holds more than one object. Such a

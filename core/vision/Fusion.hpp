@@ -6,7 +6,11 @@
 // centroid ray can honestly miss another's by a few cm) is a hypothesis. For each, every
 // camera offers the blobs whose rays pass within the gate of it; every subset of two or more
 // cameras is triangulated, and the subset kept is the one with the most whole blobs, then the
-// most blobs, whose reprojection error stays within bounds (the lowest error among equals). Partial blobs (touching the arm or the image
+// most blobs, whose reprojection error stays within bounds (the lowest error among equals).
+// The best groups are taken first, each blob once; then every group that holds its own pair,
+// where it lies apart from the objects found (two balls do not overlap): two balls of one
+// colour on one epipolar line, or one hidden behind the other in a view, give all their pairs
+// the same best group, and the second ball is its own pair's group. Partial blobs (touching the arm or the image
 // border) take no part in the centroid when two whole ones are there, nor, with two others
 // left, a whole blob whose extent at the point is much larger than the others' median radius (it
 // holds another object, or a shadow that was not taken off). The cameras used are
@@ -83,6 +87,9 @@ struct FusionOptions {
   /// object's radius.
   double mergedExtent = 1.3;
   double matchDistance = 0.08;   ///< m, the same object from one update to the next
+  /// A pair's own group, taken after the best groups, stands only this share of the two
+  /// radii's sum away from every object found (two balls do not overlap); <= 0: not taken.
+  double apart = 0.6;
 };
 
 class Fusion {

@@ -191,7 +191,19 @@ std::vector<Blob> ScenePipeline::process(const cv::Mat& bgr, const cv::Mat& armM
           cv::circle(roi, cv::Point(cvRound((k.centre.x() - old.x) * 16), cvRound((k.centre.y() - old.y) * 16)),
                      cvRound(k.radius * 16), cv::Scalar(255), cv::FILLED, cv::LINE_8, 4);
           cv::bitwise_and(roi, buf_.measured, roi);
-          if (cv::countNonZero(roi) == 0) buf_.measured.copyTo(roi);
+          const int inside = cv::countNonZero(roi);
+          if (inside == 0) {
+            buf_.measured.copyTo(roi);
+          } else if (kept_.size() >= 2) {
+            // Its colour from what no other ball's circle covers: where two overlap in the
+            // view, the nearer ball hides the other, and a mean over both is neither's.
+            roi.copyTo(buf_.own);
+            for (const auto& other : kept_)
+              if (&other != &k)
+                cv::circle(buf_.own, cv::Point(cvRound((other.centre.x() - old.x) * 16), cvRound((other.centre.y() - old.y) * 16)),
+                           cvRound(other.radius * 16), cv::Scalar(0), cv::FILLED, cv::LINE_8, 4);
+            if (cv::countNonZero(buf_.own) >= std::max(opt_.minArea, 0.25 * inside)) buf_.own.copyTo(roi);
+          }
           finish(one);
         }
         continue;

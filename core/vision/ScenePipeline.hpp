@@ -116,7 +116,7 @@ class ScenePipeline {
   BackgroundModel background_;
   struct Buffers {  // kept between frames: same size and type, no allocation (a blob's silhouette is its own)
     cv::Mat hsv, colour, canny, ignore, filled, labels, stats, centroids, mine, near, lit;
-    cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow, recoloured, litRoi, fitRoi, measured, shadowOutline, object, candidate;
+    cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow, recoloured, litRoi, fitRoi, measured, own, shadowOutline, object, candidate;
   } buf_;
   /// Shadows with their penumbra, the exposure, and the colour and brightness cue.
   void findShading(const cv::Mat& bgr);

@@ -255,6 +255,63 @@ TEST(RobustVision, TwoTouchingBallsAreSeparated) {
   }
 }
 
+TEST(RobustVision, ABallHiddenBehindAnotherInOneViewIsFoundByTheOtherTwo) {
+  // Two red 4 cm balls touching along x: the camera behind sees one hiding the other, so its
+  // one blob belongs with the near ball, and the far one's best group (all three cameras,
+  // that blob too) is taken already. The far ball's own pairing above + right must stand.
+  Cell cell;
+  vision::SyntheticScene scene(cell.m, vision::litCell(), 3);
+  const Eigen::Vector3d mid(0.5, -0.2, 0.04), d(0.04, 0, 0);
+  const std::vector<vision::SceneSphere> balls = {{mid - d, 0.04, cv::Scalar(40, 40, 200)}, {mid + d, 0.04, cv::Scalar(40, 40, 200)}};
+  const auto views = look(cell, scene, balls, {0, 1, 2});
+  ASSERT_EQ(views[1].blobs.size(), 1u) << "the camera behind sees one ball";
+  vision::Fusion fusion;
+  const auto& objs = fusion.update(views, 0.0);
+  EXPECT_EQ(objs.size(), 2u);
+  for (std::size_t i = 0; i < balls.size(); ++i) {
+    EXPECT_LT(nearest(objs, balls[i].centre), 0.015) << "ball " << i;
+    RecordProperty("error_mm_" + std::to_string(i), std::to_string(nearest(objs, balls[i].centre) * 1e3));
+  }
+  // Without the pairs' own groups, the far ball is not found.
+  vision::FusionOptions best;
+  best.apart = 0;
+  vision::Fusion only(best);
+  const auto& one = only.update(views, 0.0);
+  int found = 0;
+  for (const auto& b : balls) found += nearest(one, b.centre) < 0.015 ? 1 : 0;
+  EXPECT_EQ(found, 1);
+}
+
+TEST(RobustVision, TouchingBallsOfTwoColoursKeepTheirOwnColours) {
+  // A red ball in front of a blue one in the right camera's view: the blue ball's circle
+  // overlaps the red one's, and its colour is taken where no other circle covers it. A mean
+  // over its whole circle is half red, and the colour gate then turns its pairings away.
+  Cell cell;
+  vision::SyntheticScene scene(cell.m, vision::litCell(), 3);
+  const Eigen::Vector3d mid(0.5, -0.2, 0.04), d = 0.04 * Eigen::Vector3d(std::sqrt(0.5), std::sqrt(0.5), 0);
+  const std::vector<vision::SceneSphere> balls = {{mid - d, 0.04, cv::Scalar(40, 40, 200)}, {mid + d, 0.04, cv::Scalar(200, 60, 40)}};
+  const auto views = look(cell, scene, balls, {0, 1, 2});
+  ASSERT_EQ(views[2].blobs.size(), 2u);
+  int blue = 0;
+  for (const auto& b : views[2].blobs) {
+    ASSERT_TRUE(b.split);
+    const double sum = b.meanBgr[0] + b.meanBgr[1] + b.meanBgr[2];
+    if (b.meanBgr[0] > b.meanBgr[2]) {  // measured: B 0.55, R 0.18 of the sum (0.45 and 0.32 over the whole circle)
+      ++blue;
+      EXPECT_GT(b.meanBgr[0] / sum, 0.5);
+      EXPECT_LT(b.meanBgr[2] / sum, 0.25);
+    }
+  }
+  EXPECT_EQ(blue, 1);
+  // So the pair behind + right finds both (it found only the red one).
+  vision::Fusion fusion;
+  const auto& objs = fusion.update({views[1], views[2]}, 0.0);
+  for (std::size_t i = 0; i < balls.size(); ++i) {
+    EXPECT_LT(nearest(objs, balls[i].centre), 0.015) << "ball " << i;
+    RecordProperty("error_mm_" + std::to_string(i), std::to_string(nearest(objs, balls[i].centre) * 1e3));
+  }
+}
+
 TEST(RobustVision, BallsOnAGrainedTableAreFoundAsOnAPlainOne) {
   // The grain is learnt with the background: 4 cm balls of every colour at the grid's places,
   // under each light, on a grey table with a 6-level grain.
