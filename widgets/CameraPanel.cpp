@@ -4,13 +4,13 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QGridLayout>
-#include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPainter>
 #include <QPushButton>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
@@ -22,7 +22,7 @@ namespace wb::widgets {
 class CameraImage : public QWidget {
  public:
   explicit CameraImage(QWidget* parent = nullptr) : QWidget(parent) {
-    setMinimumSize(160, 120);
+    setMinimumSize(120, 90);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
   }
   void setComposed(const QImage& img) {
@@ -30,7 +30,9 @@ class CameraImage : public QWidget {
     update();
   }
   const QImage& composed() const { return composed_; }
-  QSize sizeHint() const override { return {320, 240}; }
+  // Small: the dock sizes its panel to the preferred height, and the views then grow into
+  // whatever room there is.
+  QSize sizeHint() const override { return {160, 90}; }
 
  protected:
   void paintEvent(QPaintEvent*) override {
@@ -52,6 +54,13 @@ class CameraImage : public QWidget {
 };
 
 namespace {
+/// A table that asks for little room: a few rows show in a short dock, more when it is tall.
+class CompactTable : public QTableWidget {
+ public:
+  using QTableWidget::QTableWidget;
+  QSize sizeHint() const override { return {240, 70}; }
+};
+
 /// Tint where a Grayscale8 mask is set.
 void tint(QImage& img, const QImage& mask, QColor c) {
   if (mask.isNull() || mask.size() != img.size()) return;
@@ -70,7 +79,11 @@ void tint(QImage& img, const QImage& mask, QColor c) {
 }  // namespace
 
 CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
+  // The views on the left, what they give and how they are set up in tabs on the right: the
+  // dock under the 3D view is short (about 160 px on a 1366x768 screen), and everything must
+  // be there without scrolling.
   auto* root = new QHBoxLayout(this);
+  root->setContentsMargins(4, 2, 4, 2);
   auto* left = new QVBoxLayout;
   auto* viewsRow = new QHBoxLayout;
   for (int i = 0; i < 3; ++i) {
@@ -80,7 +93,7 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
     auto* stats = new QLabel(tr("-"));
     stats->setObjectName(QStringLiteral("cameraStats%1").arg(i));
     stats->setWordWrap(true);
-    stats->setStyleSheet(QStringLiteral("font-size: 9pt"));
+    stats->setStyleSheet(QStringLiteral("font-size: 8pt"));
     col->addWidget(img, 1);
     col->addWidget(stats);
     viewsRow->addLayout(col, 1);
@@ -88,48 +101,45 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
     statLabels_.push_back(stats);
   }
   left->addLayout(viewsRow, 1);
-  auto* ov = new QHBoxLayout;
-  ov->addWidget(new QLabel(tr("Overlays:")));
-  auto check = [&](const QString& text, const char* name, bool on) {
-    auto* b = new QCheckBox(text);
-    b->setObjectName(QString::fromLatin1(name));
-    b->setChecked(on);
-    ov->addWidget(b);
-    connect(b, &QCheckBox::toggled, this, &CameraPanel::refreshOverlays);
-    return b;
-  };
-  objects_ = check(tr("objects"), "overlayObjects", true);
-  mask_ = check(tr("robot mask"), "overlayMask", true);
-  change_ = check(tr("change"), "overlayChange", false);
-  edges_ = check(tr("edges"), "overlayEdges", false);
-  corners_ = check(tr("corners"), "overlayCorners", false);
-  fusedBox_ = check(tr("fused"), "overlayFused", true);
-  ov->addStretch(1);
-  left->addLayout(ov);
-  auto* ob = new QHBoxLayout;
-  ob->addWidget(new QLabel(tr("Synthetic obstacles (x, y, z, r [m]; ...):")));
-  obstacles_ = new QLineEdit(QStringLiteral("0.35, 0.25, 0.06, 0.05"));
-  obstacles_->setObjectName(QStringLiteral("syntheticObstacles"));
-  obstacles_->setToolTip(tr("Spheres placed in the synthetic cell, base frame; the table top is at z = 0"));
-  auto* apply = new QPushButton(tr("Place"));
-  apply->setObjectName(QStringLiteral("syntheticPlace"));
-  ob->addWidget(obstacles_, 1);
-  ob->addWidget(apply);
-  left->addLayout(ob);
-  connect(apply, &QPushButton::clicked, this, &CameraPanel::applyObstacles);
-  connect(obstacles_, &QLineEdit::returnPressed, this, &CameraPanel::applyObstacles);
   status_ = new QLabel;
   status_->setObjectName(QStringLiteral("cameraStatus"));
   status_->setWordWrap(true);
+  status_->hide();  // until there is something to say
   left->addWidget(status_);
   root->addLayout(left, 3);
 
-  auto* right = new QVBoxLayout;
-  auto* srcBox = new QGroupBox(tr("Sources"));
-  auto* srcLayout = new QVBoxLayout(srcBox);
+  auto* tabs = new QTabWidget;
+  tabs->setObjectName(QStringLiteral("cameraTabs"));
+  tabs->setDocumentMode(true);
+
+  auto* fuPage = new QWidget;
+  auto* fu = new QVBoxLayout(fuPage);
+  fu->setContentsMargins(0, 2, 0, 0);
+  fusedTable_ = new CompactTable(0, 6);
+  fusedTable_->setObjectName(QStringLiteral("fusedTable"));
+  fusedTable_->setHorizontalHeaderLabels({tr("x [mm]"), tr("y [mm]"), tr("z [mm]"), tr("r [mm]"), tr("cams"), tr("resid. [px]")});
+  fusedTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  for (int c : {4, 5}) fusedTable_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+  fusedTable_->verticalHeader()->hide();
+  fusedTable_->verticalHeader()->setDefaultSectionSize(fusedTable_->fontMetrics().height() + 6);
+  fusedTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  fusedTable_->setMinimumHeight(60);
+  fu->addWidget(fusedTable_, 1);
+  fusionStats_ = new QLabel(tr("fusion: not running"));
+  fusionStats_->setObjectName(QStringLiteral("fusionStats"));
+  fusionStats_->setWordWrap(true);
+  fusionStats_->setStyleSheet(QStringLiteral("font-size: 8pt"));
+  fu->addWidget(fusionStats_);
+  tabs->addTab(fuPage, tr("Fused obstacles"));
+  tabs->setTabToolTip(0, tr("The obstacles the cameras give the NMPC"));
+
+  auto* srcPage = new QWidget;
+  auto* srcLayout = new QVBoxLayout(srcPage);
+  srcLayout->setContentsMargins(0, 2, 0, 0);
   sourceGrid_ = new QWidget;
   new QGridLayout(sourceGrid_);
   sourceGrid_->layout()->setContentsMargins(0, 0, 0, 0);
+  static_cast<QGridLayout*>(sourceGrid_->layout())->setVerticalSpacing(2);
   srcLayout->addWidget(sourceGrid_);
   auto* buttons = new QHBoxLayout;
   restart_ = new QPushButton(tr("Apply && restart"));
@@ -141,24 +151,49 @@ CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
   buttons->addWidget(restart_);
   buttons->addWidget(background_);
   srcLayout->addLayout(buttons);
-  right->addWidget(srcBox);
+  srcLayout->addStretch(1);
+  tabs->addTab(srcPage, tr("Sources"));
 
-  auto* fuBox = new QGroupBox(tr("Fused obstacles (to the NMPC)"));
-  auto* fu = new QVBoxLayout(fuBox);
-  fusedTable_ = new QTableWidget(0, 6);
-  fusedTable_->setObjectName(QStringLiteral("fusedTable"));
-  fusedTable_->setHorizontalHeaderLabels({tr("x [mm]"), tr("y [mm]"), tr("z [mm]"), tr("r [mm]"), tr("cams"), tr("resid. [px]")});
-  fusedTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  fusedTable_->verticalHeader()->hide();
-  fusedTable_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  fusedTable_->setMinimumHeight(70);
-  fu->addWidget(fusedTable_);
-  fusionStats_ = new QLabel(tr("fusion: not running"));
-  fusionStats_->setObjectName(QStringLiteral("fusionStats"));
-  fusionStats_->setWordWrap(true);
-  fu->addWidget(fusionStats_);
-  right->addWidget(fuBox, 1);
-  root->addLayout(right, 2);
+  auto* ovPage = new QWidget;
+  auto* ov = new QGridLayout(ovPage);
+  ov->setContentsMargins(0, 2, 0, 0);
+  ov->setVerticalSpacing(2);
+  int placed = 0;
+  auto check = [&](const QString& text, const char* name, bool on) {
+    auto* b = new QCheckBox(text);
+    b->setObjectName(QString::fromLatin1(name));
+    b->setChecked(on);
+    ov->addWidget(b, placed / 3, placed % 3);
+    ++placed;
+    connect(b, &QCheckBox::toggled, this, &CameraPanel::refreshOverlays);
+    return b;
+  };
+  objects_ = check(tr("objects"), "overlayObjects", true);
+  mask_ = check(tr("robot mask"), "overlayMask", true);
+  change_ = check(tr("change"), "overlayChange", false);
+  edges_ = check(tr("edges"), "overlayEdges", false);
+  corners_ = check(tr("corners"), "overlayCorners", false);
+  fusedBox_ = check(tr("fused"), "overlayFused", true);
+  // Spheres placed in the synthetic cell, under the overlays that show them.
+  auto* ob = new QHBoxLayout;
+  ob->addWidget(new QLabel(tr("Spheres [m]:")));
+  obstacles_ = new QLineEdit(QStringLiteral("0.35, 0.25, 0.06, 0.05"));
+  obstacles_->setObjectName(QStringLiteral("syntheticObstacles"));
+  obstacles_->setToolTip(tr("Spheres placed in the synthetic cell: x, y, z, r [m]; x, y, z, r; ... in the base frame; "
+                            "the table top is at z = 0"));
+  auto* apply = new QPushButton(tr("Place"));
+  apply->setObjectName(QStringLiteral("syntheticPlace"));
+  apply->setToolTip(obstacles_->toolTip());
+  ob->addWidget(obstacles_, 1);
+  ob->addWidget(apply);
+  ov->addLayout(ob, 2, 0, 1, 3);
+  connect(apply, &QPushButton::clicked, this, &CameraPanel::applyObstacles);
+  connect(obstacles_, &QLineEdit::returnPressed, this, &CameraPanel::applyObstacles);
+
+  ov->setRowStretch(3, 1);
+  tabs->addTab(ovPage, tr("Overlays"));
+  tabs->setTabToolTip(2, tr("What is drawn over the camera views, and the spheres placed in the synthetic cell"));
+  root->addWidget(tabs, 2);
 
   connect(restart_, &QPushButton::clicked, this, [this] { emit restartRequested(choices()); });
   connect(background_, &QPushButton::clicked, this, &CameraPanel::backgroundRequested);
@@ -282,17 +317,17 @@ void CameraPanel::setViews(const QVector<CameraViewData>& views) {
     images_[i]->setComposed(img);
     QString stages;
     for (const auto& s : v.stageMs) stages += QStringLiteral(" %1 %2").arg(s.first).arg(s.second, 0, 'f', 2);
-    QString text = tr("%1 fps, %2 ms/frame, %3 objects, %4 dropped\n[ms]%5")
+    QString text = tr("%1 fps, %2 ms/frame, %3 objects, %4 dropped")
                        .arg(v.fps, 0, 'f', 1)
                        .arg(v.processMs, 0, 'f', 2)
                        .arg(v.boxes.size())
-                       .arg(v.dropped)
-                       .arg(stages);
-    statLabels_[i]->setToolTip(v.source);
+                       .arg(v.dropped);
+    // The stages in the tooltip: a line of them does not fit under a view in a short dock.
+    statLabels_[i]->setToolTip(tr("%1\nstages [ms]:%2").arg(v.source, stages));
     if (!v.error.isEmpty()) text += QStringLiteral("\n") + v.error;
     statLabels_[i]->setText(text);
-    statLabels_[i]->setStyleSheet(v.error.isEmpty() ? QStringLiteral("font-size: 9pt")
-                                                    : QStringLiteral("font-size: 9pt; color: #c62828"));
+    statLabels_[i]->setStyleSheet(v.error.isEmpty() ? QStringLiteral("font-size: 8pt")
+                                                    : QStringLiteral("font-size: 8pt; color: #c62828"));
   }
 }
 
@@ -311,6 +346,7 @@ void CameraPanel::setFused(const QVector<FusedObstacleData>& fused, const QStrin
 
 void CameraPanel::setStatus(const QString& text, bool error) {
   status_->setText(text);
+  status_->setVisible(!text.isEmpty());
   status_->setStyleSheet(error ? QStringLiteral("color: #c62828") : QString());
 }
 

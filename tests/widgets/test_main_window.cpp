@@ -5,6 +5,11 @@
 #include <QFileInfo>
 #include <QGuiApplication>
 #include <QLabel>
+#include <QLineEdit>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QTabBar>
+#include <QTabWidget>
 #include <QMenu>
 #include <QPushButton>
 #include <QScreen>
@@ -19,6 +24,7 @@
 #include <set>
 
 #include "ArmView.hpp"
+#include "CameraPanel.hpp"
 #include "JointPanel.hpp"
 #include "JogPanel.hpp"
 #include "MainWindow.hpp"
@@ -275,6 +281,68 @@ class TestMainWindow : public QObject {
           dock->minimumSizeHint().height() < 200 && dock->minimumSizeHint().width() < 320,
           qPrintable(
               QStringLiteral("%1: %2x%3").arg(name).arg(dock->minimumSizeHint().width()).arg(dock->minimumSizeHint().height())));
+    }
+  }
+
+  void theCamerasDockShowsEverythingWithoutScrolling() {
+    // At the default window on a 1920x1080 and on a 1366x768 screen (90 % of the available
+    // area), with the cameras running: the views, their figures, the fused table and every
+    // tab's controls are there without a scroll bar.
+    for (const QSize size : {QSize(1728, 934), QSize(1229, 662)}) {
+      QSettings().remove(QStringLiteral("window"));
+      MainWindow w;
+      QVERIFY(w.loadRobot(QStringLiteral("rv2f")));
+      w.setInitialSize(size);
+      w.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&w));
+      QVERIFY(w.startVision());
+      w.raisePanel(QStringLiteral("cameras"));
+      auto* panel = w.cameraPanel();
+      auto* fusion = panel->findChild<QLabel*>(QStringLiteral("fusionStats"));
+      QTRY_VERIFY_WITH_TIMEOUT(fusion->text().contains(QStringLiteral("rounds")), 10000);
+      QTest::qWait(300);
+      auto* scroll = qobject_cast<QScrollArea*>(panel->parentWidget()->parentWidget());
+      QVERIFY(scroll);
+      const QString where = QStringLiteral("%1x%2: panel %3x%4 in %5x%6")
+                                .arg(size.width())
+                                .arg(size.height())
+                                .arg(panel->width())
+                                .arg(panel->height())
+                                .arg(scroll->viewport()->width())
+                                .arg(scroll->viewport()->height());
+      QVERIFY2(!scroll->verticalScrollBar()->isVisible() && !scroll->horizontalScrollBar()->isVisible(), qPrintable(where));
+      auto whole = [&](QWidget* c) {
+        QVERIFY2(c, qPrintable(where));
+        const QRegion seen = c->visibleRegion();
+        QVERIFY2(!seen.isEmpty() && seen.boundingRect().size() == c->size(), qPrintable(where + QStringLiteral(" ") + c->objectName()));
+      };
+      for (int i = 0; i < 3; ++i) {
+        whole(panel->findChild<QWidget*>(QStringLiteral("cameraImage%1").arg(i)));
+        whole(panel->findChild<QLabel*>(QStringLiteral("cameraStats%1").arg(i)));
+      }
+      whole(panel->findChild<QWidget*>(QStringLiteral("fusedTable")));
+      whole(fusion);
+      auto* tabs = panel->findChild<QTabWidget*>(QStringLiteral("cameraTabs"));
+      QVERIFY(tabs);
+      tabs->setCurrentIndex(1);
+      QTest::qWait(100);
+      QVERIFY2(tabs->tabBar()->sizeHint().width() <= tabs->width(), qPrintable(where));  // no scroll arrows
+      for (const char* name : {"cameraKind0", "cameraLocation1", "cameraMode2", "cameraRestart", "cameraBackground"})
+        whole(panel->findChild<QWidget*>(QLatin1String(name)));
+      tabs->setCurrentIndex(2);
+      QTest::qWait(100);
+      for (const char* name : {"overlayObjects", "overlayMask", "overlayChange", "overlayEdges", "overlayCorners", "overlayFused",
+                               "syntheticObstacles", "syntheticPlace"})
+        whole(panel->findChild<QWidget*>(QLatin1String(name)));
+      // A refusal is shown under the views, where it is seen.
+      auto* edit = panel->findChild<QLineEdit*>(QStringLiteral("syntheticObstacles"));
+      edit->setText(QStringLiteral("1, 2"));
+      QTest::keyClick(edit, Qt::Key_Return);
+      QTest::qWait(100);
+      auto* status = panel->findChild<QLabel*>(QStringLiteral("cameraStatus"));
+      QVERIFY(status->text().contains(QStringLiteral("want x, y, z, r")));
+      whole(status);
+      QVERIFY2(!scroll->verticalScrollBar()->isVisible(), qPrintable(where));
     }
   }
 
