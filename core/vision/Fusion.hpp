@@ -72,10 +72,12 @@ struct FusionOptions {
   double gapScale = 0.75;        ///< the gate is also this share of the blob's radius in the world
   double maxReprojection = 3.0;  ///< px, a group stays within this (at least)
   double reprojectionScale = 0.3;  ///< the bound is also this share of the blobs' mean radius [px]
-  /// A group's blobs agree in chromaticity (B, G, R over their sum) within this, and in
+  /// A group's blobs agree in chromaticity (B, G, R over their sum) within this (a ball's
+  /// shaded view, its rim blurred into the table, drifts by 0.1; red and blue lie 0.6 apart,
+  /// a grey and a pale red 0.2), and in
   /// brightness within brightnessRatio (shading makes one ball's lit and dark sides differ by
   /// that much, not its colour); < 0: colour not used.
-  double colourTolerance = 0.08;
+  double colourTolerance = 0.12;
   double brightnessRatio = 3.0;
   double holdTime = 0.5;         ///< s an unseen object is kept (stale)
   /// The table's surface [m]: an object whose centre is less than half its radius above it is
