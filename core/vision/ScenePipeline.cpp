@@ -48,6 +48,11 @@ void ScenePipeline::setBackground(const cv::Mat& bgr, const cv::Mat& armMask) {
   background_.learn(bgr);
   cv::blur(bgr, backgroundF_, cv::Size(3, 3));  // smoothed, as the frame is: the ratio's noise down
   backgroundF_.convertTo(backgroundF_, CV_32FC3, 1.0, 1.0);
+  // How far a channel's share may stray by noise alone: shadowNoise grey levels over what the
+  // background has there (a green table's blue and red are dark, their shares noisy).
+  cv::Mat channels[3];
+  cv::split(backgroundF_, channels);
+  for (int c = 0; c < 3; ++c) cv::divide(opt_.shadowNoise, channels[c], noiseShare_[c]);
   bgArm_ = armMask.empty() ? cv::Mat::zeros(bgr.size(), CV_8UC1) : armMask.clone();
   findTable(bgr);
 }
@@ -265,15 +270,23 @@ void ScenePipeline::findShading(const cv::Mat& bgr) {
   const double gain = std::max(0.05, quantile(gainHist, kGainBins, kGainLow, kGainHigh, 0.5));
   b.mean.convertTo(b.mean, -1, 1.0 / gain);
   for (auto& c : b.ch) c.convertTo(c, -1, 3.0 / gain);  // each channel's share, relative to the gain
+  // Grey: the same share in every channel. For a shadow, within what noise explains too: a
+  // green table's blue and red are dark, their shares noisy (the colour cue keeps the strict
+  // test, or a dark channel's change would go unseen).
   cv::absdiff(b.ch[0], b.mean, b.spread);
+  cv::scaleAdd(noiseShare_[0], -3.0 / gain, b.spread, b.noisy);
   for (int c = 1; c < 3; ++c) {
     cv::absdiff(b.ch[c], b.mean, b.dev);
     cv::max(b.spread, b.dev, b.spread);
+    cv::scaleAdd(noiseShare_[c], -3.0 / gain, b.dev, b.dev);
+    cv::max(b.noisy, b.dev, b.noisy);
   }
   cv::addWeighted(b.mean, opt_.shadowSpread, b.spread, -1.0, 0.0, b.dev);
-  cv::compare(b.dev, 0.0, b.grey, cv::CMP_GT);  // the same share in every channel
+  cv::compare(b.dev, 0.0, b.grey, cv::CMP_GT);
+  cv::addWeighted(b.mean, opt_.shadowSpread, b.noisy, -1.0, 0.0, b.dev);
+  cv::compare(b.dev, 0.0, b.greyShadow, cv::CMP_GT);
   cv::inRange(b.mean, opt_.shadowLow, opt_.shadowHigh, shadow_);
-  cv::bitwise_and(shadow_, b.grey, shadow_);
+  cv::bitwise_and(shadow_, b.greyShadow, shadow_);
   shadow_.copyTo(b.candidate);
   // One light: every cast shadow darkens by the same share. Take the most common share among
   // the candidates (none when too few agree) and keep only pixels near it, so that the shaded
@@ -295,8 +308,10 @@ void ScenePipeline::findShading(const cv::Mat& bgr) {
   int peak = -1;
   if (candidates >= opt_.minArea) {
     int smooth[kBins] = {};
+    // Over +-shadowPeak of share: noise and the penumbra spread a small ball's shadow.
+    const int w = static_cast<int>(std::lround(opt_.shadowPeak / ((opt_.shadowHigh - opt_.shadowLow) / kBins)));
     for (int i = 0; i < kBins; ++i)
-      smooth[i] = hist[i] + (i > 0 ? hist[i - 1] : 0) + (i + 1 < kBins ? hist[i + 1] : 0);
+      for (int k = std::max(0, i - w); k <= std::min(kBins - 1, i + w); ++k) smooth[i] += hist[k];
     peak = static_cast<int>(std::max_element(smooth, smooth + kBins) - smooth);
     if (smooth[peak] < opt_.minArea) peak = -1;  // scattered: no shadow, only noise and shading
   }
@@ -313,7 +328,7 @@ void ScenePipeline::findShading(const cv::Mat& bgr) {
     // shadow's to 1, so the band misses a ring there. Grow the shadow into uncoloured pixels
     // next to it whose share is in that range, a pixel at a time.
     cv::inRange(b.mean, share - opt_.shadowBand, opt_.penumbraHigh, b.lit);
-    cv::bitwise_and(b.lit, b.grey, b.lit);
+    cv::bitwise_and(b.lit, b.greyShadow, b.lit);
     for (int i = 0; i < opt_.penumbraWidth; ++i) {
       cv::dilate(shadow_, b.dev8, square3_);
       cv::bitwise_and(b.dev8, b.lit, shadow_);

@@ -62,8 +62,14 @@ struct PipelineOptions {
   /// A shadow darkens to between these shares of the background, with the three channels'
   /// ratios within shadowSpread (relative) of their mean.
   double shadowLow = 0.28, shadowHigh = 0.75, shadowSpread = 0.12;
+  /// Grey levels of noise a channel's share may stray by on top of shadowSpread (the frame and
+  /// the background smoothed over 3 x 3): a dark channel's share is noisy.
+  double shadowNoise = 1.5;
   double shadowKeep = 0.3;  ///< a blob is measured without its shadow when this share of it is not shadow
   double shadowBand = 0.06;  ///< a shadow pixel's share lies this close to the frame's most common one
+  /// The most common share is where the most candidates (minArea at least) lie within this of
+  /// it (a small ball's shadow spreads over +-0.02 by noise and its penumbra).
+  double shadowPeak = 0.018;
   int penumbraWidth = 3;       ///< px the shadow grows into darkened, uncoloured pixels next to it
   double penumbraHigh = 0.98;  ///< up to this share of the background
   /// With the shadow test: an object's shaded side joins its lit parts in one blob, and a
@@ -116,7 +122,7 @@ class ScenePipeline {
   BackgroundModel background_;
   struct Buffers {  // kept between frames: same size and type, no allocation (a blob's silhouette is its own)
     cv::Mat hsv, colour, canny, ignore, filled, labels, stats, centroids, mine, near, lit;
-    cv::Mat frameF, ratio, ch[3], mean, spread, dev, dev8, grey, notShadow, recoloured, litRoi, fitRoi, measured, own, shadowOutline, object, candidate;
+    cv::Mat frameF, ratio, ch[3], mean, spread, noisy, dev, dev8, grey, greyShadow, notShadow, recoloured, litRoi, fitRoi, measured, own, shadowOutline, object, candidate;
   } buf_;
   /// Shadows with their penumbra, the exposure, and the colour and brightness cue.
   void findShading(const cv::Mat& bgr);
@@ -126,7 +132,7 @@ class ScenePipeline {
   OutlineCircle circle_;
   const std::vector<Circle> noCircles_;
   std::vector<Circle> kept_;
-  cv::Mat bgArm_, tableRegion_, change_, workspace_, shadow_, backgroundF_, square3_, square5_;
+  cv::Mat bgArm_, tableRegion_, change_, workspace_, shadow_, backgroundF_, noiseShare_[3], square3_, square5_;
   std::vector<cv::Vec4i> tableLines_;
   StageTimes times_;
 };

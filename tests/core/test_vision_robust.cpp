@@ -255,6 +255,41 @@ TEST(RobustVision, TwoTouchingBallsAreSeparated) {
   }
 }
 
+TEST(RobustVision, ASmallBallsShadowOnTheGreenTableIsShadow) {
+  // Two 4 cm balls' shadows on the green table: in shadow, the table's blue and red are a few
+  // grey levels, so their shares stray by noise, and the candidates' shares spread over
+  // +-0.02. They are shadow when the most common share is taken over that spread, and a
+  // channel may stray by what noise explains.
+  Cell cell;
+  auto shadowPixels = [&](std::size_t c, double peak, double noise) {
+    vision::SyntheticScene scene(cell.m, vision::litCell(), 3);  // the same frames each time
+    const auto& o = scene.options();
+    vision::PipelineOptions po;
+    po.shadowPeak = peak;
+    po.shadowNoise = noise;
+    vision::ScenePipeline pipe(po);
+    scene.spheres().clear();
+    pipe.setBackground(scene.render(cell.rig[c]), scene.armMask(cell.rig[c]));
+    pipe.setWorkspace(vision::workspaceRegion(cell.rig[c], o.tableCentre, o.tableHalfX, o.tableHalfY, 0.5));
+    scene.spheres() = {{Eigen::Vector3d(0.5, -0.16, 0.04), 0.04, cv::Scalar(40, 40, 200)},
+                       {Eigen::Vector3d(0.5, -0.24, 0.04), 0.04, cv::Scalar(40, 40, 200)}};
+    pipe.process(scene.render(cell.rig[c]), scene.armMask(cell.rig[c]));
+    return cv::countNonZero(pipe.shadowMask());
+  };
+  const vision::PipelineOptions def;
+  for (std::size_t c = 0; c < 3; ++c) {
+    const std::string n = std::to_string(c);
+    RecordProperty("camera" + n + "_shadow_px", shadowPixels(c, def.shadowPeak, def.shadowNoise));
+    RecordProperty("camera" + n + "_without_the_spread", shadowPixels(c, 0.0, def.shadowNoise));
+    RecordProperty("camera" + n + "_without_the_noise", shadowPixels(c, def.shadowPeak, 0.0));
+  }
+  // The camera above (measured: 102 px; 0 without either). The side cameras see little of
+  // these shadows, behind the balls.
+  EXPECT_GE(shadowPixels(0, def.shadowPeak, def.shadowNoise), 50);
+  EXPECT_EQ(shadowPixels(0, 0.0, def.shadowNoise), 0);
+  EXPECT_EQ(shadowPixels(0, def.shadowPeak, 0.0), 0);
+}
+
 TEST(RobustVision, ABallHiddenBehindAnotherInOneViewIsFoundByTheOtherTwo) {
   // Two red 4 cm balls touching along x: the camera behind sees one hiding the other, so its
   // one blob belongs with the near ball, and the far one's best group (all three cameras,
@@ -493,12 +528,13 @@ TEST(VisionGrid, LightsTablesColoursAndSizesKeepTheirRate) {
   }
   RecordProperty("found", found);
   RecordProperty("cases", cases);
-  // Measured over all 576: 569 found (564 before the outline circle, about 500 before the
-  // penumbra, the colour cue and fusion's chromaticity; 461 before the shadow test), and every
-  // 4 cm sphere seen whole by two or more cameras within 1.5 cm (189 of 192 before the outline
-  // circle: white balls lit from behind the side cameras, whose dark side takes about the
-  // shadow's share). Of the 144 the suite runs: 142, and 48 of 48.
-  EXPECT_GE(found, every == 1 ? 568 : 141) << misses;
+  // Measured over all 576: 570 found (569 before the shadow test's allowance for noise, 564
+  // before the outline circle, about 500 before the penumbra, the colour cue and fusion's
+  // chromaticity; 461 before the shadow test), and every 4 cm sphere seen whole by two or more
+  // cameras within 1.5 cm (189 of 192 before the outline circle: white balls lit from behind
+  // the side cameras, whose dark side takes about the shadow's share). Of the 144 the suite
+  // runs: 143, and 48 of 48.
+  EXPECT_GE(found, every == 1 ? 569 : 142) << misses;
   EXPECT_EQ(found4, cases4) << misses4;
   EXPECT_EQ(phantoms, 0) << phantomCases;
 }
