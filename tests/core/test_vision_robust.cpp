@@ -347,6 +347,49 @@ TEST(RobustVision, TouchingBallsOfTwoColoursKeepTheirOwnColours) {
   }
 }
 
+TEST(RobustVision, TouchingBallsOverPlacesDirectionsAndColours) {
+  // Two 4 cm balls touching: 4 places x 4 directions x one colour (red) or two (red, blue).
+  // Both found within 1.5 cm, by the three cameras and by each pair; and what the pairs' own
+  // groups add.
+  Cell cell;
+  const double places[4][2] = {{0.5, -0.2}, {0.35, -0.3}, {0.6, 0.2}, {0.45, 0.1}};
+  const std::vector<std::vector<int>> subsets = {{0, 1, 2}, {0, 1}, {0, 2}, {1, 2}};
+  vision::FusionOptions noOwn;
+  noOwn.apart = 0;
+  const vision::FusionOptions all[2] = {vision::FusionOptions{}, noOwn};
+  int both[2][4] = {};
+  for (const auto& p : places)
+    for (double deg : {0.0, 45.0, 90.0, 135.0})
+      for (bool same : {true, false}) {
+        vision::SyntheticScene scene(cell.m, vision::litCell(), 3);
+        const double a = deg * M_PI / 180;
+        const Eigen::Vector3d mid(p[0], p[1], 0.04), d(0.04 * std::cos(a), 0.04 * std::sin(a), 0);
+        const std::vector<vision::SceneSphere> balls = {
+            {mid - d, 0.04, cv::Scalar(40, 40, 200)}, {mid + d, 0.04, same ? cv::Scalar(40, 40, 200) : cv::Scalar(200, 60, 40)}};
+        const auto views = look(cell, scene, balls, {0, 1, 2});
+        for (int k = 0; k < 2; ++k)
+          for (std::size_t s = 0; s < subsets.size(); ++s) {
+            std::vector<vision::CameraBlobs> some;
+            for (int c : subsets[s]) some.push_back(views[static_cast<std::size_t>(c)]);
+            vision::Fusion fusion(all[k]);
+            const auto& objs = fusion.update(some, 0.0);
+            both[k][s] += nearest(objs, balls[0].centre) < 0.015 && nearest(objs, balls[1].centre) < 0.015 ? 1 : 0;
+          }
+      }
+  const char* names[4] = {"all_three", "above_behind", "above_right", "behind_right"};
+  for (std::size_t s = 0; s < 4; ++s) {
+    RecordProperty(std::string(names[s]), both[0][s]);
+    RecordProperty(std::string(names[s]) + "_without_own_groups", both[1][s]);
+    std::printf("%s: %d of 32 (%d without the pairs' own groups)\n", names[s], both[0][s], both[1][s]);
+  }
+  // Measured: all three 24, above + behind 12, above + right 15, behind + right 12 (19, 12, 14
+  // and 8 without the pairs' own groups; 0 in each before balls were split).
+  EXPECT_GE(both[0][0], 23);
+  EXPECT_GE(both[0][1] + both[0][2] + both[0][3], 37);
+  EXPECT_GE(both[0][0] - both[1][0], 3);
+  EXPECT_GE(both[0][3] - both[1][3], 2);
+}
+
 TEST(RobustVision, BallsOnAGrainedTableAreFoundAsOnAPlainOne) {
   // The grain is learnt with the background: 4 cm balls of every colour at the grid's places,
   // under each light, on a grey table with a 6-level grain.
