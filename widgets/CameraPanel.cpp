@@ -80,7 +80,7 @@ void tint(QImage& img, const QImage& mask, QColor c) {
 
 CameraPanel::CameraPanel(QWidget* parent) : QWidget(parent) {
   // The views on the left, what they give and how they are set up in tabs on the right: the
-  // dock under the 3D view is short (about 160 px on a 1366x768 screen), and everything must
+  // dock under the 3D view is short (about 170 px on a 1366x768 screen), and everything must
   // be there without scrolling.
   auto* root = new QHBoxLayout(this);
   root->setContentsMargins(4, 2, 4, 2);
