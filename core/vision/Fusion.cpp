@@ -69,13 +69,6 @@ bool better(const Trial& x, const Trial& y) {
   return x.t.midpointReprojection < y.t.midpointReprojection;
 }
 
-bool sameGroup(const std::vector<Member>& x, const std::vector<Member>& y) {
-  if (x.size() != y.size()) return false;
-  for (std::size_t k = 0; k < x.size(); ++k)
-    if (x[k].view != y[k].view || x[k].blob != y[k].blob) return false;
-  return true;
-}
-
 }  // namespace
 
 Fusion::Fusion(FusionOptions opt) : opt_(opt) {}
@@ -195,8 +188,9 @@ const std::vector<FusedObject>& Fusion::update(const std::vector<CameraBlobs>& v
           };
           walk(0);
           if (top) best.push_back(*top);
-          for (auto& tr : own)
-            if (!sameGroup(tr.group, top->group)) second.push_back(std::move(tr));
+          // The best group among them too: once taken, or refused for want of free blobs,
+          // its blobs stay used, so the second pass passes over it.
+          for (auto& tr : own) second.push_back(std::move(tr));
         }
   // The strongest hypotheses first (more whole blobs, more cameras, lower error); each blob once.
   std::sort(best.begin(), best.end(), better);
